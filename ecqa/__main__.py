@@ -1,0 +1,5 @@
+import sys
+
+from ecqa.cli import main
+
+sys.exit(main())

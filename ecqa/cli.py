@@ -1,0 +1,117 @@
+"""The ``ecqa`` command: one table from subcommands to stage functions.
+
+Heavy imports happen inside the handlers, so ``ecqa --help`` is instant and the light client
+install never imports torch.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+DEFAULT_TOKENIZER = Path("checkpoints/base/qwen2-tokenizer")
+
+
+def _pattern_check(args) -> int:
+    from ecqa.pattern import PatternError, parse
+
+    try:
+        pattern = parse(args.text)
+    except PatternError as e:
+        print(f"invalid pattern: {e}", file=sys.stderr)
+        if args.json:
+            print(json.dumps({"valid": False, "error": e.to_json()}))
+        return 1
+    print(json.dumps(pattern.to_json(), indent=None if args.json else 2))
+    return 0
+
+
+def _pattern_grammar(args) -> int:
+    from ecqa.pattern import GRAMMAR_FORMATS
+
+    sys.stdout.write(GRAMMAR_FORMATS[args.format]())
+    if args.format == "regex":
+        sys.stdout.write("\n")
+    return 0
+
+
+def _data_generate(args) -> int:
+    from ecqa.datagen.generate import generate, load_data_config
+
+    cfg = load_data_config(args.config, args.override)
+    manifest = generate(cfg, args.out, force=args.force, progress=not args.quiet)
+    counts = ", ".join(f"{k} {v}" for k, v in manifest["counts"].items())
+    print(f"wrote {args.out} in {manifest['seconds']} s: {counts}")
+    return 0
+
+
+def _data_stats(args) -> int:
+    from ecqa.datagen.generate import format_stats, stats
+
+    tokenizer = args.tokenizer or (DEFAULT_TOKENIZER if DEFAULT_TOKENIZER.exists() else None)
+    result = stats(args.dir, tokenizer)
+    print(json.dumps(result, indent=2) if args.json else format_stats(result))
+    return 0
+
+
+def _data_regression(args) -> int:
+    from ecqa.datagen.generate import make_regression_set
+    from ecqa.io import sha256_file
+
+    n = make_regression_set(args.dir, args.out, args.per_family, args.per_family_heldout)
+    print(f"wrote {n} questions to {args.out} (sha256 {sha256_file(args.out)})")
+    return 0
+
+
+def make_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="ecqa", description="Embodied complex-question answering: "
+                                     "data, LoRA tuning, GGUF export, serving and planning.")
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    pattern = sub.add_parser("pattern", help="the standard pattern language").add_subparsers(dest="action", required=True)
+    p = pattern.add_parser("check", help="validate a pattern; print its JSON form")
+    p.add_argument("text")
+    p.add_argument("--json", action="store_true", help="one-line JSON output, errors as JSON too")
+    p.set_defaults(func=_pattern_check)
+    p = pattern.add_parser("grammar", help="print the decoding grammar")
+    p.add_argument("--format", choices=["gbnf", "json-schema", "regex"], default="gbnf")
+    p.set_defaults(func=_pattern_grammar)
+
+    data = sub.add_parser("data", help="the ECQA instruction dataset").add_subparsers(dest="action", required=True)
+    p = data.add_parser("generate", help="generate homes, questions and splits")
+    p.add_argument("--config", default="configs/data/ecqa.yaml")
+    p.add_argument("--out", required=True)
+    p.add_argument("--force", action="store_true", help="replace a non-empty output directory")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.add_argument("override", nargs="*", help="config overrides, key=value (questions.train=2000)")
+    p.set_defaults(func=_data_generate)
+    p = data.add_parser("stats", help="counts per family and split, token lengths")
+    p.add_argument("dir")
+    p.add_argument("--tokenizer", help=f"tokenizer directory (default {DEFAULT_TOKENIZER} when it exists)")
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(func=_data_stats)
+    p = data.add_parser("regression", help="freeze the regression set from a generated dataset")
+    p.add_argument("dir")
+    p.add_argument("--out", default="data/eval/regression.jsonl")
+    p.add_argument("--per-family", type=int, default=12)
+    p.add_argument("--per-family-heldout", type=int, default=6)
+    p.set_defaults(func=_data_regression)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    from ecqa.config import ConfigError
+    from ecqa.io import OutputExistsError
+
+    args = make_parser().parse_args(argv)
+    try:
+        return args.func(args)
+    except (ConfigError, OutputExistsError, FileNotFoundError) as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

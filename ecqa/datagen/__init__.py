@@ -1,0 +1,1 @@
+"""The ECQA-style instruction dataset: procedural homes, question families, splits."""

@@ -1,0 +1,335 @@
+"""The lexicon: what can be in a home and what users call it.
+
+The data lives in ``lexicon.yaml`` next to this file (data, not logic); this module gives it
+types and checks it once at load. Every other part of the generator reads the lexicon through
+:func:`load_lexicon`, so a typo in the YAML fails at start-up with the key that is wrong,
+never halfway through writing a dataset.
+
+Nouns are written ``singular/plural`` (``shelf/shelves``); a noun that exists only in the
+plural (``stairs``, ``scissors``) is written once and has ``singular == plural``. The first noun
+of a kind is its canonical name, the one the home file stores; the others are synonyms that
+users say (``couch`` for ``sofa``) and that a pattern keeps as said (PATTERNS.md rule 4).
+"""
+
+from __future__ import annotations
+
+import functools
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import yaml
+
+LEXICON_PATH = Path(__file__).with_name("lexicon.yaml")
+
+# The pattern grammar's word: names and values must be writable in a pattern as they are.
+_PHRASE = re.compile(r"[a-z0-9][a-z0-9'-]*( [a-z0-9][a-z0-9'-]*)*")
+RELATIONS_FOR_ITEMS = ("on", "in", "under")  # how a small object sits at its host
+PERCEPTION_CLASSES = ("remote", "close")
+
+
+class LexiconError(ValueError):
+    """The lexicon file breaks its schema; the message names the key."""
+
+
+@dataclass(frozen=True)
+class Noun:
+    singular: str
+    plural: str
+
+    @property
+    def plural_only(self) -> bool:
+        return self.singular == self.plural
+
+
+@dataclass(frozen=True)
+class Floor:
+    key: str
+    nouns: tuple[Noun, ...]
+
+
+@dataclass(frozen=True)
+class Room:
+    key: str
+    nouns: tuple[Noun, ...]
+    floors: tuple[str, ...]  # floor keys where this room may be
+    weight: float  # relative chance of being picked when a home is furnished
+    max: int  # most rooms of this type in one home
+
+
+@dataclass(frozen=True)
+class Part:
+    key: str
+    nouns: tuple[Noun, ...]
+    attributes: dict[str, tuple[str, ...]]
+
+
+@dataclass(frozen=True)
+class BigKind:
+    """A V3 kind: furniture, fixtures, large appliances, structure."""
+
+    key: str
+    nouns: tuple[Noun, ...]
+    rooms: dict[str, float]  # room key -> plausibility weight
+    attributes: dict[str, tuple[str, ...]]
+    holds: tuple[str, ...]  # relations small objects may have to it ("on", "in", "under")
+    parts: tuple[str, ...] = ()  # Part keys
+    max: int = 1  # most of this kind in one room
+    structural: bool = False  # wall, floor, ceiling, window, door: in every room that lists it
+
+
+@dataclass(frozen=True)
+class ItemKind:
+    """A V4 kind: a small, movable thing."""
+
+    key: str
+    nouns: tuple[Noun, ...]
+    hosts: dict[str, tuple[str, ...]]  # BigKind key -> relations it may have to that host
+    attributes: dict[str, tuple[str, ...]]
+    max: int = 2  # most of this kind at one host
+    holdable: bool = False  # may be held by a person ("the phone held by the person")
+
+
+@dataclass(frozen=True)
+class BeingKind:
+    """A V4 living being: a person or a pet."""
+
+    key: str
+    nouns: tuple[Noun, ...]
+    is_person: bool
+    poses: dict[str, tuple[str, ...]]  # pose -> BigKind keys it can take that pose on ("" = room floor)
+    attributes: dict[str, tuple[str, ...]]
+
+
+@dataclass(frozen=True)
+class Lexicon:
+    floors: dict[str, Floor]
+    rooms: dict[str, Room]
+    parts: dict[str, Part]
+    big: dict[str, BigKind]
+    items: dict[str, ItemKind]
+    beings: dict[str, BeingKind]
+    perception: dict[str, str]  # attribute -> "remote" | "close"
+    perception_objects: tuple[str, ...]  # extra object names for the perception task
+    relation_words: dict[str, str]  # what users say -> the pattern's relation
+    values: dict[str, tuple[str, ...]] = field(default_factory=dict)  # named value pools
+
+    def kind_of(self, noun: str) -> tuple[str, str] | None:
+        """(section, key) of the kind a surface noun (singular or plural) names."""
+        return self._noun_index.get(noun)
+
+    @functools.cached_property
+    def _noun_index(self) -> dict[str, tuple[str, str]]:
+        index: dict[str, tuple[str, str]] = {}
+        for section in ("floors", "rooms", "parts", "big", "items", "beings"):
+            for key, kind in getattr(self, section).items():
+                for noun in kind.nouns:
+                    index.setdefault(noun.singular, (section, key))
+                    index.setdefault(noun.plural, (section, key))
+        return index
+
+
+def _fail(where: str, msg: str) -> LexiconError:
+    return LexiconError(f"{LEXICON_PATH.name}: {where}: {msg}")
+
+
+def _check_keys(where: str, got: dict, required: set[str], optional: set[str] = frozenset()) -> None:
+    if not isinstance(got, dict):
+        raise _fail(where, f"expected a mapping, got {type(got).__name__}")
+    unknown = set(got) - required - set(optional)
+    if unknown:
+        raise _fail(where, f"unknown key(s) {sorted(unknown)}; allowed: {sorted(required | set(optional))}")
+    missing = required - set(got)
+    if missing:
+        raise _fail(where, f"missing key(s) {sorted(missing)}")
+
+
+def _phrase(where: str, text) -> str:
+    if not isinstance(text, str) or not _PHRASE.fullmatch(text):
+        raise _fail(where, f"{text!r} is not a lowercase pattern phrase (words of [a-z0-9'-])")
+    return text
+
+
+def _nouns(where: str, raw) -> tuple[Noun, ...]:
+    if not isinstance(raw, list) or not raw:
+        raise _fail(where, "expected a non-empty list of 'singular/plural' nouns")
+    out = []
+    for i, text in enumerate(raw):
+        parts = str(text).split("/")
+        if len(parts) > 2:
+            raise _fail(f"{where}[{i}]", f"{text!r}: write 'singular/plural' or one plural-only word")
+        singular = _phrase(f"{where}[{i}]", parts[0])
+        plural = _phrase(f"{where}[{i}]", parts[-1])
+        out.append(Noun(singular, plural))
+    return tuple(out)
+
+
+def _attributes(where: str, raw, values: dict[str, tuple[str, ...]]) -> dict[str, tuple[str, ...]]:
+    """attribute -> values; a value list may be '@pool' to name a shared pool in `values`."""
+    if raw is None:
+        return {}
+    if not isinstance(raw, dict):
+        raise _fail(where, "expected a mapping attribute -> list of values")
+    out = {}
+    for attr, vals in raw.items():
+        _phrase(f"{where}.{attr}", attr)
+        if isinstance(vals, str) and vals.startswith("@"):
+            if vals[1:] not in values:
+                raise _fail(f"{where}.{attr}", f"unknown value pool {vals!r}; known: {sorted(values)}")
+            out[attr] = values[vals[1:]]
+            continue
+        out[attr] = _strings(f"{where}.{attr}", vals)
+        if not out[attr]:
+            raise _fail(f"{where}.{attr}", "expected a non-empty list of values or '@pool'")
+    return out
+
+
+def _strings(where: str, raw) -> tuple[str, ...]:
+    """A list of phrases. Values must be strings: YAML reads a bare on/off/yes/no as a bool."""
+    if not isinstance(raw, list):
+        raise _fail(where, "expected a list")
+    return tuple(_phrase(f"{where}[{i}]", v) for i, v in enumerate(raw))
+
+
+def parse_lexicon(doc: dict) -> Lexicon:
+    _check_keys("top level", doc, {"floors", "rooms", "parts", "big", "items", "beings",
+                                   "perception", "perception_objects", "relation_words", "values"})
+    values = {k: _strings(f"values.{k}", v) for k, v in (doc["values"] or {}).items()}
+
+    floors = {}
+    for key, raw in doc["floors"].items():
+        _check_keys(f"floors.{key}", raw, {"names"})
+        floors[key] = Floor(key, _nouns(f"floors.{key}.names", raw["names"]))
+
+    rooms = {}
+    for key, raw in doc["rooms"].items():
+        w = f"rooms.{key}"
+        _check_keys(w, raw, {"names", "floors"}, {"weight", "max"})
+        for fl in raw["floors"]:
+            if fl not in floors:
+                raise _fail(f"{w}.floors", f"unknown floor {fl!r}; known: {sorted(floors)}")
+        rooms[key] = Room(key, _nouns(f"{w}.names", raw["names"]), tuple(raw["floors"]),
+                          float(raw.get("weight", 1.0)), int(raw.get("max", 1)))
+
+    parts = {}
+    for key, raw in doc["parts"].items():
+        w = f"parts.{key}"
+        _check_keys(w, raw, {"names"}, {"attributes"})
+        parts[key] = Part(key, _nouns(f"{w}.names", raw["names"]),
+                          _attributes(f"{w}.attributes", raw.get("attributes"), values))
+
+    big = {}
+    for key, raw in doc["big"].items():
+        w = f"big.{key}"
+        _check_keys(w, raw, {"names", "rooms"}, {"attributes", "holds", "parts", "max", "structural"})
+        for room in raw["rooms"]:
+            if room not in rooms:
+                raise _fail(f"{w}.rooms", f"unknown room {room!r}; known: {sorted(rooms)}")
+        holds = tuple(raw.get("holds") or ())
+        for rel in holds:
+            if rel not in RELATIONS_FOR_ITEMS:
+                raise _fail(f"{w}.holds", f"{rel!r} is not one of {RELATIONS_FOR_ITEMS}")
+        for part in raw.get("parts") or ():
+            if part not in parts:
+                raise _fail(f"{w}.parts", f"unknown part {part!r}; known: {sorted(parts)}")
+        big[key] = BigKind(key, _nouns(f"{w}.names", raw["names"]),
+                           {r: float(v) for r, v in raw["rooms"].items()},
+                           _attributes(f"{w}.attributes", raw.get("attributes"), values),
+                           holds, tuple(raw.get("parts") or ()), int(raw.get("max", 1)),
+                           bool(raw.get("structural", False)))
+
+    items = {}
+    for key, raw in doc["items"].items():
+        w = f"items.{key}"
+        _check_keys(w, raw, {"names", "hosts"}, {"attributes", "max", "holdable"})
+        hosts = {}
+        for host, rels in raw["hosts"].items():
+            if host not in big:
+                raise _fail(f"{w}.hosts", f"unknown big object {host!r}")
+            for rel in rels:
+                if rel not in big[host].holds:
+                    raise _fail(f"{w}.hosts.{host}", f"{host} does not hold things {rel!r}; it holds {big[host].holds}")
+            hosts[host] = tuple(rels)
+        items[key] = ItemKind(key, _nouns(f"{w}.names", raw["names"]), hosts,
+                              _attributes(f"{w}.attributes", raw.get("attributes"), values),
+                              int(raw.get("max", 2)), bool(raw.get("holdable", False)))
+
+    beings = {}
+    for key, raw in doc["beings"].items():
+        w = f"beings.{key}"
+        _check_keys(w, raw, {"names", "person", "poses"}, {"attributes"})
+        poses = {}
+        for pose, hosts in raw["poses"].items():
+            _phrase(f"{w}.poses", pose)
+            for host in hosts:
+                if host and host not in big:
+                    raise _fail(f"{w}.poses.{pose}", f"unknown big object {host!r}")
+            poses[pose] = tuple(hosts)
+        beings[key] = BeingKind(key, _nouns(f"{w}.names", raw["names"]), bool(raw["person"]), poses,
+                                _attributes(f"{w}.attributes", raw.get("attributes"), values))
+
+    perception = {}
+    for cls, attrs in doc["perception"].items():
+        if cls not in PERCEPTION_CLASSES:
+            raise _fail("perception", f"unknown class {cls!r}; classes: {PERCEPTION_CLASSES}")
+        for attr in attrs:
+            _phrase(f"perception.{cls}", attr)
+            if attr in perception:
+                raise _fail("perception", f"{attr!r} is listed under two classes")
+            perception[attr] = cls
+
+    relation_words = {str(k): str(v) for k, v in doc["relation_words"].items()}
+
+    lex = Lexicon(floors, rooms, parts, big, items, beings, perception,
+                  tuple(_phrase("perception_objects", o) for o in doc["perception_objects"]),
+                  relation_words, values)
+    _check_nouns_unique(lex)
+    _check_attributes_classified(lex)
+    return lex
+
+
+def _check_nouns_unique(lex: Lexicon) -> None:
+    """A surface noun names one kind only, so that a question maps to one pattern name."""
+    seen: dict[str, str] = {}
+    for section in ("floors", "rooms", "parts", "big", "items", "beings"):
+        for key, kind in getattr(lex, section).items():
+            for noun in kind.nouns:
+                for form in {noun.singular, noun.plural}:
+                    owner = f"{section}.{key}"
+                    if seen.setdefault(form, owner) != owner:
+                        raise _fail(owner, f"noun {form!r} already names {seen[form]}")
+
+
+def _check_attributes_classified(lex: Lexicon) -> None:
+    """Every attribute a home can hold has a perception class, or its questions have no label."""
+    kinds = [*lex.parts.values(), *lex.big.values(), *lex.items.values(), *lex.beings.values()]
+    for kind in kinds:
+        for attr in kind.attributes:
+            if attr not in lex.perception:
+                raise _fail(kind.key, f"attribute {attr!r} has no class under 'perception'")
+
+
+class _StrictLoader(yaml.SafeLoader):
+    """safe_load keeps the last of two equal keys silently; here that is an error."""
+
+
+def _no_duplicates(loader, node, deep=False):
+    seen = set()
+    for key_node, _ in node.value:
+        if key_node.tag == "tag:yaml.org,2002:merge":  # "<<: *defaults" may be overridden
+            continue
+        key = loader.construct_object(key_node, deep=deep)
+        if key in seen:
+            raise LexiconError(f"{LEXICON_PATH.name}: line {key_node.start_mark.line + 1}: duplicate key {key!r}")
+        seen.add(key)
+    return loader.construct_mapping(node, deep)
+
+
+_StrictLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _no_duplicates)
+
+
+@functools.lru_cache(maxsize=4)
+def load_lexicon(path: str | Path = LEXICON_PATH) -> Lexicon:
+    with open(path, encoding="utf-8") as f:
+        doc = yaml.load(f, Loader=_StrictLoader)  # noqa: S506 - a SafeLoader subclass
+    return parse_lexicon(doc)

@@ -1,0 +1,669 @@
+"""Question families: programs that write a question, its gold pattern and its answer.
+
+Each family picks what to ask about in a home, decides which context to mention (floor, room,
+big object, holder, qualifiers), and renders the question from one of its templates. The gold
+pattern is built from the same choices, never parsed back from the text, so it says exactly
+what the program meant. A template is held out (``heldout``) when it may only be used for the
+``test_unseen_phrasing`` split.
+
+Surface variety that users bring (casing, punctuation, politeness, contractions, typos,
+synonyms, plurals, room words used as modifiers) is applied on top; none of it changes the
+pattern, except that a synonym stays as said (PATTERNS.md rule 4).
+"""
+
+from __future__ import annotations
+
+import random
+import re
+from dataclasses import dataclass, field
+from typing import Callable
+
+from ecqa.datagen.homes import Home, HomeNode
+from ecqa.datagen.lexicon import Lexicon, Noun
+from ecqa.pattern import Attribute, Node, Pattern, Query
+
+# ---------------------------------------------------------------------------------------
+# Mentions and noun phrases
+# ---------------------------------------------------------------------------------------
+# Attributes whose values read as a qualifier, and where the value stands in the phrase.
+QUALIFIER_BEFORE = ("color", "size", "material")  # "the red book", "the leather sofa"
+QUALIFIER_STATES_BEFORE = ("empty", "full", "clean", "dirty", "made", "unmade", "closed")
+QUALIFIER_STATES_AFTER = ("open", "asleep", "awake")  # "the book open on the table"
+_FLOOR_ADVERBS = ("upstairs", "downstairs")  # said without a preposition
+
+
+@dataclass
+class Mention:
+    """A node as the question names it: the word said, and the qualifiers that single it out."""
+
+    node: HomeNode
+    noun: Noun
+    quals: list[tuple[str, str]] = field(default_factory=list)  # (attribute, value), question order
+    plural: bool = False
+
+    @property
+    def word(self) -> str:
+        return self.noun.plural if (self.plural or self.noun.plural_only) else self.noun.singular
+
+    def step(self) -> Node:
+        # Rule 4: names are singular; rule 5: qualifiers in the question's order.
+        return Node(self.node.level, self.noun.singular, tuple(v for _, v in self.quals))
+
+    @property
+    def grammatical_plural(self) -> bool:
+        return self.plural or self.noun.plural_only
+
+
+class Writer:
+    """Shared tools of the families: noun choice, uniqueness, phrases, answers."""
+
+    def __init__(self, lex: Lexicon, home: Home, rng: random.Random, heldout_nouns: frozenset[str],
+                 vocab: str):
+        assert vocab in ("seen", "heldout")
+        self.lex, self.home, self.rng = lex, home, rng
+        self.heldout_nouns, self.vocab = heldout_nouns, vocab
+        self.used_heldout = False
+
+    # -- nouns ----------------------------------------------------------------------------
+    def kind_nouns(self, node: HomeNode) -> tuple[Noun, ...]:
+        section = {1: "floors", 2: "rooms"}.get(node.level)
+        if section is None:
+            for section in ("big", "parts", "items", "beings"):
+                if node.kind in getattr(self.lex, section):
+                    break
+        return getattr(self.lex, section)[node.kind].nouns
+
+    def mention(self, node: HomeNode, main: bool = False) -> Mention | None:
+        nouns = self.kind_nouns(node)
+        seen = [n for n in nouns if n.singular not in self.heldout_nouns]
+        held = [n for n in nouns if n.singular in self.heldout_nouns]
+        if self.vocab == "heldout" and main:
+            if not held:
+                return None
+            self.used_heldout = True
+            return Mention(node, self.rng.choice(held))
+        if not seen:
+            if self.vocab != "heldout" or not held:
+                return None
+            self.used_heldout = True
+            return Mention(node, self.rng.choice(held))
+        # The canonical noun half the time, a synonym otherwise: users say both.
+        noun = seen[0] if self.rng.random() < 0.5 else self.rng.choice(seen)
+        return Mention(node, noun)
+
+    # -- which nodes a description picks out ----------------------------------------------
+    def candidates(self, chain: list[Mention], kind: str, level: int, quals: list[tuple[str, str]]) -> list[HomeNode]:
+        out = []
+        for n in self.home.nodes.values():
+            if n.kind != kind or n.level != level:
+                continue
+            ancestors = {a.id for a in self.home.ancestors(n)}
+            if any(m.node.id not in ancestors for m in chain):
+                continue
+            if any(n.attributes.get(a) != v for a, v in quals):
+                continue
+            out.append(n)
+        return out
+
+    def single_out(self, chain: list[Mention], m: Mention, avoid: tuple[str, ...] = (), extra: float = 0.15) -> bool:
+        """Add qualifiers to ``m`` until the chain picks out its node alone; False if it cannot."""
+        node = m.node
+        options = [a for a in (*QUALIFIER_BEFORE, "state", "pose", "clothing")
+                   if a in node.attributes and a not in avoid and self.qualifier_ok(a, node.attributes[a])]
+        self.rng.shuffle(options)
+        if options and self.rng.random() < extra:
+            m.quals.append((options[0], node.attributes[options[0]]))
+        for attr in options:
+            if len(self.candidates(chain, node.kind, node.level, m.quals)) == 1:
+                break
+            if (attr, node.attributes[attr]) not in m.quals:
+                m.quals.append((attr, node.attributes[attr]))
+        if len(self.candidates(chain, node.kind, node.level, m.quals)) != 1:
+            return False
+        # Keep the question's order: adjectives first, then what stands after the noun.
+        m.quals.sort(key=lambda q: 0 if self._before(q) else 1)
+        return True
+
+    @staticmethod
+    def qualifier_ok(attr: str, value: str) -> bool:
+        if attr == "state":
+            return value in QUALIFIER_STATES_BEFORE or value in QUALIFIER_STATES_AFTER
+        return True
+
+    @staticmethod
+    def _before(q: tuple[str, str]) -> bool:
+        attr, value = q
+        return attr in QUALIFIER_BEFORE or (attr == "state" and value in QUALIFIER_STATES_BEFORE)
+
+    # -- context chains -------------------------------------------------------------------
+    def context(self, node: HomeNode, room: float, floor: float, host: float = 1.0) -> list[HomeNode] | None:
+        """Coarser nodes to mention for ``node``, coarse to fine: floor?, room?, hosts..."""
+        anc = self.home.ancestors(node)  # fine to coarse
+        chain: list[HomeNode] = []
+        # Direct hosts up to the room: a V4 on a V3 (or held by a V4), a part on its whole.
+        hosts = []
+        for a in anc:
+            if a.level < 3:
+                break
+            hosts.append(a)
+        if hosts and self.rng.random() < host:
+            chain = list(reversed(hosts))
+        # A held item's holder, a part's whole must be said with it (no skipping within V3/V4).
+        elif node.relation in ("held by", "part of"):
+            return None
+        room_node = self.home.ancestor_at(node, 2)
+        floor_node = self.home.ancestor_at(node, 1)
+        pre = []
+        if floor_node is not None and self.rng.random() < floor and len(self.home.of_level(1)) > 1:
+            pre.append(floor_node)
+        if room_node is not None and node.level > 2 and self.rng.random() < room:
+            pre.append(room_node)
+        return pre + chain
+
+    def mentions(self, nodes: list[HomeNode]) -> list[Mention] | None:
+        out = []
+        for n in nodes:
+            m = self.mention(n)
+            if m is None:
+                return None
+            if n.level > 2 and not self.single_out(out, m, extra=0.1):
+                return None
+            if n.level <= 2 and len(self.candidates(out, n.kind, n.level, [])) != 1:
+                return None  # "the bedroom" in a home with two bedrooms says nothing
+            out.append(m)
+        return out
+
+    # -- phrases --------------------------------------------------------------------------
+    def relation_word(self, rel: str) -> str:
+        """What users say for a pattern relation (PATTERNS.md rule 6 synonyms)."""
+        words = [w for w, r in self.lex.relation_words.items() if r == rel] or [rel]
+        if rel in ("left of", "right of"):
+            words = [w for w in words if w.startswith("to the")] or [f"to the {rel}"]
+            return self.rng.choice(words)
+        return rel if self.rng.random() < 0.6 else self.rng.choice(words)
+
+    def own_words(self, m: Mention, det: str = "the") -> str:
+        before = [v for a, v in m.quals if self._before((a, v))]
+        after = []
+        for a, v in m.quals:
+            if self._before((a, v)):
+                continue
+            after.append(f"in a {v}" if a == "clothing" else v)
+        words = [det] if det else []
+        words += before + [m.word] + after
+        return " ".join(words)
+
+    def floor_phrase(self, m: Mention) -> str:
+        if m.word in _FLOOR_ADVERBS:
+            return m.word
+        return ("in the " if m.word in ("basement",) else "on the ") + m.word
+
+    def np(self, chain: list[Mention], det: str = "the") -> str:
+        """The noun phrase of the finest mention, followed by its context, fine to coarse.
+
+        "the book open on the table in the living room upstairs"; a room directly holding a
+        big object may also come first as a modifier: "the kitchen counter".
+        """
+        main = chain[-1]
+        if (len(chain) >= 2 and chain[-2].node.level == 2 and main.node.level == 3
+                and main.node.parent == chain[-2].node.id and not main.quals and self.rng.random() < 0.2):
+            text = f"{det + ' ' if det else ''}{chain[-2].word} {main.word}"
+            rest = chain[:-2]
+            finer = chain[-2]
+        else:
+            text = self.own_words(main, det)
+            rest = chain[:-1]
+            finer = main
+        for c in reversed(rest):
+            if c.node.level == 1:
+                text += " " + self.floor_phrase(c)
+            else:
+                text += " " + self.connector(finer, c) + " " + self.own_words(c)
+            finer = c
+        return text
+
+    def connector(self, finer: Mention, coarser: Mention) -> str:
+        rel = finer.node.relation if finer.node.parent == coarser.node.id else "in"
+        if rel == "held by":
+            return self.rng.choice(["held by", "in the hands of", "that is held by"])
+        if rel == "part of":
+            return self.rng.choice(["on", "of"])
+        if finer.node.level == 4 and rel == "on" and self.lex.beings.get(finer.node.kind):
+            return "on"
+        return self.relation_word(rel) if rel in ("on", "in", "under") else rel
+
+    # -- answers --------------------------------------------------------------------------
+    def names(self, nodes: list[HomeNode]) -> str:
+        names = sorted({n.name for n in nodes})
+        return ", ".join(names) if names else "nothing"
+
+
+# ---------------------------------------------------------------------------------------
+# Families
+# ---------------------------------------------------------------------------------------
+@dataclass
+class Written:
+    question: str
+    pattern: Pattern
+    answer: str
+    template: str  # the template id, "family/index"
+
+
+@dataclass
+class Family:
+    """A question program. ``write(family, writer, phrasing)`` returns a question or None when
+    this home offers nothing it can ask unambiguously; ``phrasing`` is "seen" or "heldout"
+    (the templates kept for ``test_unseen_phrasing``)."""
+
+    name: str
+    group: str  # eqa, template, multi_step, small_object, people, floor
+    write: Callable[["Family", Writer, str], Written | None]
+    frames: tuple[int, int]  # how many seen / held-out phrasings the family has
+
+
+def _be(m: Mention) -> str:
+    return "are" if m.grammatical_plural else "is"
+
+
+def _fill(template: str, **slots: str) -> str:
+    text = template.format(**slots)
+    return text[0].upper() + text[1:]
+
+
+ATTR_PHRASES: dict[str, list[str]] = {
+    # Attribute-specific frames; {np} the thing, {be} is/are. The generic ones apply to all.
+    "color": ["What color {be} {np}?", "What colour {be} {np}?", "Which color {be} {np}?"],
+    "material": ["What {be} {np} made of?", "What material {be} {np} made of?", "What material is used for {np}?"],
+    "texture": ["What texture does {np} have?", "How does {np} feel?", "What does {np} feel like?"],
+    "state": ["What state {be} {np} in?", "What is the state of {np}?"],
+    "title": ["What is the title of {np}?", "Which title does {np} have?", "What title is on {np}?"],
+    "brand": ["What brand {be} {np}?", "Which brand made {np}?", "Who makes {np}?"],
+    "label": ["What does the label of {np} say?", "What label does {np} have?"],
+    "writing": ["What is written on {np}?", "What does {np} say?", "What does the writing on {np} say?"],
+    "time shown": ["What time does {np} show?", "What time is it on {np}?", "What time is shown on {np}?"],
+    "number shown": ["What number does {np} show?", "What number is shown on {np}?"],
+    "contents": ["What are the contents of {np}?", "What does {np} contain?"],
+    "pattern": ["What pattern does {np} have?", "What is the pattern on {np}?"],
+    "activity": ["What is {np} doing?", "What activity is {np} doing?", "What are the activities of {np}?"],
+    "clothing": ["What is {np} wearing?", "What clothes is {np} wearing?", "What does {np} have on?"],
+    "expression": ["What expression does {np} have?", "What is the facial expression of {np}?"],
+    "size": ["How big {be} {np}?", "What size {be} {np}?"],
+    "shape": ["What shape {be} {np}?", "What is the shape of {np}?"],
+}
+GENERIC_ATTR = ["What is the {attr} of {np}?", "Tell me the {attr} of {np}.", "Can you check the {attr} of {np}?",
+                "Do you know the {attr} of {np}?", "I'd like to know the {attr} of {np}."]
+HELDOUT_ATTR = ["Could you find out the {attr} of {np} for me?", "I wonder what the {attr} of {np} is.",
+                "Any idea about the {attr} of {np}?"]
+YESNO = {  # yes/no frames test one value: "Is the mug red?" -> A color
+    "color": ["{Be} {np} {val}?", "{Be} {np} {val} in color?"],
+    "state": ["{Be} {np} {val}?", "{Be} {np} {val} right now?", "Can you tell me whether {np} {be} {val}?"],
+    "material": ["{Be} {np} made of {val}?"],
+    "texture": ["Does {np} feel {val}?"],
+    "expression": ["{Be} {np} {val}?"],
+}
+YESNO_HELDOUT = {"color": ["Would you say {np} {be} {val}?"], "state": ["Check if {np} {be} {val}, please."]}
+
+
+def attribute_family(name: str, group: str, attrs: tuple[str, ...], levels: tuple[int, ...],
+                     room: float, floor: float, host: float, min_chain: int = 1, max_chain: int = 5,
+                     beings: bool | None = None, yesno: float = 0.25) -> Family:
+    """A family that asks one attribute of one node, with context mentioned by chance."""
+
+    def write(fam: Family, w: Writer, split_kind: str) -> Written | None:
+        nodes = [n for n in w.home.nodes.values() if n.level in levels and any(a in n.attributes for a in attrs)
+                 and (beings is None or bool(w.lex.beings.get(n.kind)) == beings)]
+        if not nodes:
+            return None
+        node = w.rng.choice(nodes)
+        attr = w.rng.choice([a for a in attrs if a in node.attributes])
+        ctx = w.context(node, room=room, floor=floor, host=host)
+        if ctx is None or not (min_chain <= len(ctx) + 1 <= max_chain):
+            return None
+        chain = w.mentions(ctx)
+        main = w.mention(node, main=True)
+        if chain is None or main is None or not w.single_out(chain, main, avoid=(attr,)):
+            return None
+        chain.append(main)
+        held = split_kind == "heldout_phrasing"
+        value = node.attributes[attr]
+        asked_yesno = attr in YESNO and w.rng.random() < yesno
+        if asked_yesno:
+            pool = (YESNO_HELDOUT.get(attr, []) if held else YESNO[attr])
+            if not pool:
+                asked_yesno = False
+        if asked_yesno:
+            values = [v for k in _kinds_with(w.lex, attr) for v in k]
+            val = value if w.rng.random() < 0.5 else w.rng.choice(values)
+            i = w.rng.randrange(len(pool))
+            tpl, tid = pool[i], f"{fam.name}/yn{'h' if held else 't'}{i}"
+            answer = "yes" if val == value else "no"
+            q = _fill(tpl, np=w.np(chain), be=_be(main), Be=_be(main).capitalize(), val=val)
+        else:
+            frames = HELDOUT_ATTR if held else ATTR_PHRASES.get(attr, []) + GENERIC_ATTR
+            i = w.rng.randrange(len(frames))
+            tpl, tid = frames[i], f"{fam.name}/{'h' if held else 't'}{i}"
+            answer = value
+            q = _fill(tpl, np=w.np(chain), be=_be(main), attr=attr)
+        perception = w.lex.perception[attr]
+        return Written(q, Pattern(tuple(m.step() for m in chain), Attribute(attr, perception)), answer, tid)
+
+    n_seen = len(GENERIC_ATTR) + min(len(ATTR_PHRASES.get(a, [])) for a in attrs)
+    return Family(name, group, write, (n_seen, len(HELDOUT_ATTR)))
+
+
+def _kinds_with(lex: Lexicon, attr: str) -> list[tuple[str, ...]]:
+    kinds = [*lex.big.values(), *lex.items.values(), *lex.beings.values(), *lex.parts.values()]
+    return [k.attributes[attr] for k in kinds if attr in k.attributes]
+
+
+LOCATION_FRAMES = {
+    2: (["What room is {np} located in?", "What room is {np} in?", "In which room {be} {np}?",
+         "Which room {be} {np} in?", "Where in the house {be} {np}?", "In what room can I find {np}?"],
+        ["{Np} {be} in which room?", "Tell me which room {np} {be} in.", "Do you know what room {np} {be} in?"]),
+    3: (["Where {be} {np}?", "Where can I find {np}?", "Have you seen {np}?", "Where did I leave {np}?",
+         "Where {be} {np} right now?", "Do you know where {np} {be}?", "I can't find {np}. Where {be} {be_it}?"],
+        ["Any idea where {np} went?", "Help me find {np}.", "Where might {np} be?"]),
+    1: (["Which floor {be} {np} on?", "What floor {be} {np} on?", "On which floor {be} {np}?",
+         "Is {np} upstairs or downstairs?", "What level of the house {be} {np} on?"],
+        ["{Np} {be} on which floor?", "Tell me the floor where {np} {be}."]),
+}
+
+
+def location_family(name: str, group: str, node_levels: tuple[int, ...], query_level: int | None = None,
+                    beings: bool | None = None, room: float = 0.0, possessive: float = 0.0) -> Family:
+    """Where is X: ``... > V? ?`` one level coarser (V3 for small things, V2 for big ones)."""
+
+    def write(fam: Family, w: Writer, split_kind: str) -> Written | None:
+        nodes = [n for n in w.home.nodes.values() if n.level in node_levels and n.relation != "part of"
+                 and (beings is None or bool(w.lex.beings.get(n.kind)) == beings)]
+        if not nodes:
+            return None
+        node = w.rng.choice(nodes)
+        qlevel = query_level or (3 if node.level == 4 else 2)
+        if qlevel == 1 and len(w.home.of_level(1)) < 2:
+            return None
+        if qlevel >= node.level:
+            return None
+        ctx = w.context(node, room=room if qlevel < 2 or node.level == 4 and qlevel == 3 else 0.0, floor=0.0, host=0.0)
+        if ctx is None:
+            return None
+        if qlevel == 2:
+            ctx = [c for c in ctx if c.level < 2]
+        chain = w.mentions(ctx)
+        main = w.mention(node, main=True)
+        if chain is None or main is None or not w.single_out(chain, main):
+            return None
+        if node.level == 4 and not main.quals and w.rng.random() < 0.3:
+            main.plural = True  # "Where are the keys?" -> V4 key
+        chain.append(main)
+        answer_node = w.home.ancestor_at(node, qlevel)
+        if qlevel == 3 and answer_node is None:
+            answer_node = w.home.ancestor_at(node, 2)  # on the floor of a room
+        det = "my" if (node.level == 4 and not w.lex.beings.get(node.kind) and not main.quals
+                       and w.rng.random() < possessive) else "the"
+        held = split_kind == "heldout_phrasing"
+        frames = LOCATION_FRAMES[qlevel][1 if held else 0]
+        i = w.rng.randrange(len(frames))
+        be = _be(main)
+        np = w.np(chain, det=det)
+        q = _fill(frames[i], np=np, Np=np[0].upper() + np[1:], be=be, be_it="they" if be == "are" else "it")
+        return Written(q, Pattern(tuple(m.step() for m in chain), Query(qlevel, None)),
+                       answer_node.name if answer_node else "unknown", f"{fam.name}/{'h' if held else 't'}{i}")
+
+    frames = LOCATION_FRAMES[query_level or (3 if 4 in node_levels else 2)]
+    return Family(name, group, write, (len(frames[0]), len(frames[1])))
+
+
+COUNT_FRAMES = (["How many {pl} are there {ctx}?", "How many {pl} are {ctx}?", "How many {pl} can you see {ctx}?",
+                 "Count the {pl} {ctx}.", "What is the number of {pl} {ctx}?", "How many {pl} do we have {ctx}?"],
+                ["Tell me how many {pl} there are {ctx}.", "What's the count of {pl} {ctx}?",
+                 "Number of {pl} {ctx}?"])
+EXIST_FRAMES = (["Is there {ind} {ctx}?", "Are there any {pl} {ctx}?", "Do we have {ind} {ctx}?",
+                 "Can you see {ind} {ctx}?", "Is there any {sg} {ctx}?", "Does {ctxnp} have {ind}?"],
+                ["I wonder if there is {ind} {ctx}.", "Check whether there's {ind} {ctx}.",
+                 "Any {pl} {ctx}?"])
+
+
+def _indefinite(word: str) -> str:
+    return ("an " if word[0] in "aeiou" else "a ") + word
+
+
+def count_family(name: str, group: str, level: int, anchor_levels: tuple[int, ...], existence: bool = False,
+                 beings: bool | None = None) -> Family:
+    """How many / is there: ``context > Vk kind > A count|existence`` over one anchor."""
+
+    def write(fam: Family, w: Writer, split_kind: str) -> Written | None:
+        anchors = [n for n in w.home.nodes.values() if n.level in anchor_levels and n.relation != "part of"]
+        if not anchors:
+            return None
+        anchor = w.rng.choice(anchors)
+        if anchor.level == 1 and len(w.home.of_level(1)) < 2:
+            return None  # "how many beds are downstairs" in a one-storey home
+        inside = [n for n in w.home.nodes.values() if n.level == level and anchor in w.home.ancestors(n)
+                  and n.relation != "held by" and n.relation != "part of"
+                  and (beings is None or bool(w.lex.beings.get(n.kind)) == beings)]
+        # The asked kind: present (most often), or a plausible absent one for a "no".
+        if existence and w.rng.random() < 0.4:
+            if level == 4:
+                kinds = {k: it for k, it in w.lex.items.items() if anchor.kind in it.hosts or anchor.level < 3}
+            else:
+                kinds = {k: b for k, b in w.lex.big.items() if anchor.kind in b.rooms and not b.structural}
+            pool = [k for k in kinds if all(n.kind != k for n in inside)]
+            if not pool:
+                return None
+            kind_key = w.rng.choice(pool)
+            rel = kinds[kind_key].hosts[anchor.kind][0] if level == 4 and anchor.level == 3 else "in"
+            probe = HomeNode("probe", level, kinds[kind_key].nouns[0].singular, kind_key, anchor.id, rel, {})
+        else:
+            if not inside:
+                return None
+            probe = w.rng.choice(inside)
+        ctx_nodes = w.context(anchor, room=0.6 if anchor.level > 2 else 0.0, floor=0.1) if anchor.level > 1 else []
+        if ctx_nodes is None:
+            return None
+        chain = w.mentions([*ctx_nodes, anchor])
+        main = w.mention(probe, main=True)
+        if chain is None or main is None:
+            return None
+        if probe.id != "probe" and w.rng.random() < 0.2 and "color" in probe.attributes:
+            main.quals.append(("color", probe.attributes["color"]))  # "how many red cups"
+        # "on the table" counts what is on it, not what is under it.
+        matching = [n for n in inside if n.kind == probe.kind
+                    and all(n.attributes.get(a) == v for a, v in main.quals)
+                    and (anchor.level != 3 or n.relation == probe.relation)]
+        held = split_kind == "heldout_phrasing"
+        frames = (EXIST_FRAMES if existence else COUNT_FRAMES)[1 if held else 0]
+        i = w.rng.randrange(len(frames))
+        if "{ctxnp}" in frames[i] and anchor.level != 2:
+            return None  # "Does the kitchen have a kettle?" reads well for rooms only
+        anchor_m = chain[-1]
+        rel = w.relation_word(probe.relation if probe.parent == anchor.id and probe.relation in ("on", "in", "under") else "in")
+        if anchor.level == 1:
+            ctx = w.floor_phrase(anchor_m)
+        else:
+            ctx = f"{rel} {w.np(chain)}"
+        pre = " ".join(v for _, v in main.quals)
+        pl = (pre + " " if pre else "") + main.noun.plural
+        sg = (pre + " " if pre else "") + main.noun.singular
+        q = _fill(frames[i], pl=pl, sg=sg, ind=_indefinite(sg) if not main.noun.plural_only else f"any {pl}",
+                  ctx=ctx, ctxnp=w.np(chain))
+        target = Attribute("existence" if existence else "count", w.lex.perception["existence" if existence else "count"])
+        answer = ("yes" if matching else "no") if existence else str(len(matching))
+        return Written(q, Pattern(tuple([*(m.step() for m in chain), main.step()]), target), answer,
+                       f"{fam.name}/{'h' if held else 't'}{i}")
+
+    frames = EXIST_FRAMES if existence else COUNT_FRAMES
+    return Family(name, group, write, (len(frames[0]), len(frames[1])))
+
+
+RELATION_FRAMES = (["What is {relw} {np}?", "What's {relw} {np}?", "What can you see {relw} {np}?",
+                    "Tell me what is {relw} {np}.", "What do we have {relw} {np}?", "Anything {relw} {np}?"],
+                   ["Is anything {relw} {np}? What is it?", "I'd like to know what's {relw} {np}.",
+                    "Describe what is {relw} {np}."])
+
+
+def relation_family(name: str, group: str, anchor_levels: tuple[int, ...], min_chain: int = 1,
+                    room: float = 0.7) -> Family:
+    """What is on / in / next to X: ``... > X > Vk ? (relation)``."""
+
+    def write(fam: Family, w: Writer, split_kind: str) -> Written | None:
+        anchors = [n for n in w.home.nodes.values() if n.level in anchor_levels and n.relation != "part of"
+                   and not w.lex.beings.get(n.kind)]
+        if not anchors:
+            return None
+        anchor = w.rng.choice(anchors)
+        big = w.lex.big.get(anchor.kind)
+        rels = [r for r in ("on", "in", "under") if (big and r in big.holds)]
+        rels += ["next to", "left of", "right of", "behind", "near"] if anchor.level == 3 else ["next to", "near"]
+        rel = w.rng.choice(rels)
+        if rel in ("on", "in"):
+            qlevel = 4
+            found = [n for n in w.home.children(anchor.id) if n.relation == rel]
+        else:
+            qlevel = anchor.level  # next to a V3 node: V3 ? (rel); around a V4 node: V4 ?
+            spatial = "next to" if rel == "near" else rel
+            found = [n for n in w.home.children(anchor.id) if n.relation == rel] + w.home.related(anchor.id, spatial)
+        ctx = w.context(anchor, room=room, floor=0.1)
+        if ctx is None or len(ctx) + 2 < min_chain:
+            return None
+        chain = w.mentions(ctx)
+        main = w.mention(anchor, main=True)
+        if chain is None or main is None or not w.single_out(chain, main):
+            return None
+        chain.append(main)
+        held = split_kind == "heldout_phrasing"
+        frames = RELATION_FRAMES[1 if held else 0]
+        i = w.rng.randrange(len(frames))
+        relw = w.relation_word(rel)
+        if relw in ("by",):
+            relw = "next to"  # "what is by the bed" reads as an agent
+        q = _fill(frames[i], relw=relw, np=w.np(chain))
+        return Written(q, Pattern(tuple(m.step() for m in chain), Query(qlevel, rel)), w.names(found),
+                       f"{fam.name}/{'h' if held else 't'}{i}")
+
+    return Family(name, group, write, (len(RELATION_FRAMES[0]), len(RELATION_FRAMES[1])))
+
+
+def build_families() -> dict[str, Family]:
+    """Every family by name. The groups follow the issue: EQA-v1, template-based, multi-step,
+    small objects, people, floor level."""
+    fams = [
+        # EQA-v1 style: short questions about big objects.
+        location_family("eqa_location", "eqa", (3,), 2),
+        attribute_family("eqa_color", "eqa", ("color",), (3, 4), room=0.0, floor=0.0, host=0.0, max_chain=1,
+                         beings=False, yesno=0.1),
+        attribute_family("eqa_color_room", "eqa", ("color",), (3,), room=1.0, floor=0.0, host=0.0, min_chain=2,
+                         max_chain=2, yesno=0.1),
+        relation_family("eqa_preposition", "eqa", (3,), room=0.8),
+        count_family("eqa_existence", "eqa", 3, (2,), existence=True),
+        count_family("eqa_count", "eqa", 3, (2,)),
+        # Template-based: richer context, more attributes.
+        location_family("tpl_location", "template", (3, 4), beings=False, room=0.3),
+        count_family("tpl_quantity", "template", 4, (3,)),
+        attribute_family("tpl_material", "template", ("material",), (3, 4), room=0.5, floor=0.0, host=0.5, beings=False),
+        attribute_family("tpl_color", "template", ("color",), (3, 4), room=0.5, floor=0.0, host=0.6, beings=False),
+        count_family("tpl_existence", "template", 4, (3,), existence=True),
+        attribute_family("tpl_state", "template", ("state",), (3, 4), room=0.5, floor=0.0, host=0.6, beings=False,
+                         yesno=0.5),
+        attribute_family("tpl_texture", "template", ("texture", "pattern", "shape", "size"), (3, 4), room=0.5,
+                         floor=0.0, host=0.5, beings=False),
+        # Multi-step: chains of 3-5 nodes with qualifiers.
+        attribute_family("multi_step", "multi_step", ("title", "brand", "label", "writing", "time shown",
+                                                      "number shown", "contents", "color", "state", "material"),
+                         (3, 4), room=0.9, floor=0.3, host=1.0, min_chain=3, max_chain=5),
+        relation_family("multi_relation", "multi_step", (4,), min_chain=3, room=1.0),
+        # Small objects.
+        count_family("small_number", "small_object", 4, (2, 3)),
+        attribute_family("small_color", "small_object", ("color",), (4,), room=0.3, floor=0.0, host=0.7, beings=False),
+        attribute_family("small_state", "small_object", ("state",), (4,), room=0.3, floor=0.0, host=0.7,
+                         beings=False, yesno=0.5),
+        location_family("small_location", "small_object", (4,), beings=False, possessive=0.5),
+        count_family("small_existence", "small_object", 4, (2, 3), existence=True),
+        # People and pets.
+        attribute_family("person_state", "people", ("state",), (4,), room=0.4, floor=0.0, host=0.8, beings=True,
+                         yesno=0.6),
+        location_family("person_location", "people", (4,), beings=True),
+        count_family("person_existence", "people", 4, (2, 3), existence=True, beings=True),
+        attribute_family("person_activity", "people", ("activity",), (4,), room=0.5, floor=0.0, host=0.8, beings=True),
+        attribute_family("person_clothing", "people", ("clothing", "expression"), (4,), room=0.5, floor=0.0,
+                         host=0.8, beings=True),
+        # Floor level (V1).
+        location_family("floor_location", "floor", (2, 3), query_level=1),
+        attribute_family("floor_attribute", "floor", ("color", "material", "state"), (3,), room=0.2, floor=1.0,
+                         host=0.0, min_chain=2, beings=False),
+        count_family("floor_count", "floor", 3, (1,)),
+    ]
+    return {f.name: f for f in fams}
+
+
+FAMILIES = build_families()
+
+
+# ---------------------------------------------------------------------------------------
+# Surface variety that does not change the pattern
+# ---------------------------------------------------------------------------------------
+POLITE_PREFIX = (["Hey robot, ", "Robot, ", "Please, ", "Excuse me, ", "Quick question: ", "Hi! "],
+                 ["Yo bot, ", "Sorry to bother you, but ", "Hello there. "])
+POLITE_SUFFIX = ([" please", ", thanks", ", thank you"], [" if you don't mind", ", cheers"])
+CONTRACTIONS = [(r"^What is ", "What's "), (r"^Where is ", "Where's "), (r"^Where are ", "Where're "),
+                (r"^How is ", "How's "), (r"\bis not\b", "isn't"), (r"^What are ", "What're "),
+                (r"\bI would\b", "I'd"), (r"\bthere is\b", "there's")]
+
+
+def typo(word: str, rng: random.Random) -> str:
+    """An obvious misspelling: a dropped, doubled or swapped letter (never the first)."""
+    if len(word) < 5 or not word.isalpha():
+        return word
+    i = rng.randrange(1, len(word) - 1)
+    op = rng.choice(["drop", "double", "swap"])
+    if op == "drop":
+        return word[:i] + word[i + 1:]
+    if op == "double":
+        return word[:i] + word[i] + word[i:]
+    return word[:i] + word[i + 1] + word[i] + word[i + 2:]
+
+
+def add_noise(q: str, rng: random.Random, noise: "NoiseRates", held: bool) -> str:
+    """Casing, punctuation, politeness, contractions and typos, at the configured rates."""
+    if rng.random() < noise.contraction:
+        for pat, rep in CONTRACTIONS:
+            q = re.sub(pat, rep, q)
+    if rng.random() < noise.typo:
+        words = q.split(" ")
+        idx = [i for i, w in enumerate(words) if len(w) >= 5 and w.isalpha()]
+        if idx:
+            i = rng.choice(idx)
+            words[i] = typo(words[i], rng)
+            q = " ".join(words)
+    if rng.random() < noise.politeness:
+        if rng.random() < 0.6:
+            prefix = rng.choice(POLITE_PREFIX[1 if held else 0])
+            q = prefix + q[0].lower() + q[1:]
+        else:
+            end = q[-1] if q[-1] in "?." else ""
+            q = q[: len(q) - len(end)] + rng.choice(POLITE_SUFFIX[1 if held else 0]) + end
+    if rng.random() < noise.punctuation:
+        q = q.rstrip("?.") + rng.choice(["", "", "??", ".", " ?", "?!"])
+    r = rng.random()
+    if r < noise.lowercase:
+        q = q.lower()
+    elif r < noise.lowercase + noise.uppercase:
+        q = q.upper()
+    return q
+
+
+@dataclass(frozen=True)
+class NoiseRates:
+    contraction: float = 0.3
+    typo: float = 0.05
+    politeness: float = 0.15
+    punctuation: float = 0.15
+    lowercase: float = 0.15
+    uppercase: float = 0.02
+
+    def validate(self) -> None:
+        for name, value in vars(self).items():
+            if not 0.0 <= value <= 1.0:
+                raise ValueError(f"noise.{name}: {value} is not a probability in [0, 1]")
+        if self.lowercase + self.uppercase > 1.0:
+            raise ValueError("noise.lowercase + noise.uppercase must be at most 1")
