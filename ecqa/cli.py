@@ -105,7 +105,13 @@ def main(argv: list[str] | None = None) -> int:
     from ecqa.config import ConfigError
     from ecqa.io import OutputExistsError
 
-    args = make_parser().parse_args(argv)
+    parser = make_parser()
+    # Overrides (key=value) may stand anywhere on the line, also after options.
+    args, extra = parser.parse_known_args(argv)
+    if extra:
+        if not hasattr(args, "override") or not all("=" in e and not e.startswith("-") for e in extra):
+            parser.error(f"unrecognized arguments: {' '.join(extra)}")
+        args.override = [*args.override, *extra]
     try:
         return args.func(args)
     except (ConfigError, OutputExistsError, FileNotFoundError) as e:

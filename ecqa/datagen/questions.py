@@ -30,6 +30,8 @@ QUALIFIER_BEFORE = ("color", "size", "material")  # "the red book", "the leather
 QUALIFIER_STATES_BEFORE = ("empty", "full", "clean", "dirty", "made", "unmade", "closed")
 QUALIFIER_STATES_AFTER = ("open", "asleep", "awake")  # "the book open on the table"
 _FLOOR_ADVERBS = ("upstairs", "downstairs")  # said without a preposition
+HANGING_HOSTS = ("wall", "door", "whiteboard", "bulletin board", "coat rack", "towel rack", "clothes rack")
+NOT_COUNTED = ("floor", "ceiling", "wall")  # "how many floors are in the study" asks nothing
 
 
 @dataclass
@@ -65,13 +67,17 @@ class Writer:
         self.used_heldout = False
 
     # -- nouns ----------------------------------------------------------------------------
-    def kind_nouns(self, node: HomeNode) -> tuple[Noun, ...]:
+    def kind(self, node: HomeNode):
         section = {1: "floors", 2: "rooms"}.get(node.level)
         if section is None:
-            for section in ("big", "parts", "items", "beings"):
-                if node.kind in getattr(self.lex, section):
-                    break
-        return getattr(self.lex, section)[node.kind].nouns
+            section = next(s for s in ("big", "parts", "items", "beings") if node.kind in getattr(self.lex, s))
+        return getattr(self.lex, section)[node.kind]
+
+    def kind_nouns(self, node: HomeNode) -> tuple[Noun, ...]:
+        return self.kind(node).nouns
+
+    def kind_attributes(self, node: HomeNode) -> dict[str, tuple[str, ...]]:
+        return getattr(self.kind(node), "attributes", {})
 
     def mention(self, node: HomeNode, main: bool = False) -> Mention | None:
         nouns = self.kind_nouns(node)
@@ -174,9 +180,11 @@ class Writer:
         return out
 
     # -- phrases --------------------------------------------------------------------------
-    def relation_word(self, rel: str) -> str:
+    def relation_word(self, rel: str, host: HomeNode | None = None) -> str:
         """What users say for a pattern relation (PATTERNS.md rule 6 synonyms)."""
         words = [w for w, r in self.lex.relation_words.items() if r == rel] or [rel]
+        if rel == "on" and (host is None or host.kind not in HANGING_HOSTS):
+            words = ["on", "on top of"]  # nothing hangs from a table
         if rel in ("left of", "right of"):
             words = [w for w in words if w.startswith("to the")] or [f"to the {rel}"]
             return self.rng.choice(words)
@@ -196,7 +204,7 @@ class Writer:
     def floor_phrase(self, m: Mention) -> str:
         if m.word in _FLOOR_ADVERBS:
             return m.word
-        return ("in the " if m.word in ("basement",) else "on the ") + m.word
+        return ("in the " if m.word in ("basement", "cellar") else "on the ") + m.word
 
     def np(self, chain: list[Mention], det: str = "the") -> str:
         """The noun phrase of the finest mention, followed by its context, fine to coarse.
@@ -230,7 +238,7 @@ class Writer:
             return self.rng.choice(["on", "of"])
         if finer.node.level == 4 and rel == "on" and self.lex.beings.get(finer.node.kind):
             return "on"
-        return self.relation_word(rel) if rel in ("on", "in", "under") else rel
+        return self.relation_word(rel, coarser.node) if rel in ("on", "in", "under") else rel
 
     # -- answers --------------------------------------------------------------------------
     def names(self, nodes: list[HomeNode]) -> str:
@@ -319,6 +327,8 @@ def attribute_family(name: str, group: str, attrs: tuple[str, ...], levels: tupl
         ctx = w.context(node, room=room, floor=floor, host=host)
         if ctx is None or not (min_chain <= len(ctx) + 1 <= max_chain):
             return None
+        if floor >= 1.0 and not any(c.level == 1 for c in ctx):
+            return None  # a floor-level family must name the floor
         chain = w.mentions(ctx)
         main = w.mention(node, main=True)
         if chain is None or main is None or not w.single_out(chain, main, avoid=(attr,)):
@@ -332,7 +342,7 @@ def attribute_family(name: str, group: str, attrs: tuple[str, ...], levels: tupl
             if not pool:
                 asked_yesno = False
         if asked_yesno:
-            values = [v for k in _kinds_with(w.lex, attr) for v in k]
+            values = w.kind_attributes(node).get(attr, (value,))
             val = value if w.rng.random() < 0.5 else w.rng.choice(values)
             i = w.rng.randrange(len(pool))
             tpl, tid = pool[i], f"{fam.name}/yn{'h' if held else 't'}{i}"
@@ -349,11 +359,6 @@ def attribute_family(name: str, group: str, attrs: tuple[str, ...], levels: tupl
 
     n_seen = len(GENERIC_ATTR) + min(len(ATTR_PHRASES.get(a, [])) for a in attrs)
     return Family(name, group, write, (n_seen, len(HELDOUT_ATTR)))
-
-
-def _kinds_with(lex: Lexicon, attr: str) -> list[tuple[str, ...]]:
-    kinds = [*lex.big.values(), *lex.items.values(), *lex.beings.values(), *lex.parts.values()]
-    return [k.attributes[attr] for k in kinds if attr in k.attributes]
 
 
 LOCATION_FRAMES = {
@@ -434,17 +439,22 @@ def count_family(name: str, group: str, level: int, anchor_levels: tuple[int, ..
 
     def write(fam: Family, w: Writer, split_kind: str) -> Written | None:
         anchors = [n for n in w.home.nodes.values() if n.level in anchor_levels and n.relation != "part of"]
+        if beings:  # people and pets sit on furniture, not on ceilings
+            seats = {k for b in w.lex.beings.values() for hosts in b.poses.values() for k in hosts}
+            anchors = [n for n in anchors if n.level < 3 or n.kind in seats]
         if not anchors:
             return None
         anchor = w.rng.choice(anchors)
         if anchor.level == 1 and len(w.home.of_level(1)) < 2:
             return None  # "how many beds are downstairs" in a one-storey home
         inside = [n for n in w.home.nodes.values() if n.level == level and anchor in w.home.ancestors(n)
-                  and n.relation != "held by" and n.relation != "part of"
+                  and n.relation != "held by" and n.relation != "part of" and n.kind not in NOT_COUNTED
                   and (beings is None or bool(w.lex.beings.get(n.kind)) == beings)]
         # The asked kind: present (most often), or a plausible absent one for a "no".
         if existence and w.rng.random() < 0.4:
-            if level == 4:
+            if beings:
+                kinds = dict(w.lex.beings)
+            elif level == 4:
                 kinds = {k: it for k, it in w.lex.items.items() if anchor.kind in it.hosts or anchor.level < 3}
             else:
                 kinds = {k: b for k, b in w.lex.big.items() if anchor.kind in b.rooms and not b.structural}
@@ -452,7 +462,9 @@ def count_family(name: str, group: str, level: int, anchor_levels: tuple[int, ..
             if not pool:
                 return None
             kind_key = w.rng.choice(pool)
-            rel = kinds[kind_key].hosts[anchor.kind][0] if level == 4 and anchor.level == 3 else "in"
+            rel = kinds[kind_key].hosts[anchor.kind][0] if level == 4 and anchor.level == 3 and not beings else "in"
+            if beings and anchor.level == 3:
+                rel = "on"
             probe = HomeNode("probe", level, kinds[kind_key].nouns[0].singular, kind_key, anchor.id, rel, {})
         else:
             if not inside:
@@ -477,7 +489,7 @@ def count_family(name: str, group: str, level: int, anchor_levels: tuple[int, ..
         if "{ctxnp}" in frames[i] and anchor.level != 2:
             return None  # "Does the kitchen have a kettle?" reads well for rooms only
         anchor_m = chain[-1]
-        rel = w.relation_word(probe.relation if probe.parent == anchor.id and probe.relation in ("on", "in", "under") else "in")
+        rel = w.relation_word(probe.relation if probe.parent == anchor.id and probe.relation in ("on", "in", "under") else "in", anchor)
         if anchor.level == 1:
             ctx = w.floor_phrase(anchor_m)
         else:
@@ -534,7 +546,7 @@ def relation_family(name: str, group: str, anchor_levels: tuple[int, ...], min_c
         held = split_kind == "heldout_phrasing"
         frames = RELATION_FRAMES[1 if held else 0]
         i = w.rng.randrange(len(frames))
-        relw = w.relation_word(rel)
+        relw = w.relation_word(rel, anchor)
         if relw in ("by",):
             relw = "next to"  # "what is by the bed" reads as an agent
         q = _fill(frames[i], relw=relw, np=w.np(chain))

@@ -1,0 +1,49 @@
+# The default ECQA-style dataset (about 24k training questions, under a minute on 2 cores).
+#   ecqa data generate --config configs/data/ecqa.yaml --out data/ecqa
+# Override any key on the command line:
+#   ecqa data generate --config configs/data/ecqa.yaml --out /tmp/small questions.train=2000 homes.train=40
+seed: 0
+
+homes:
+  train: 300          # homes for the train split; val and test homes are disjoint from them
+  val: 30
+  test: 40            # test, test_unseen_phrasing and test_unseen_vocab all ask about these
+  floors: [1, 2]      # min, max storeys
+  rooms: [3, 9]
+  people: [0, 3]
+  pets: [0, 1]
+  items_per_host: [0, 3]   # kinds of small objects on/in/under one big object
+  room_types: []      # empty: every room type of the lexicon
+
+questions:
+  train: 24000
+  val: 1000
+  test: 1500
+  test_unseen_phrasing: 1500
+  test_unseen_vocab: 1500
+  families: {}        # name: weight; empty means every family, equally
+  # Words no split but test_unseen_vocab may say: synonyms of known kinds, and whole kinds
+  # (recliner, thermostat, yoga mat) that the homes hold but no training question names.
+  heldout_vocab: [settee, sectional, credenza, armoire, drapes, worktop, cooktop, washbasin, rocker,
+                  pinboard, stairway, tumble dryer, hoover, rucksack, jumper, skillet, stockpot,
+                  teakettle, clicker, houseplant, wristwatch, cellphone, gamepad, torch, pail, hamper,
+                  stepladder, kettlebell, recliner, thermostat, yoga mat, exercise mat, foyer, storeroom,
+                  workout room, lady, bunny]
+  noise:
+    contraction: 0.3    # "what's", "where's"
+    typo: 0.05          # one dropped, doubled or swapped letter; the pattern keeps the right word
+    politeness: 0.15    # "Hey robot, ...", "..., please"
+    punctuation: 0.15   # no "?", "??", "."
+    lowercase: 0.15
+    uppercase: 0.02
+  attempts_per_question: 40
+
+perception:
+  train: 4000
+  val: 300
+  test: 500
+  test_unseen: 500
+  # Held out of train/val/test: the model must place these by the idea (far vs close look).
+  heldout_attributes: [width, silhouette, tilt, diameter, serial number, expiration date, font,
+                       ripeness, thread count, engraving]
+  heldout_objects: [telescope, harp, mannequin, terrarium, metronome, abacus, tripod, snow globe]

@@ -1,0 +1,222 @@
+"""The dataset generator end to end: files, splits, determinism, bad input."""
+
+from __future__ import annotations
+
+import json
+import re
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from ecqa.config import ConfigError
+from ecqa.datagen.generate import PARSE_SPLITS, generate, load_data_config, stats
+from ecqa.datagen.homes import HOME_FORMAT
+from ecqa.datagen.lexicon import load_lexicon
+from ecqa.datagen.questions import FAMILIES
+from ecqa.io import OutputExistsError, read_jsonl
+from ecqa.pattern import from_json, parse
+
+REPO = Path(__file__).resolve().parents[2]
+CONFIG = REPO / "configs" / "data" / "ecqa.yaml"
+SMALL = ["homes.train=40", "homes.val=6", "homes.test=8", "questions.train=3000", "questions.val=300",
+         "questions.test=400", "questions.test_unseen_phrasing=400", "questions.test_unseen_vocab=400",
+         "perception.train=500", "perception.val=50", "perception.test=80", "perception.test_unseen=80"]
+FIELDS = ["id", "question", "pattern", "pattern_json", "perception", "family", "group", "split", "scene_id",
+          "answer", "template"]
+
+
+@pytest.fixture(scope="module")
+def small(tmp_path_factory) -> Path:
+    out = tmp_path_factory.mktemp("data") / "small"
+    generate(load_data_config(CONFIG, SMALL), out, progress=False)
+    return out
+
+
+def rows(d: Path, split: str) -> list[dict]:
+    return read_jsonl(d / f"{split}.jsonl")
+
+
+def test_every_family_has_five_phrasings_and_held_out_ones():
+    for fam in FAMILIES.values():
+        seen, held = fam.frames
+        assert seen >= 5 and held >= 1, fam.name
+
+
+def test_files_and_records(small):
+    for split in PARSE_SPLITS:
+        data = rows(small, split)
+        assert data, split
+        for r in data:
+            assert list(r) == FIELDS
+            assert r["split"] == split
+            p = parse(r["pattern"])
+            assert from_json(r["pattern_json"]) == p.with_perception(r["perception"])
+            assert p.to_text() == r["pattern"]
+            assert (small / "homes" / f"{r['scene_id']}.json").exists()
+            assert r["answer"]
+    manifest = json.loads((small / "manifest.json").read_text())
+    assert manifest["counts"]["train"] == 3000
+
+
+def test_perception_labels_follow_the_lexicon(small):
+    lex = load_lexicon()
+    for r in rows(small, "test"):
+        target = r["pattern_json"]["target"]
+        if target["kind"] == "attribute":
+            assert r["perception"] == lex.perception[target["name"]]
+        else:
+            assert r["perception"] is None
+
+
+def test_no_question_in_two_splits(small):
+    owner: dict[str, str] = {}
+    for split in PARSE_SPLITS:
+        for r in rows(small, split):
+            assert owner.setdefault(r["question"], split) == split, r["question"]
+
+
+def test_every_family_in_train_and_test(small):
+    for split in ("train", "test", "test_unseen_phrasing"):
+        assert {r["family"] for r in rows(small, split)} == set(FAMILIES), split
+
+
+def test_held_out_phrasings_never_in_train(small):
+    train_templates = {r["template"] for r in rows(small, "train")}
+    held = {r["template"] for r in rows(small, "test_unseen_phrasing")}
+    assert held and not (held & train_templates)
+    assert all(re.search(r"/(yn)?h\d+$", t) for t in held)
+
+
+def test_held_out_vocabulary_only_in_its_split(small):
+    cfg = load_data_config(CONFIG)
+    heldout = set(cfg.questions.heldout_vocab)
+    for split in ("train", "val", "test", "test_unseen_phrasing"):
+        for r in rows(small, split):
+            names = {s["name"] for s in r["pattern_json"]["steps"]}
+            assert not names & heldout, (split, r["question"])
+    vocab = rows(small, "test_unseen_vocab")
+    assert all({s["name"] for s in r["pattern_json"]["steps"]} & heldout for r in vocab)
+
+
+def test_homes_are_well_formed(small):
+    for path in sorted((small / "homes").glob("*.json"))[:20]:
+        home = json.loads(path.read_text())
+        assert home["format"] == HOME_FORMAT
+        nodes = {n["id"]: n for n in home["nodes"]}
+        floors = [n for n in nodes.values() if n["level"] == 1]
+        rooms = [n for n in nodes.values() if n["level"] == 2]
+        assert 1 <= len(floors) <= 2 and 1 <= len(rooms) <= 9
+        for n in nodes.values():
+            assert n["known"] == (n["level"] < 4)
+            if n["parent"] is not None:
+                parent = nodes[n["parent"]]
+                assert parent["level"] <= n["level"]
+                assert parent["level"] == n["level"] - 1 or n["relation"] in ("held by", "part of", "in", "on")
+        for rel in home["relations"]:
+            assert rel["subject"] in nodes and rel["object"] in nodes
+
+
+def test_perception_task_splits(small):
+    cfg = load_data_config(CONFIG)
+    held_a, held_o = set(cfg.perception.heldout_attributes), set(cfg.perception.heldout_objects)
+    lex = load_lexicon()
+    train = read_jsonl(small / "perception" / "train.jsonl")
+    unseen = read_jsonl(small / "perception" / "test_unseen.jsonl")
+    assert train and unseen
+    assert all(r["attribute"] not in held_a and r["object"] not in held_o for r in train)
+    assert all(r["attribute"] in held_a or r["object"] in held_o for r in unseen)
+    assert all(r["perception"] == lex.perception[r["attribute"]] for r in train + unseen)
+    outside_table = {"material", "color", "size", "shape", "count", "existence", "position", "height", "length",
+                     "texture", "state", "text", "title", "brand", "label", "writing", "number shown", "time shown",
+                     "activity", "expression", "contents", "pattern"}
+    assert len({r["attribute"] for r in train} - outside_table) >= 20
+
+
+def test_same_seed_same_bytes(tmp_path, small):
+    again = tmp_path / "again"
+    generate(load_data_config(CONFIG, SMALL), again, progress=False)
+    for path in sorted(small.rglob("*")):
+        if path.is_file():
+            assert (again / path.relative_to(small)).read_bytes() == path.read_bytes(), path
+    other = tmp_path / "other"
+    generate(load_data_config(CONFIG, [*SMALL, "seed=1"]), other, progress=False)
+    assert (other / "train.jsonl").read_bytes() != (small / "train.jsonl").read_bytes()
+
+
+def test_loads_with_datasets(small):
+    from datasets import load_dataset
+
+    ds = load_dataset("json", data_files={s: str(small / f"{s}.jsonl") for s in PARSE_SPLITS})
+    assert ds["train"].num_rows == 3000
+    assert set(FIELDS) <= set(ds["train"].column_names)
+
+
+def test_stats(small):
+    result = stats(small)
+    assert result["totals"]["train"] == 3000
+    assert sum(result["counts"]["test"].values()) == 400
+
+
+@pytest.mark.slow
+def test_default_config_size_and_time(tmp_path):
+    """At least 20,000 training questions; the time is printed (the target is under 60 s here)."""
+    t0 = time.perf_counter()
+    manifest = generate(load_data_config(CONFIG), tmp_path / "full", progress=False)
+    seconds = time.perf_counter() - t0
+    print(f"default config: {manifest['counts']} in {seconds:.1f} s")
+    assert manifest["counts"]["train"] >= 20_000
+    assert all(manifest["counts"][s] > 0 for s in PARSE_SPLITS)
+
+
+@pytest.mark.parametrize("override,message", [
+    ("homes.room_types=[kitchen, ballroom]", "unknown room 'ballroom'"),
+    ("questions.families={eqa_color: 1, eqa_colour: 1}", "unknown family 'eqa_colour'"),
+    ("questions.train=-5", "cannot be negative"),
+    ("homes.rooms=[5, 2]", "homes.rooms"),
+    ("questions.noise.typo=1.5", "noise.typo"),
+    ("questions.heldout_vocab=[sofa, flibbertigibbet]", "flibbertigibbet"),
+    ("questions.trian=10", "unknown key(s) ['trian']"),
+    ("homes.train=ten", "homes.train: expected an integer"),
+])
+def test_bad_config_is_a_clear_error(override, message):
+    with pytest.raises(ConfigError) as info:
+        load_data_config(CONFIG, [override])
+    assert message in str(info.value)
+    assert str(CONFIG) in str(info.value)
+
+
+def test_unknown_key_in_file_names_key_and_file(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("seed: 1\nhomes:\n  train: 3\n  bedrooms: 2\n")
+    with pytest.raises(ConfigError) as info:
+        load_data_config(bad)
+    assert "bad.yaml" in str(info.value) and "bedrooms" in str(info.value)
+
+
+def test_non_empty_output_is_not_overwritten(tmp_path):
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "keep.txt").write_text("precious")
+    with pytest.raises(OutputExistsError):
+        generate(load_data_config(CONFIG, SMALL), out, progress=False)
+    assert (out / "keep.txt").read_text() == "precious"
+    assert not list(tmp_path.glob(".out.*"))  # no temporary left behind
+
+
+def test_cli_generate_and_errors(tmp_path):
+    out = tmp_path / "cli"
+    run = [sys.executable, "-m", "ecqa", "data", "generate", "--config", str(CONFIG), "--out", str(out), "--quiet",
+           *SMALL]
+    done = subprocess.run(run, capture_output=True, text=True, cwd=REPO)
+    assert done.returncode == 0, done.stderr
+    again = subprocess.run(run, capture_output=True, text=True, cwd=REPO)
+    assert again.returncode == 2 and "--force" in again.stderr
+    bad = subprocess.run([*run, "--force", "questions.families={nope: 1}"], capture_output=True, text=True, cwd=REPO)
+    assert bad.returncode == 2 and "unknown family 'nope'" in bad.stderr
+    assert (out / "train.jsonl").exists()  # the failed run left the good output alone
+    st = subprocess.run([sys.executable, "-m", "ecqa", "data", "stats", str(out)], capture_output=True, text=True,
+                        cwd=REPO)
+    assert st.returncode == 0 and "eqa_color" in st.stdout and "total" in st.stdout
