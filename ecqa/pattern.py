@@ -23,8 +23,8 @@ from __future__ import annotations
 
 import json
 import re
-from dataclasses import dataclass, field, replace
-from typing import Any, Union
+from dataclasses import dataclass, replace
+from typing import Any
 
 # ---------------------------------------------------------------------------------------
 # The one definition: constants of the grammar and the rule predicate.
@@ -73,8 +73,8 @@ class Attribute:
         return f"A {self.name}"
 
 
-Step = Union[Node, Query, Attribute]
-Target = Union[Query, Attribute]
+Step = Node | Query | Attribute
+Target = Query | Attribute
 
 
 def rule_violation(prev_level: int | None, step: Step) -> str | None:
@@ -132,11 +132,11 @@ class Pattern:
         return {"steps": steps, "target": target}
 
     @classmethod
-    def from_text(cls, text: str) -> "Pattern":
+    def from_text(cls, text: str) -> Pattern:
         return parse(text)
 
     @classmethod
-    def from_json(cls, obj: Any) -> "Pattern":
+    def from_json(cls, obj: Any) -> Pattern:
         return from_json(obj)
 
     # -- what the planner asks of a pattern ----------------------------------------------
@@ -148,7 +148,7 @@ class Pattern:
     def perception(self) -> str | None:
         return self.target.perception if isinstance(self.target, Attribute) else None
 
-    def with_perception(self, perception: str | None) -> "Pattern":
+    def with_perception(self, perception: str | None) -> Pattern:
         if not isinstance(self.target, Attribute):
             if perception is not None:
                 raise ValueError("a query target has no perception class")

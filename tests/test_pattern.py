@@ -351,7 +351,7 @@ def test_gbnf_sampling_yields_only_valid_patterns(tiny_random_gguf):
 
     llm = Llama(str(tiny_random_gguf), n_ctx=256, n_threads=2, verbose=False, seed=0)
     grammar = LlamaGrammar.from_string(gbnf(), verbose=False)
-    structural = [" >", " > ", " (", ")", ",", ", ", " ?", "?", "V", "1", "2", "3", "4", "A", " A", " on", " in",
+    structural = [" >", " > ", " (", ")", ",", ", ", " ?", "?", "V", " V", "1", "2", "3", "4", "A", " A", " on", " in",
                   " next", " to", " of"]
     bias = {}
     for piece in structural:
@@ -370,10 +370,11 @@ def test_gbnf_sampling_yields_only_valid_patterns(tiny_random_gguf):
             done.append(text)
             targets.add(type(p.target).__name__ + ("" if not isinstance(p.target, Query) else str(p.target.relation is None)))
         else:
-            with pytest.raises(PatternError) as info:
-                parse(text)
-            assert info.value.incomplete, (text, str(info.value))
+            try:
+                parse(text)  # cut off where it happens to be whole ("... > A on"): valid too
+            except PatternError as e:
+                assert e.incomplete, (text, str(e))
             cut.append(text)
     assert len(done) >= 10, (done, cut)
     assert len(set(done)) == len(done)
-    assert {"Attribute"} < targets or len(targets) >= 2, targets  # attribute and query targets both reached
+    assert "Attribute" in targets and len(targets) >= 2, targets  # attribute and query targets both reached

@@ -15,8 +15,8 @@ from __future__ import annotations
 
 import random
 import re
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Callable
 
 from ecqa.datagen.homes import Home, HomeNode
 from ecqa.datagen.lexicon import Lexicon, Noun
@@ -265,7 +265,7 @@ class Family:
 
     name: str
     group: str  # eqa, template, multi_step, small_object, people, floor
-    write: Callable[["Family", Writer, str], Written | None]
+    write: Callable[[Family, Writer, str], Written | None]
     frames: tuple[int, int]  # how many seen / held-out phrasings the family has
 
 
@@ -635,7 +635,7 @@ def typo(word: str, rng: random.Random) -> str:
     return word[:i] + word[i + 1] + word[i] + word[i + 2:]
 
 
-def add_noise(q: str, rng: random.Random, noise: "NoiseRates", held: bool) -> str:
+def add_noise(q: str, rng: random.Random, noise: NoiseRates, held: bool) -> str:
     """Casing, punctuation, politeness, contractions and typos, at the configured rates."""
     if rng.random() < noise.contraction:
         for pat, rep in CONTRACTIONS:
