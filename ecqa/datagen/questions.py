@@ -526,7 +526,8 @@ def relation_family(name: str, group: str, anchor_levels: tuple[int, ...], min_c
         anchor = w.rng.choice(anchors)
         big = w.lex.big.get(anchor.kind)
         rels = [r for r in ("on", "in", "under") if (big and r in big.holds)]
-        rels += ["next to", "left of", "right of", "behind", "near"] if anchor.level == 3 else ["next to", "near"]
+        rels += (["next to", "left of", "right of", "behind", "in front of", "above", "below", "near"]
+                 if anchor.level == 3 else ["next to", "near"])
         rel = w.rng.choice(rels)
         if rel in ("on", "in"):
             qlevel = 4
