@@ -200,6 +200,12 @@ def validate_steps(steps: tuple[Node, ...], target: Target) -> tuple[int, str] |
     """(index of the offending step, message) for the first rule a built pattern breaks."""
     if not steps:
         return 0, "rule 1 (one target, last): a target needs at least one node before it"
+    for i, step in enumerate((*steps, target)):
+        level = getattr(step, "level", 1)
+        if isinstance(level, bool) or level not in LEVELS:
+            return i, f"level must be one of {list(LEVELS)}, got {level!r}"
+    if isinstance(target, Attribute) and target.perception not in (*PERCEPTIONS, None):
+        return len(steps), f"perception must be one of {list(PERCEPTIONS)} or None, got {target.perception!r}"
     prev = None
     for i, step in enumerate((*steps, target)):
         if i < len(steps) and not isinstance(step, Node):
@@ -291,6 +297,9 @@ class _Parser:
 
     def step(self, prev_level: int | None) -> Step:
         start = self.pos
+        if self.peek("A") and prev_level is None:
+            raise self.fail("rule 1 (one target, last): a target needs at least one node before it",
+                            position=start, rule="rule 1")
         if self.peek("A "):
             self.pos += 2
             step: Step = Attribute(self.phrase("an attribute name"))
@@ -328,6 +337,8 @@ class _Parser:
                 self.literal(" (", f"' (relation)': {problem}")
             self.check(prev_level, step, start)
             return step
+        if self.pos >= len(self.text):  # "V2 " may still become "V2 ?" or a node
+            raise self.fail("expected a name or '?'")
         self.check(prev_level, Node(level, "x"), start)
         name = self.phrase("a name")
         qualifiers: list[str] = []
@@ -516,6 +527,11 @@ def gbnf() -> str:
     return "\n".join(lines) + "\n"
 
 
+def _regex_escape(s: str) -> str:
+    # re.escape writes "\\ " and "\\-", which ECMAScript's u/v mode rejects: escape only what is special.
+    return "".join("\\" + c if c in "\\.^$|?*+()[]{}" else c for c in s)
+
+
 def regex() -> str:
     """A regex (Python and ECMAScript syntax) that fully matches exactly the valid patterns.
 
@@ -523,7 +539,7 @@ def regex() -> str:
     chain (each node followed by " > ") whose last node is at level k. The table must be
     acyclic apart from self-loops (levels never decrease), which is checked here.
     """
-    esc = re.escape
+    esc = _regex_escape
     node = {lv: f"V{lv} {PHRASE_REGEX}(?: \\((?:{PHRASE_REGEX})(?:, {PHRASE_REGEX})*\\))?{esc(SEPARATOR)}"
             for lv in LEVELS}
     relation = "(?:" + "|".join(esc(r) for r in sorted(RELATIONS, key=len, reverse=True)) + ")"

@@ -24,7 +24,7 @@ questions:
   families: {}        # name: weight; empty means every family, equally
   # Words no split but test_unseen_vocab may say: synonyms of known kinds, and whole kinds
   # (recliner, thermostat, yoga mat) that the homes hold but no training question names.
-  heldout_vocab: [settee, sectional, credenza, armoire, drapes, worktop, cooktop, washbasin, rocker,
+  heldout_vocab: [settee, sectional, credenza, armoire, drape, worktop, cooktop, washbasin, rocker,
                   pinboard, stairway, tumble dryer, hoover, rucksack, jumper, skillet, stockpot,
                   teakettle, clicker, houseplant, wristwatch, cellphone, gamepad, torch, pail, hamper,
                   stepladder, kettlebell, recliner, thermostat, yoga mat, exercise mat, foyer, storeroom,

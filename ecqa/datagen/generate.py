@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import json
 import random
+import re
 import sys
 import time
 from collections import Counter
@@ -30,7 +31,7 @@ from ecqa.config import load_config, to_dict
 from ecqa.datagen.homes import Home, HomeBuilder
 from ecqa.datagen.lexicon import load_lexicon
 from ecqa.datagen.questions import FAMILIES, NoiseRates, Writer, add_noise
-from ecqa.io import atomic_dir, atomic_write_text, dumps_jsonl, sha256_file
+from ecqa.io import atomic_dir, atomic_write_text, check_output_dir, dumps_jsonl, sha256_file
 from ecqa.pattern import parse
 
 PARSE_SPLITS = ("train", "val", "test", "test_unseen_phrasing", "test_unseen_vocab")
@@ -113,6 +114,10 @@ class PerceptionConfig:
         for attr in self.heldout_attributes:
             if attr not in lex.perception:
                 raise ValueError(f"perception.heldout_attributes: {attr!r} has no class in the lexicon")
+        known = set(perception_objects(lex))
+        for obj in self.heldout_objects:
+            if obj not in known:
+                raise ValueError(f"perception.heldout_objects: {obj!r} is no object of the lexicon")
 
 
 @dataclass
@@ -143,9 +148,14 @@ def build_homes(cfg: DataConfig) -> dict[str, list[Home]]:
     return out
 
 
+def _normal(question: str) -> str:
+    """The question without case and punctuation: two questions that differ only there are one."""
+    return " ".join(re.sub(r"[^a-z0-9' -]", " ", question.lower()).split())
+
+
 def _mentions_heldout(question: str, heldout: list[str]) -> bool:
-    text = f" {question.lower()} "
-    return any(f" {noun} " in text or f" {noun}s " in text for noun in heldout)
+    text = f" {_normal(question)} "
+    return any(f" {noun} " in text for noun in heldout)
 
 
 def write_questions(cfg: DataConfig, homes: dict[str, list[Home]], progress: bool = False) -> dict[str, list[dict]]:
@@ -173,11 +183,11 @@ def write_questions(cfg: DataConfig, homes: dict[str, list[Home]], progress: boo
             if written is None or (vocab == "heldout" and not w.used_heldout):
                 continue
             question = add_noise(written.question, rng, q.noise, held=phrasing == "heldout")
-            if question in seen_questions:
+            if _normal(question) in seen_questions:
                 continue
             if vocab == "seen" and _mentions_heldout(question, heldout_forms):
                 continue  # a synonym of a context word can still collide: keep the split clean
-            seen_questions.add(question)
+            seen_questions.add(_normal(question))
             text = written.pattern.to_text()
             assert parse(text) == written.pattern.with_perception(None), text  # the writer's own check
             rows.append({
@@ -208,14 +218,18 @@ def lex_plural(lex, noun: str) -> str:
     return noun
 
 
+def perception_objects(lex) -> list[str]:
+    return sorted({n.singular for sec in ("big", "items", "beings", "parts")
+                   for k in getattr(lex, sec).values() for n in k.nouns} | set(lex.perception_objects))
+
+
 def write_perception(cfg: DataConfig) -> dict[str, list[dict]]:
     """(attribute, object) -> remote | close. The class belongs to the attribute (PATTERNS.md's
     table is per attribute); the object varies so the model learns to ignore it. Held-out
     attributes and objects appear only in ``test_unseen``."""
     lex = load_lexicon()
     p = cfg.perception
-    objects = sorted({n.singular for sec in ("big", "items", "beings", "parts")
-                      for k in getattr(lex, sec).values() for n in k.nouns} | set(lex.perception_objects))
+    objects = perception_objects(lex)
     attrs = sorted(lex.perception)
     held_a, held_o = set(p.heldout_attributes), set(p.heldout_objects)
     seen_pairs = [(a, o) for a in attrs for o in objects if a not in held_a and o not in held_o]
@@ -239,6 +253,7 @@ def write_perception(cfg: DataConfig) -> dict[str, list[dict]]:
 def generate(cfg: DataConfig, out: str | Path, force: bool = False, progress: bool = True) -> dict:
     """Generate the dataset into ``out`` atomically. Returns the manifest."""
     t0 = time.perf_counter()
+    check_output_dir(out, force)  # fail before the work, not after it
     homes = build_homes(cfg)
     questions = write_questions(cfg, homes, progress=progress)
     perception = write_perception(cfg)
@@ -254,7 +269,7 @@ def generate(cfg: DataConfig, out: str | Path, force: bool = False, progress: bo
                 (tmp / "homes" / f"{home.scene_id}.json").write_text(json.dumps(home.to_json(), indent=1) + "\n",
                                                                       encoding="utf-8")
         (tmp / "config.yaml").write_text(yaml.safe_dump(to_dict(cfg), sort_keys=False), encoding="utf-8")
-        files = sorted(p for p in tmp.rglob("*.jsonl"))
+        files = sorted(p for p in tmp.rglob("*") if p.is_file())
         manifest = {
             "generator_version": GENERATOR_VERSION, "seed": cfg.seed,
             "counts": {s: len(r) for s, r in questions.items()},

@@ -218,6 +218,13 @@ class HomeBuilder:
                     parent, relation = rng.choice(hosts), "on"
                 node = self.add(4, key, being.nouns[0].singular, parent.id, relation, being.attributes)
                 node.attributes["pose"] = pose
+                # Asleep, sleeping and the activity "sleeping" go together, or not at all.
+                asleep = pose == "sleeping" or node.attributes.get("activity") == "sleeping" or \
+                    node.attributes.get("state") == "asleep"
+                if asleep:
+                    for attr, value in (("state", "asleep"), ("activity", "sleeping")):
+                        if attr in node.attributes and value in being.attributes.get(attr, ()):
+                            node.attributes[attr] = value
                 holdable = [k for k, item in lex.items.items() if item.holdable]
                 if being.is_person and holdable and rng.random() < 0.5:
                     held = lex.items[rng.choice(holdable)]

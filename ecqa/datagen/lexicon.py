@@ -20,6 +20,8 @@ from pathlib import Path
 
 import yaml
 
+from ecqa.config import StrictLoader
+
 LEXICON_PATH = Path(__file__).with_name("lexicon.yaml")
 
 # The pattern grammar's word: names and values must be writable in a pattern as they are.
@@ -309,27 +311,11 @@ def _check_attributes_classified(lex: Lexicon) -> None:
                 raise _fail(kind.key, f"attribute {attr!r} has no class under 'perception'")
 
 
-class _StrictLoader(yaml.SafeLoader):
-    """safe_load keeps the last of two equal keys silently; here that is an error."""
-
-
-def _no_duplicates(loader, node, deep=False):
-    seen = set()
-    for key_node, _ in node.value:
-        if key_node.tag == "tag:yaml.org,2002:merge":  # "<<: *defaults" may be overridden
-            continue
-        key = loader.construct_object(key_node, deep=deep)
-        if key in seen:
-            raise LexiconError(f"{LEXICON_PATH.name}: line {key_node.start_mark.line + 1}: duplicate key {key!r}")
-        seen.add(key)
-    return loader.construct_mapping(node, deep)
-
-
-_StrictLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _no_duplicates)
-
-
 @functools.lru_cache(maxsize=4)
 def load_lexicon(path: str | Path = LEXICON_PATH) -> Lexicon:
     with open(path, encoding="utf-8") as f:
-        doc = yaml.load(f, Loader=_StrictLoader)  # noqa: S506 - a SafeLoader subclass
+        try:
+            doc = yaml.load(f, Loader=StrictLoader)  # noqa: S506 - a SafeLoader subclass
+        except yaml.YAMLError as e:
+            raise LexiconError(f"{Path(path).name}: {e}") from None
     return parse_lexicon(doc)

@@ -380,7 +380,7 @@ big:
     attributes: {color: '@colors', pattern: '@patterns', texture: '@fabric_textures',
       material: [wool, cotton, jute, silk, nylon, polyester], size: '@sizes',
       shape: [rectangular, round, oval, square]}}
-  curtain: {names: [curtain/curtains, drapes], max: 2,
+  curtain: {names: [curtain/curtains, drape/drapes], max: 2,
     rooms: {living_room: 2, bedroom: 2, dining_room: 1, family_room: 1, study: 1, nursery: 1,
       guest_room: 1, playroom: 0.5, bathroom: 0.3},
     attributes: {color: '@colors', pattern: '@patterns',
@@ -1087,7 +1087,7 @@ items:
   cable: {names: [cable/cables, cord/cords, extension cord/extension cords], max: 3, holdable: true,
     hosts: {desk: ['on', under], floor: ['on'], tv_stand: ['on', in], nightstand: ['on']},
     attributes: {color: [black, white, gray, red, blue], length: [long, short]}}
-  headphones: {names: [headphones, headset/headsets, earbuds], max: 1, holdable: true,
+  headphones: {names: [headphones, headset/headsets, earbud/earbuds], max: 1, holdable: true,
     hosts: {desk: ['on'], nightstand: ['on'], bed: ['on'], sofa: ['on'], coffee_table: ['on'],
       side_table: ['on'], shelf: ['on']},
     attributes: {color: '@electronics_colors',

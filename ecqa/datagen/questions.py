@@ -44,6 +44,11 @@ class Mention:
     plural: bool = False
 
     @property
+    def mass(self) -> bool:
+        """One form and no plural "s" ("bread", "toilet paper"): not counted, takes "is"."""
+        return self.noun.plural_only and not self.noun.plural.endswith("s")
+
+    @property
     def word(self) -> str:
         return self.noun.plural if (self.plural or self.noun.plural_only) else self.noun.singular
 
@@ -53,7 +58,7 @@ class Mention:
 
     @property
     def grammatical_plural(self) -> bool:
-        return self.plural or self.noun.plural_only
+        return (self.plural or self.noun.plural_only) and not self.mass
 
 
 class Writer:
@@ -81,6 +86,8 @@ class Writer:
 
     def mention(self, node: HomeNode, main: bool = False) -> Mention | None:
         nouns = self.kind_nouns(node)
+        if node.level == 1 and any(f.kind == "basement" for f in self.home.of_level(1)):
+            nouns = tuple(n for n in nouns if n.singular not in ("downstairs", "upstairs"))
         seen = [n for n in nouns if n.singular not in self.heldout_nouns]
         held = [n for n in nouns if n.singular in self.heldout_nouns]
         if self.vocab == "heldout" and main:
@@ -106,8 +113,8 @@ class Writer:
             ancestors = {a.id for a in self.home.ancestors(n)}
             if any(m.node.id not in ancestors for m in chain):
                 continue
-            if any(n.attributes.get(a) != v for a, v in quals):
-                continue
+            if any(v not in n.attributes.values() for _, v in quals):
+                continue  # the question says the value only: "brass" may be a color or a material
             out.append(n)
         return out
 
@@ -122,7 +129,7 @@ class Writer:
         for attr in options:
             if len(self.candidates(chain, node.kind, node.level, m.quals)) == 1:
                 break
-            if (attr, node.attributes[attr]) not in m.quals:
+            if node.attributes[attr] not in [v for _, v in m.quals]:
                 m.quals.append((attr, node.attributes[attr]))
         if len(self.candidates(chain, node.kind, node.level, m.quals)) != 1:
             return False
@@ -402,8 +409,7 @@ def location_family(name: str, group: str, node_levels: tuple[int, ...], query_l
             main.plural = True  # "Where are the keys?" -> V4 key
         chain.append(main)
         answer_node = w.home.ancestor_at(node, qlevel)
-        if qlevel == 3 and answer_node is None:
-            answer_node = w.home.ancestor_at(node, 2)  # on the floor of a room
+        answer = answer_node.name if answer_node else "floor"  # on a room's floor: V3 floor (rule 7)
         det = "my" if (node.level == 4 and not w.lex.beings.get(node.kind) and not main.quals
                        and w.rng.random() < possessive) else "the"
         held = split_kind == "heldout_phrasing"
@@ -413,7 +419,7 @@ def location_family(name: str, group: str, node_levels: tuple[int, ...], query_l
         np = w.np(chain, det=det)
         q = _fill(frames[i], np=np, Np=np[0].upper() + np[1:], be=be, be_it="they" if be == "are" else "it")
         return Written(q, Pattern(tuple(m.step() for m in chain), Query(qlevel, None)),
-                       answer_node.name if answer_node else "unknown", f"{fam.name}/{'h' if held else 't'}{i}")
+                       answer, f"{fam.name}/{'h' if held else 't'}{i}")
 
     frames = LOCATION_FRAMES[query_level or (3 if 4 in node_levels else 2)]
     return Family(name, group, write, (len(frames[0]), len(frames[1])))
@@ -475,8 +481,8 @@ def count_family(name: str, group: str, level: int, anchor_levels: tuple[int, ..
             return None
         chain = w.mentions([*ctx_nodes, anchor])
         main = w.mention(probe, main=True)
-        if chain is None or main is None:
-            return None
+        if chain is None or main is None or main.mass:
+            return None  # "how many bread"
         if probe.id != "probe" and w.rng.random() < 0.2 and "color" in probe.attributes:
             main.quals.append(("color", probe.attributes["color"]))  # "how many red cups"
         # "on the table" counts what is on it, not what is under it.
@@ -526,8 +532,8 @@ def relation_family(name: str, group: str, anchor_levels: tuple[int, ...], min_c
         anchor = w.rng.choice(anchors)
         big = w.lex.big.get(anchor.kind)
         rels = [r for r in ("on", "in", "under") if (big and r in big.holds)]
-        rels += (["next to", "left of", "right of", "behind", "in front of", "above", "below", "near"]
-                 if anchor.level == 3 else ["next to", "near"])
+        # Only the spatial relations the homes record, so that every answer is real.
+        rels += ["next to", "left of", "right of", "near"] if anchor.level == 3 else ["next to", "near"]
         rel = w.rng.choice(rels)
         if rel in ("on", "in"):
             qlevel = 4

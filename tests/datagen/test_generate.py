@@ -93,10 +93,12 @@ def test_held_out_phrasings_never_in_train(small):
 def test_held_out_vocabulary_only_in_its_split(small):
     cfg = load_data_config(CONFIG)
     heldout = set(cfg.questions.heldout_vocab)
+    words = re.compile(r"\b(" + "|".join(sorted(heldout)) + r")s?\b")
     for split in ("train", "val", "test", "test_unseen_phrasing"):
         for r in rows(small, split):
             names = {s["name"] for s in r["pattern_json"]["steps"]}
             assert not names & heldout, (split, r["question"])
+            assert not words.search(r["question"].lower()), (split, r["question"])
     vocab = rows(small, "test_unseen_vocab")
     assert all({s["name"] for s in r["pattern_json"]["steps"]} & heldout for r in vocab)
 
@@ -111,10 +113,13 @@ def test_homes_are_well_formed(small):
         assert 1 <= len(floors) <= 2 and 1 <= len(rooms) <= 9
         for n in nodes.values():
             assert n["known"] == (n["level"] < 4)
-            if n["parent"] is not None:
-                parent = nodes[n["parent"]]
-                assert parent["level"] <= n["level"]
-                assert parent["level"] == n["level"] - 1 or n["relation"] in ("held by", "part of", "in", "on")
+            if n["parent"] is None:
+                assert n["level"] == 1
+                continue
+            # (parent level, child level) -> how the child may sit there
+            allowed = {(1, 2): {"in"}, (2, 3): {"in"}, (3, 3): {"part of"}, (3, 4): {"on", "in", "under"},
+                       (4, 4): {"held by"}, (2, 4): {"in"}}
+            assert n["relation"] in allowed[(nodes[n["parent"]]["level"], n["level"])], n
         for rel in home["relations"]:
             assert rel["subject"] in nodes and rel["object"] in nodes
 
