@@ -65,6 +65,47 @@ def _data_regression(args) -> int:
     return 0
 
 
+def _model_prepare(args) -> int:
+    from ecqa.training.models import prepare
+
+    path = prepare(args.name, source=args.source, force=args.force)
+    print(f"{args.name}: {path}")
+    return 0
+
+
+def _model_list(args) -> int:
+    from ecqa.training.models import describe
+
+    print(describe())
+    return 0
+
+
+def _train(args) -> int:
+    from ecqa.training.train import load_train_config, train
+
+    cfg = load_train_config(args.config, args.override)
+    run = train(cfg, force=args.force, progress=not args.quiet)
+    print(f"run: {run}")
+    return 0
+
+
+def _merge(args) -> int:
+    from ecqa.training.merge import merge
+
+    print(f"merged: {merge(args.run, out=args.out, dtype=args.dtype, force=args.force)}")
+    return 0
+
+
+def _eval(args) -> int:
+    from ecqa.eval.run import headline, run_eval
+
+    result = run_eval(args.model, args.data, out=args.out, batch_size=args.batch_size, limit=args.limit,
+                      progress=not args.quiet, dtype=args.dtype)
+    print(headline(result))
+    print(f"report: {result['paths']['markdown']}")
+    return 0
+
+
 def make_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="ecqa", description="Embodied complex-question answering: "
                                      "data, LoRA tuning, GGUF export, serving and planning.")
@@ -98,12 +139,47 @@ def make_parser() -> argparse.ArgumentParser:
     p.add_argument("--per-family", type=int, default=12)
     p.add_argument("--per-family-heldout", type=int, default=6)
     p.set_defaults(func=_data_regression)
+
+    model = sub.add_parser("model", help="base models").add_subparsers(dest="action", required=True)
+    p = model.add_parser("prepare", help="prepare a base model into checkpoints/base/NAME (idempotent)")
+    p.add_argument("name", help="see `ecqa model list`")
+    p.add_argument("--source", help="where the weights are: a local directory or hub id (Qwen2.5), "
+                   "or a file that replaces the default source")
+    p.add_argument("--force", action="store_true", help="prepare again even when already prepared")
+    p.set_defaults(func=_model_prepare)
+    p = model.add_parser("list", help="the registry and what is prepared")
+    p.set_defaults(func=_model_list)
+
+    p = sub.add_parser("train", help="LoRA instruction tuning (resumes a killed run)")
+    p.add_argument("--config", required=True, help="configs/train/NAME.yaml")
+    p.add_argument("--force", action="store_true", help="delete the run directory and start over")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.add_argument("override", nargs="*", help="config overrides, key=value (train.max_steps=20)")
+    p.set_defaults(func=_train)
+
+    p = sub.add_parser("merge", help="fold a run's LoRA adapter into its base model (RUN/merged)")
+    p.add_argument("run", help="a run directory (or an adapter directory)")
+    p.add_argument("--out", help="default RUN/merged")
+    p.add_argument("--dtype", choices=["float32", "bfloat16", "float16"], help="default: the run's model.dtype")
+    p.add_argument("--force", action="store_true")
+    p.set_defaults(func=_merge)
+
+    p = sub.add_parser("eval", help="pattern accuracy and perception accuracy of a model")
+    p.add_argument("--model", required=True, help="a run, adapter, merged or base model directory")
+    p.add_argument("--data", default="data/eval/regression.jsonl", help="questions JSONL or a dataset directory")
+    p.add_argument("--out", help="report directory (default MODEL/eval/DATA_NAME)")
+    p.add_argument("--batch-size", type=int, default=32)
+    p.add_argument("--limit", type=int, help="only the first N questions (and N perception pairs)")
+    p.add_argument("--dtype", choices=["float32", "bfloat16", "float16"], default="float32")
+    p.add_argument("--quiet", action="store_true")
+    p.set_defaults(func=_eval)
     return parser
 
 
 def main(argv: list[str] | None = None) -> int:
     from ecqa.config import ConfigError
     from ecqa.io import OutputExistsError
+    from ecqa.training.models import PrepareError
 
     parser = make_parser()
     # Overrides (key=value) may stand anywhere on the line, also after options.
@@ -114,7 +190,7 @@ def main(argv: list[str] | None = None) -> int:
         args.override = [*args.override, *extra]
     try:
         return args.func(args)
-    except (ConfigError, OutputExistsError, FileNotFoundError) as e:
+    except (ConfigError, OutputExistsError, FileNotFoundError, PrepareError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
 

@@ -1,0 +1,20 @@
+# DeepSpeed ZeRO stage 2: optimizer state and gradients sharded; every GPU keeps the full bf16 weights
+#   pip install deepspeed   (not in ecqa's extras: it builds CUDA ops)
+#   accelerate launch --config_file configs/accelerate/deepspeed-zero2.yaml --num_processes 8 -m ecqa train --config configs/train/qwen2.5-7b-lora.yaml
+compute_environment: LOCAL_MACHINE
+distributed_type: DEEPSPEED
+deepspeed_config:
+  zero_stage: 2
+  gradient_accumulation_steps: auto
+  gradient_clipping: auto
+  offload_optimizer_device: none
+  offload_param_device: none
+
+num_machines: 1
+num_processes: 8
+machine_rank: 0
+mixed_precision: bf16
+rdzv_backend: static
+same_network: true
+main_training_function: main
+use_cpu: false

@@ -1,0 +1,1 @@
+"""Base models, LoRA instruction tuning and merging."""

@@ -1,0 +1,49 @@
+"""Training examples: the generated dataset as conversational prompt/completion pairs.
+
+trl's SFTTrainer applies the model's own chat template to them and masks the prompt, so the
+loss covers only the answer (the pattern, or "remote"/"close") and its end-of-turn token.
+"""
+
+from __future__ import annotations
+
+import random
+from pathlib import Path
+
+from ecqa.io import read_jsonl
+from ecqa.prompts import parse_messages, perceive_messages
+
+
+def parse_example(row: dict) -> dict:
+    return {"prompt": parse_messages(row["question"]),
+            "completion": [{"role": "assistant", "content": row["pattern"]}],
+            "task": "parse", "family": row["family"]}
+
+
+def perceive_example(row: dict) -> dict:
+    return {"prompt": perceive_messages(row["attribute"], row["object"]),
+            "completion": [{"role": "assistant", "content": row["perception"]}],
+            "task": "perceive", "family": "perception"}
+
+
+def _take(rows: list[dict], n: int | None, rng: random.Random) -> list[dict]:
+    """The first ``n`` rows of a seeded shuffle (None: all of them)."""
+    rows = list(rows)
+    rng.shuffle(rows)
+    return rows if n is None else rows[:n]
+
+
+def load_examples(data_dir: str | Path, split: str, parse_n: int | None, perceive_n: int | None, seed: int) -> list[dict]:
+    """Parse and perceive examples of one split, mixed in a seeded order. ``None``: all rows."""
+    data_dir = Path(data_dir)
+    path = data_dir / f"{split}.jsonl"
+    if not path.exists():
+        raise FileNotFoundError(f"{path}: no such split; generate the dataset with `ecqa data generate`")
+    rng = random.Random(f"{seed}:{split}")
+    examples = [parse_example(r) for r in _take(read_jsonl(path), parse_n, rng)]
+    if perceive_n != 0:
+        ppath = data_dir / "perception" / f"{split}.jsonl"
+        if not ppath.exists():
+            raise FileNotFoundError(f"{ppath}: no such perception split")
+        examples += [perceive_example(r) for r in _take(read_jsonl(ppath), perceive_n, rng)]
+    rng.shuffle(examples)
+    return examples

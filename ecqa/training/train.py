@@ -1,0 +1,368 @@
+"""LoRA instruction tuning: load data, build the model with its adapter, train, save.
+
+    ecqa train --config configs/train/smollm2-135m-lora-cpu.yaml
+    accelerate launch --config_file configs/accelerate/ddp.yaml -m ecqa train --config configs/train/qwen2.5-7b-lora.yaml
+
+A run directory holds everything about one run:
+    config.yaml        the resolved config (a rerun with a different one is refused)
+    checkpoint-N/      trainer checkpoints; a killed run resumes from the newest
+    adapter/           the final LoRA adapter and tokenizer (written last, atomically)
+    log.jsonl          one line per logging step: step, loss, lr, tokens seen, seconds
+    loss.png           the loss curve
+    train.json         summary: steps, tokens, throughput, time
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import shutil
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Literal
+
+import yaml
+
+from ecqa.config import ConfigError, load_config, to_dict
+from ecqa.io import atomic_write_text
+
+
+@dataclass
+class ModelSection:
+    base: Path                       # a prepared base model directory (ecqa model prepare NAME)
+    dtype: Literal["float32", "bfloat16", "float16"] = "float32"
+    attn_implementation: str = "sdpa"  # flash_attention_2 on GPUs that have it installed
+    load_in_4bit: bool = False       # QLoRA: nf4 + double quant (bitsandbytes, CUDA only)
+
+    def validate(self):
+        if self.load_in_4bit and self.dtype == "float32":
+            raise ValueError("load_in_4bit computes in bfloat16 or float16; set dtype")
+
+
+@dataclass
+class DataSection:
+    dir: Path = Path("data/ecqa")            # from `ecqa data generate`
+    parse_examples: int | None = None        # training questions to use (null: all)
+    perceive_examples: int | None = None     # perception pairs to mix in (null: all, 0: none)
+    val_parse_examples: int | None = 200     # for the validation loss
+    val_perceive_examples: int | None = 50
+
+
+@dataclass
+class LoraSection:
+    r: int = 16
+    alpha: int = 32
+    dropout: float = 0.0
+    target_modules: str | list[str] = "all-linear"  # every linear projection but the output layer
+
+
+@dataclass
+class TrainSection:
+    output_dir: Path = Path("checkpoints/runs/default")
+    epochs: float = 1.0
+    max_steps: int = -1              # > 0 overrides epochs
+    batch_size: int = 16             # per device
+    grad_accum: int = 1
+    lr: float = 2e-4
+    lr_scheduler: str = "cosine"
+    warmup_ratio: float = 0.05
+    weight_decay: float = 0.0
+    max_length: int = 256            # no question comes near it; guards against bad data
+    group_by_length: bool = True     # batches of similar length: little padding, no wasted work
+    gradient_checkpointing: bool = False
+    logging_steps: int = 10
+    save_steps: int = 100
+    save_total_limit: int = 2
+    eval_steps: int = 0              # 0: no validation loss during training
+    seed: int = 0
+    threads: int = 0                 # torch CPU threads (0: leave torch's default)
+    report_to: str = "none"          # "wandb", "tensorboard", ...
+
+    def validate(self):
+        if self.batch_size < 1 or self.grad_accum < 1:
+            raise ValueError("batch_size and grad_accum must be at least 1")
+        if self.max_steps <= 0 and self.epochs <= 0:
+            raise ValueError("set epochs > 0 or max_steps > 0")
+
+
+@dataclass
+class TrainConfig:
+    model: ModelSection
+    data: DataSection = field(default_factory=DataSection)
+    lora: LoraSection = field(default_factory=LoraSection)
+    train: TrainSection = field(default_factory=TrainSection)
+
+
+def load_train_config(path, overrides=()) -> TrainConfig:
+    return load_config(TrainConfig, path, overrides)
+
+
+# ------------------------------------------------------------------------------------------
+# The run directory
+
+
+def last_checkpoint(run: Path) -> Path | None:
+    ckpts = [p for p in run.glob("checkpoint-*") if re.fullmatch(r"checkpoint-\d+", p.name)
+             and (p / "trainer_state.json").exists()]
+    return max(ckpts, key=lambda p: int(p.name.split("-")[1]), default=None)
+
+
+def _claim_run_dir(run: Path, cfg: TrainConfig, force: bool) -> str:
+    """'done', 'resume' or 'fresh'. A run directory belongs to one config: resuming with a
+    different one would silently mix two runs, so it is refused."""
+    text = yaml.safe_dump(to_dict(cfg), sort_keys=False)
+    saved = run / "config.yaml"
+    if force and run.exists():
+        shutil.rmtree(run)
+    if saved.exists():
+        if yaml.safe_load(saved.read_text()) != yaml.safe_load(text):
+            raise ConfigError(f"{run} holds a run with another config ({saved}); "
+                              "pick another train.output_dir or pass --force to start over")
+        if (run / "adapter" / "adapter_config.json").exists():
+            return "done"
+        return "resume" if last_checkpoint(run) else "fresh"
+    if run.exists() and any(run.iterdir()):
+        raise ConfigError(f"{run} is not empty and holds no ecqa run; pick another train.output_dir")
+    atomic_write_text(saved, text)
+    return "fresh"
+
+
+# ------------------------------------------------------------------------------------------
+# Logging: a JSONL line per logging step, and the loss curve
+
+
+def _trainer_callback():
+    from transformers import TrainerCallback
+
+    class JsonlLog(TrainerCallback):
+        """Appends the trainer's logs to log.jsonl. After a resume, lines past the checkpoint's
+        step (logged before the kill, then lost) are dropped so the curve continues cleanly."""
+
+        def __init__(self, run: Path):
+            self.path = run / "log.jsonl"
+            self.tokens_at_begin, self.t0 = 0, time.perf_counter()
+
+        def on_train_begin(self, args, state, control, **kw):
+            self.tokens_at_begin, self.t0 = state.num_input_tokens_seen, time.perf_counter()
+            if not state.is_world_process_zero or not self.path.exists():
+                return
+            keep = [line for line in self.path.read_text().splitlines()
+                    if line.strip() and json.loads(line)["step"] <= state.global_step]
+            atomic_write_text(self.path, "".join(f"{line}\n" for line in keep))
+
+        def on_log(self, args, state, control, logs=None, **kw):
+            if not state.is_world_process_zero or not logs:
+                return
+            row = {"step": state.global_step, "epoch": round(state.epoch or 0, 4),
+                   "tokens": state.num_input_tokens_seen, "seconds": round(time.perf_counter() - self.t0, 2),
+                   **{k: v for k, v in logs.items() if k != "epoch"}}
+            with open(self.path, "a") as f:
+                f.write(json.dumps(row) + "\n")
+
+        def on_save(self, args, state, control, **kw):
+            if state.is_world_process_zero:
+                plot_loss(self.path.parent)
+
+    return JsonlLog
+
+
+def read_log(run: Path) -> list[dict]:
+    path = Path(run) / "log.jsonl"
+    return [json.loads(line) for line in path.read_text().splitlines() if line.strip()] if path.exists() else []
+
+
+def plot_loss(run: Path) -> Path | None:
+    rows = read_log(run)
+    train = [(r["step"], r["loss"]) for r in rows if "loss" in r]
+    val = [(r["step"], r["eval_loss"]) for r in rows if "eval_loss" in r]
+    if not train:
+        return None
+    import matplotlib
+    matplotlib.use("Agg")
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(6, 3.5))
+    ax = fig.add_subplot()
+    ax.plot(*zip(*train), label="train")
+    if val:
+        ax.plot(*zip(*val), marker="o", label="validation")
+    ax.set_xlabel("step")
+    ax.set_ylabel("loss (answer tokens)")
+    ax.set_yscale("log")
+    ax.set_title(Path(run).name)
+    ax.grid(alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    out = Path(run) / "loss.png"
+    tmp = out.with_name(".loss.png.tmp")
+    fig.savefig(tmp, dpi=110, format="png")
+    os.replace(tmp, out)
+    return out
+
+
+# ------------------------------------------------------------------------------------------
+# The model
+
+
+def load_model(m: ModelSection, for_training: bool = True):
+    """The base model in its training dtype; QLoRA loads it in 4 bits."""
+    import torch
+    from transformers import AutoModelForCausalLM
+
+    dtype = getattr(torch, m.dtype)
+    kwargs = {"dtype": dtype, "attn_implementation": m.attn_implementation}
+    if m.load_in_4bit:
+        try:
+            import bitsandbytes  # noqa: F401
+        except ImportError:
+            raise ConfigError("model.load_in_4bit needs bitsandbytes and a CUDA GPU: pip install 'ecqa[gpu]'") from None
+        from transformers import BitsAndBytesConfig
+
+        kwargs["quantization_config"] = BitsAndBytesConfig(
+            load_in_4bit=True, bnb_4bit_quant_type="nf4", bnb_4bit_use_double_quant=True,
+            bnb_4bit_compute_dtype=dtype)
+    if not (Path(m.base) / "config.json").exists():
+        raise FileNotFoundError(f"{m.base}: not a prepared model directory; run `ecqa model prepare NAME` first")
+    model = AutoModelForCausalLM.from_pretrained(m.base, **kwargs)
+    if m.load_in_4bit and for_training:
+        from peft import prepare_model_for_kbit_training
+
+        model = prepare_model_for_kbit_training(model, use_gradient_checkpointing=True)
+    return model
+
+
+def _answer_loss_trainer():
+    """SFTTrainer whose loss projects only the answer positions through the output layer.
+
+    trl's own loss does the same through a tiled kernel that also computes full-vocabulary
+    entropy for its metrics; on CPU that kernel is most of a step for the 152k-vocabulary Qwen2
+    models (measured: about 4 s of a 4.4 s step on tiny-qwen2). Here the backbone runs through
+    the (possibly DDP-wrapped) model as usual, a forward hook keeps its last hidden state, and
+    only the positions whose next token is a label go through the output layer.
+    """
+    import torch
+    import torch.nn.functional as F
+    from trl import SFTTrainer
+
+    class AnswerLossTrainer(SFTTrainer):
+        def compute_loss(self, model, inputs, return_outputs=False, num_items_in_batch=None):
+            inner = self.accelerator.unwrap_model(model)
+            inner = inner.get_base_model() if hasattr(inner, "get_base_model") else inner
+            captured = []
+            hook = inner.get_decoder().register_forward_hook(lambda mod, args, out: captured.append(out[0]))
+            try:
+                # logits_to_keep=1: the model's own head runs on one position only
+                model(input_ids=inputs["input_ids"], attention_mask=inputs.get("attention_mask"),
+                      position_ids=inputs.get("position_ids"), use_cache=False, logits_to_keep=1)
+            finally:
+                hook.remove()
+            labels = inputs["labels"][:, 1:]
+            mask = labels != -100
+            hidden = captured[0][:, :-1][mask]
+            logits = inner.get_output_embeddings()(hidden).float()
+            total = F.cross_entropy(logits, labels[mask], reduction="sum")
+            n = num_items_in_batch if num_items_in_batch is not None else mask.sum()
+            loss = total / torch.as_tensor(n, device=total.device).clamp(min=1)
+            if self.args.average_tokens_across_devices and num_items_in_batch is not None:
+                loss = loss * self.accelerator.num_processes  # DDP averages gradients; undo it for a token mean
+            return (loss, None) if return_outputs else loss
+
+    return AnswerLossTrainer
+
+
+def _datasets(cfg: TrainConfig):
+    from datasets import Dataset
+
+    from ecqa.training.data import load_examples
+
+    d = cfg.data
+    keep = ("prompt", "completion")
+    train = load_examples(d.dir, "train", d.parse_examples, d.perceive_examples, cfg.train.seed)
+    train_ds = Dataset.from_list([{k: e[k] for k in keep} for e in train])
+    val_ds = None
+    if cfg.train.eval_steps > 0:
+        val = load_examples(d.dir, "val", d.val_parse_examples, d.val_perceive_examples, cfg.train.seed)
+        val_ds = Dataset.from_list([{k: e[k] for k in keep} for e in val])
+    return train_ds, val_ds
+
+
+# ------------------------------------------------------------------------------------------
+# The stage
+
+
+def train(cfg: TrainConfig, force: bool = False, progress: bool = True) -> Path:
+    """Train (or resume, or skip when finished) the run ``cfg.train.output_dir``."""
+    import torch
+    from peft import LoraConfig
+    from transformers import AutoTokenizer
+    from trl import SFTConfig
+
+    t = cfg.train
+    run = Path(t.output_dir)
+    rank = int(os.environ.get("RANK", "0"))
+    # Only rank 0 claims the directory; the others wait for it at the first barrier.
+    state = _claim_run_dir(run, cfg, force and rank == 0) if rank == 0 else None
+    if state == "done":
+        print(f"{run}: already trained (adapter/ exists); pass --force to train again")
+        return run
+    if t.threads:
+        torch.set_num_threads(t.threads)
+
+    tokenizer = AutoTokenizer.from_pretrained(cfg.model.base)
+    train_ds, val_ds = _datasets(cfg)
+    model = load_model(cfg.model)
+    on_cpu = not torch.cuda.is_available()
+    args = SFTConfig(
+        output_dir=str(run),
+        num_train_epochs=t.epochs, max_steps=t.max_steps,
+        per_device_train_batch_size=t.batch_size, per_device_eval_batch_size=t.batch_size,
+        gradient_accumulation_steps=t.grad_accum,
+        learning_rate=t.lr, lr_scheduler_type=t.lr_scheduler, warmup_steps=t.warmup_ratio,
+        weight_decay=t.weight_decay, seed=t.seed, data_seed=t.seed,
+        max_length=t.max_length,
+        train_sampling_strategy="group_by_length" if t.group_by_length else "random",
+        completion_only_loss=True,   # the prompt is given, not learned
+        packing=False,               # packed rows need FlashAttention's varlen kernels to stay apart
+        activation_checkpointing=t.gradient_checkpointing,  # transformers 5.23+ name of gradient checkpointing
+        # trl defaults bf16 on; on CPU that is emulated and slow, so follow the model's dtype
+        bf16=cfg.model.dtype == "bfloat16" and not on_cpu, fp16=cfg.model.dtype == "float16",
+        use_cpu=on_cpu,
+        logging_steps=t.logging_steps, logging_first_step=True,
+        save_strategy="steps", save_steps=t.save_steps, save_total_limit=t.save_total_limit,
+        eval_strategy="steps" if val_ds is not None else "no", eval_steps=t.eval_steps or None,
+        include_num_input_tokens_seen="non_padding",
+        report_to=t.report_to, disable_tqdm=not progress,
+        dataloader_num_workers=0, dataset_num_proc=None,
+        ddp_find_unused_parameters=False,
+    )
+    peft_config = LoraConfig(r=cfg.lora.r, lora_alpha=cfg.lora.alpha, lora_dropout=cfg.lora.dropout,
+                             target_modules=cfg.lora.target_modules, task_type="CAUSAL_LM", bias="none")
+    log = _trainer_callback()(run)
+    trainer = _answer_loss_trainer()(model=model, args=args, train_dataset=train_ds, eval_dataset=val_ds,
+                         processing_class=tokenizer, peft_config=peft_config, callbacks=[log])
+    resume = last_checkpoint(run)
+    if resume is not None and trainer.is_world_process_zero():
+        print(f"resuming from {resume}")
+    result = trainer.train(resume_from_checkpoint=str(resume) if resume else None)
+    seconds = time.perf_counter() - log.t0
+
+    if trainer.is_world_process_zero():
+        tmp = run / ".adapter.tmp"
+        shutil.rmtree(tmp, ignore_errors=True)
+        trainer.model.save_pretrained(tmp)
+        tokenizer.save_pretrained(tmp)
+        os.replace(tmp, run / "adapter")
+        tokens = trainer.state.num_input_tokens_seen  # non-padding, summed over processes
+        summary = {
+            "steps": trainer.state.global_step, "examples": len(train_ds),
+            "train_loss": result.training_loss, "tokens_non_padding": tokens,
+            "seconds_this_session": round(seconds, 1), "resumed_from": str(resume) if resume else None,
+            "tokens_per_second": round((tokens - log.tokens_at_begin) / max(seconds, 1e-9), 1),
+            "world_size": trainer.args.world_size,
+            "trainable_parameters": sum(p.numel() for p in trainer.model.parameters() if p.requires_grad),
+        }
+        atomic_write_text(run / "train.json", json.dumps(summary, indent=2) + "\n")
+        plot_loss(run)
+    return run

@@ -1,0 +1,67 @@
+"""The gate: train a real model for a few minutes, evaluate it on the frozen regression set, and
+fail when its pattern accuracy falls under the floor recorded in floors.yaml.
+
+Every model change and every data or prompt change has to keep these numbers. The model is
+SmolLM2-135M-Instruct (real pretrained weights): a random tiny model cannot learn the patterns
+in minutes (measured: tiny-qwen2's answer loss only falls from 11.9 to about 5.5 in 300 steps),
+so it would gate nothing.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+import yaml
+from conftest import REPO
+
+from ecqa.eval.run import HFGenerator, evaluate, load_rows
+from ecqa.training.merge import merge
+from ecqa.training.train import load_train_config, train
+
+FLOORS = yaml.safe_load((REPO / "tests/regression/floors.yaml").read_text())
+REGRESSION = REPO / "data/eval/regression.jsonl"
+ENTRY = "smollm2-135m-lora-cpu-short"
+
+
+@pytest.fixture(scope="module")
+def short_run(smollm2_dir, dataset_dir, tmp_path_factory) -> Path:
+    entry = FLOORS[ENTRY]
+    out = tmp_path_factory.mktemp("regression") / ENTRY
+    cfg = load_train_config(REPO / entry["config"],
+                            [*entry["overrides"], f"data.dir={dataset_dir}", f"train.output_dir={out}"])
+    return train(cfg, progress=False)
+
+
+@pytest.fixture(scope="module")
+def results(short_run) -> dict:
+    parse_rows, perc_rows, _ = load_rows(REGRESSION)
+    adapter = evaluate(HFGenerator(short_run, batch_size=48), parse_rows, perc_rows, progress=False)
+    merged = evaluate(HFGenerator(merge(short_run), batch_size=48), parse_rows, perc_rows, progress=False)
+    return {"adapter": adapter, "merged": merged}
+
+
+def _numbers(result: dict) -> dict[str, float]:
+    parse, perc = result["parse"], result["perception"]
+    out = {"exact_match": parse["overall"]["exact_match"], "valid": parse["overall"]["valid"],
+           "target_accuracy": parse["overall"]["target_accuracy"], "step_f1": parse["overall"]["step_f1"],
+           "perception": perc["accuracy"]}
+    out.update({f"exact_match.{split}": m["exact_match"] for split, m in parse["by_split"].items()})
+    return out
+
+
+@pytest.mark.slow
+def test_accuracy_stays_above_the_recorded_floors(results):
+    got = _numbers(results["adapter"])
+    floors = FLOORS[ENTRY]["floors"]
+    print({k: round(v, 4) for k, v in got.items()})
+    assert all(v > 0 for v in floors.values()), "a floor of 0 gates nothing"
+    below = {k: (round(got[k], 4), floor) for k, floor in floors.items() if got[k] < floor}
+    assert not below, f"under the floor (measured, floor): {below}"
+
+
+@pytest.mark.slow
+def test_merged_model_answers_exactly_like_the_adapter(results):
+    a, m = results["adapter"]["predictions"], results["merged"]["predictions"]
+    assert a["parse"] == m["parse"]
+    assert a["perception"] == m["perception"]

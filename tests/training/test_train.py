@@ -1,0 +1,180 @@
+"""LoRA training on the tiny Qwen2: configs, the run directory, resume after SIGKILL, DDP, merge."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+from conftest import REPO
+
+from ecqa.config import ConfigError
+from ecqa.training.train import TrainConfig, last_checkpoint, load_train_config, read_log, train
+
+CONFIGS = sorted((REPO / "configs/train").glob("*.yaml"))
+
+
+def tiny_overrides(data: Path, out: Path, steps: int = 30, **extra) -> list[str]:
+    pairs = {"data.dir": data, "train.output_dir": out, "train.max_steps": steps, "train.save_steps": 10,
+             "train.logging_steps": 5, "data.parse_examples": 800, "data.perceive_examples": 100, **extra}
+    return [f"{k}={v}" for k, v in pairs.items()]
+
+
+@pytest.mark.parametrize("path", CONFIGS, ids=[p.stem for p in CONFIGS])
+def test_every_shipped_config_loads_and_says_how_to_run_it(path):
+    cfg = load_train_config(path)
+    assert isinstance(cfg, TrainConfig)
+    head = path.read_text().splitlines()[:8]
+    assert any(f"ecqa train --config configs/train/{path.name}" in line for line in head), "the command comes first"
+    assert cfg.train.output_dir.name == path.stem  # the run is named after its config
+
+
+def test_unknown_keys_and_bad_values_are_errors():
+    path = REPO / "configs/train/tiny-qwen2-cpu.yaml"
+    with pytest.raises(ConfigError, match=r"unknown key\(s\) \['lr_rate'\]"):
+        load_train_config(path, ["train.lr_rate=1"])
+    with pytest.raises(ConfigError, match="train: batch_size and grad_accum must be at least 1"):
+        load_train_config(path, ["train.batch_size=0"])
+    with pytest.raises(ConfigError, match="model: load_in_4bit computes in bfloat16"):
+        load_train_config(path, ["model.load_in_4bit=true"])
+
+
+@pytest.fixture(scope="module")
+def tiny_run(tiny_qwen2_dir, dataset_dir, tmp_path_factory) -> Path:
+    out = tmp_path_factory.mktemp("runs") / "tiny"
+    cfg = load_train_config(REPO / "configs/train/tiny-qwen2-cpu.yaml", tiny_overrides(dataset_dir, out, 40))
+    return train(cfg, progress=False)
+
+
+def test_run_directory_holds_adapter_log_curve_and_summary(tiny_run):
+    summary = json.loads((tiny_run / "train.json").read_text())
+    assert summary["steps"] == 40 and summary["tokens_non_padding"] > 0 and summary["tokens_per_second"] > 0
+    assert (tiny_run / "adapter" / "adapter_config.json").exists()
+    assert (tiny_run / "loss.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    log = read_log(tiny_run)
+    steps = [r["step"] for r in log if "loss" in r]
+    assert steps == [1, 5, 10, 15, 20, 25, 30, 35, 40]
+    losses = [r["loss"] for r in log if "loss" in r]
+    assert losses[-1] < losses[0] - 1.0, f"the loss should fall: {losses}"
+    tokens = [r["tokens"] for r in log if "loss" in r]
+    assert tokens == sorted(tokens) and tokens[-1] == summary["tokens_non_padding"]
+
+
+def test_loss_covers_only_the_answer(tiny_run):
+    """The collated labels of one example: only the pattern and its end-of-turn token."""
+    from datasets import Dataset
+    from transformers import AutoTokenizer
+    from trl import SFTConfig, SFTTrainer
+
+    from ecqa.prompts import parse_messages
+    from ecqa.training.train import ModelSection, load_model
+
+    tok = AutoTokenizer.from_pretrained(tiny_run / "adapter")
+    row = {"prompt": parse_messages("Where is the mug?"),
+           "completion": [{"role": "assistant", "content": "V4 mug > V3 ?"}]}
+    args = SFTConfig(output_dir=str(tiny_run / "tmp-mask"), report_to="none", use_cpu=True, bf16=False,
+                     completion_only_loss=True)
+    trainer = SFTTrainer(model=load_model(ModelSection(base=REPO / "checkpoints/base/tiny-qwen2")), args=args,
+                         train_dataset=Dataset.from_list([row]), processing_class=tok)
+    batch = trainer.data_collator([trainer.train_dataset[0]])
+    labelled = [t for t, lab in zip(batch["input_ids"][0].tolist(), batch["labels"][0].tolist()) if lab != -100]
+    assert tok.decode(labelled).strip() == "V4 mug > V3 ?<|im_end|>"
+
+
+def test_a_finished_run_is_skipped_and_a_changed_config_refused(tiny_run, dataset_dir):
+    cfg = load_train_config(REPO / "configs/train/tiny-qwen2-cpu.yaml", tiny_overrides(dataset_dir, tiny_run, 40))
+    before = (tiny_run / "train.json").stat().st_mtime_ns
+    train(cfg, progress=False)
+    assert (tiny_run / "train.json").stat().st_mtime_ns == before
+    other = load_train_config(REPO / "configs/train/tiny-qwen2-cpu.yaml", tiny_overrides(dataset_dir, tiny_run, 41))
+    with pytest.raises(ConfigError, match="holds a run with another config"):
+        train(other, progress=False)
+
+
+def _cli(*args: str, **kw) -> subprocess.Popen:
+    env = {**os.environ, "PYTHONUNBUFFERED": "1"}
+    return subprocess.Popen([sys.executable, "-m", "ecqa", *args], cwd=REPO, env=env,
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, **kw)
+
+
+@pytest.mark.slow
+def test_resume_after_sigkill_continues_the_same_run(tiny_qwen2_dir, dataset_dir, tmp_path):
+    config = "configs/train/tiny-qwen2-cpu.yaml"
+    killed, clean = tmp_path / "killed", tmp_path / "clean"
+    args = ["train", "--config", config, "--quiet"]
+    proc = _cli(*args, *tiny_overrides(dataset_dir, killed, 40))
+    deadline = time.time() + 300
+    while time.time() < deadline:  # kill once a checkpoint exists and training has gone past it
+        ckpt = last_checkpoint(killed) if killed.exists() else None
+        if ckpt is not None and any(r["step"] > int(ckpt.name.split("-")[1]) for r in read_log(killed)):
+            break
+        if proc.poll() is not None:
+            pytest.fail(f"training ended before it could be killed:\n{proc.stdout.read()}")
+        time.sleep(0.2)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    assert not (killed / "adapter").exists()
+    killed_at = int(last_checkpoint(killed).name.split("-")[1])
+    assert killed_at < 40
+
+    out = subprocess.run([sys.executable, "-m", "ecqa", *args, *tiny_overrides(dataset_dir, killed, 40)],
+                         cwd=REPO, capture_output=True, text=True)
+    assert out.returncode == 0, out.stdout + out.stderr
+    assert "resuming from" in out.stdout
+    summary = json.loads((killed / "train.json").read_text())
+    assert summary["steps"] == 40 and summary["resumed_from"].endswith(f"checkpoint-{killed_at}")
+
+    # the same run without the kill: the resumed curve must be its curve
+    out = subprocess.run([sys.executable, "-m", "ecqa", *args, *tiny_overrides(dataset_dir, clean, 40)],
+                         cwd=REPO, capture_output=True, text=True)
+    assert out.returncode == 0, out.stdout + out.stderr
+    resumed = {r["step"]: r["loss"] for r in read_log(killed) if "loss" in r}
+    straight = {r["step"]: r["loss"] for r in read_log(clean) if "loss" in r}
+    assert sorted(resumed) == sorted(straight)  # every logging step once: no gap, no duplicate
+    for step in straight:
+        assert resumed[step] == pytest.approx(straight[step], rel=1e-3, abs=1e-3), step
+
+
+@pytest.mark.slow
+def test_ddp_config_trains_with_two_cpu_processes(tiny_qwen2_dir, dataset_dir, tmp_path):
+    out = tmp_path / "ddp"
+    cmd = [sys.executable, "-m", "accelerate.commands.launch", "--config_file", "configs/accelerate/ddp.yaml",
+           "--num_processes", "2", "--mixed_precision", "no", "-m", "ecqa", "train",
+           "--config", "configs/train/tiny-qwen2-cpu.yaml", "--quiet", *tiny_overrides(dataset_dir, out, 10)]
+    env = {**os.environ, "CUDA_VISIBLE_DEVICES": "", "OMP_NUM_THREADS": "1"}
+    r = subprocess.run(cmd, cwd=REPO, env=env, capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    summary = json.loads((out / "train.json").read_text())
+    assert summary["world_size"] == 2 and summary["steps"] == 10
+    # 10 steps x 2 processes x 16 examples: about twice the tokens of one process's 10 steps
+    per_example = summary["tokens_non_padding"] / (10 * 2 * 16)
+    assert 30 < per_example < 90, summary
+    assert (out / "adapter" / "adapter_model.safetensors").exists()
+
+
+def test_merged_model_computes_what_the_adapter_does(tiny_run, tmp_path):
+    import torch
+    from peft import PeftModel
+    from transformers import AutoModelForCausalLM, AutoTokenizer
+
+    from ecqa.training.merge import merge
+
+    merged = merge(tiny_run, out=tmp_path / "merged")
+    tok = AutoTokenizer.from_pretrained(merged)
+    base = AutoModelForCausalLM.from_pretrained(REPO / "checkpoints/base/tiny-qwen2")
+    adapted = PeftModel.from_pretrained(base, tiny_run / "adapter").eval()
+    plain = AutoModelForCausalLM.from_pretrained(merged).eval()
+    ids = tok(["Where is the red mug in the kitchen?", "What color is the sofa?"], return_tensors="pt", padding=True)
+    with torch.no_grad():
+        a, b = adapted(**ids).logits, plain(**ids).logits
+    assert torch.allclose(a, b, atol=1e-4, rtol=1e-4)
+    # and the adapter did change the model (a merge of a no-op adapter would pass the check above)
+    with torch.no_grad(), adapted.disable_adapter():
+        c = adapted(**ids).logits
+    assert (a - c).abs().max() > 1e-2
+    assert json.loads((merged / "merge.json").read_text())["dtype"] == "float32"
