@@ -80,7 +80,7 @@ def run_ecqa(model_dir: Path, data_dir: Path, n: int, args) -> dict:
             "data": {"dir": str(data_dir), "parse_examples": n, "perceive_examples": n // 8},
             "lora": {"r": args.r, "alpha": 2 * args.r},
             "train": {"output_dir": f"{out}/run", "max_steps": args.steps, "batch_size": args.batch_size,
-                      "lr": 1e-3, "save_steps": 10_000, "logging_steps": 10}})
+                      "lr": 1e-3, "save_steps": 10_000, "logging_steps": 10, "threads": args.threads}})
         run = train(cfg, progress=False)
         summary = json.loads((run / "train.json").read_text())
     return {"name": "ecqa: length-grouped batches, answer-only output layer",
@@ -96,12 +96,14 @@ def main(argv=None) -> int:
     p.add_argument("--steps", type=int, default=40)
     p.add_argument("--batch-size", type=int, default=16)
     p.add_argument("--r", type=int, default=16)
+    p.add_argument("--threads", type=int, default=0, help="torch threads (0: torch's default)")
     p.add_argument("--out", default="benchmarks/results/train_throughput.json")
     args = p.parse_args(argv)
 
     import torch
 
-    torch.set_num_threads(torch.get_num_threads())
+    if args.threads:
+        torch.set_num_threads(args.threads)
     model_dir, data_dir = Path(args.model), Path(args.data)
     examples = _examples(data_dir, args.examples, 0)
     base = run_baseline(model_dir, examples, args)

@@ -10,7 +10,7 @@ model:
 data:
   dir: data/ecqa
   parse_examples: 3800    # of 24,000: a 135M model that already reads English learns the patterns from a few thousand
-  perceive_examples: 600  # perception pairs; the class belongs to the attribute, so few are needed
+  perceive_examples: 1000 # perception pairs: short (about 30 tokens), so cheap; the class belongs to the attribute
   val_parse_examples: 200
   val_perceive_examples: 50
 

@@ -109,6 +109,14 @@ def last_checkpoint(run: Path) -> Path | None:
     return max(ckpts, key=lambda p: int(p.name.split("-")[1]), default=None)
 
 
+# How a run is executed, not what it computes: a resumed run may change these.
+RUNTIME_KEYS = ("threads", "report_to")
+
+
+def _identity(cfg: dict) -> dict:
+    return {**cfg, "train": {k: v for k, v in cfg.get("train", {}).items() if k not in RUNTIME_KEYS}}
+
+
 def _claim_run_dir(run: Path, cfg: TrainConfig, force: bool) -> str:
     """'done', 'resume' or 'fresh'. A run directory belongs to one config: resuming with a
     different one would silently mix two runs, so it is refused."""
@@ -117,7 +125,7 @@ def _claim_run_dir(run: Path, cfg: TrainConfig, force: bool) -> str:
     if force and run.exists():
         shutil.rmtree(run)
     if saved.exists():
-        if yaml.safe_load(saved.read_text()) != yaml.safe_load(text):
+        if _identity(yaml.safe_load(saved.read_text())) != _identity(yaml.safe_load(text)):
             raise ConfigError(f"{run} holds a run with another config ({saved}); "
                               "pick another train.output_dir or pass --force to start over")
         if (run / "adapter" / "adapter_config.json").exists():
@@ -233,6 +241,45 @@ def load_model(m: ModelSection, for_training: bool = True):
     return model
 
 
+def _length_batches_class():
+    import torch
+
+    class LengthBatches(torch.utils.data.Sampler):
+        """Batches of examples of about one length, the batches in random order.
+
+        transformers' LengthGroupedSampler sorts each mega-batch of 50 batches from longest to
+        shortest and keeps that order, so the shortest examples (the perception task's) came in
+        bursts at the end of every mega-batch and the model forgot them in between (measured:
+        a loss spike every 50 steps, perception at 75% on its own training pairs). Here the
+        batches are cut the same way and then shuffled, so padding stays low and both tasks are
+        spread over the whole run. Deterministic per (seed, epoch), which resuming relies on.
+        """
+
+        def __init__(self, lengths: list[int], batch_size: int, seed: int, mega_batches: int = 50):
+            self.lengths, self.batch_size, self.seed, self.mega = lengths, batch_size, seed, mega_batches
+            self.epoch = 0
+
+        def set_epoch(self, epoch: int):
+            self.epoch = epoch
+
+        def __len__(self):
+            return len(self.lengths)
+
+        def __iter__(self):
+            g = torch.Generator().manual_seed(self.seed * 1000 + self.epoch)
+            order = torch.randperm(len(self.lengths), generator=g).tolist()
+            size = self.mega * self.batch_size  # a multiple of the batch size: only the last batch is short
+            batches = []
+            for start in range(0, len(order), size):
+                chunk = sorted(order[start:start + size], key=lambda i: -self.lengths[i])
+                batches += [chunk[i:i + self.batch_size] for i in range(0, len(chunk), self.batch_size)]
+            tail = [batches.pop()] if len(batches[-1]) < self.batch_size else []
+            for b in torch.randperm(len(batches), generator=g).tolist() + [len(batches)] * len(tail):
+                yield from (batches + tail)[b]
+
+    return LengthBatches
+
+
 def _answer_loss_trainer():
     """SFTTrainer whose loss projects only the answer positions through the output layer.
 
@@ -246,7 +293,16 @@ def _answer_loss_trainer():
     import torch.nn.functional as F
     from trl import SFTTrainer
 
+    LengthBatches = _length_batches_class()
+
     class AnswerLossTrainer(SFTTrainer):
+        def _get_train_sampler(self, train_dataset=None):
+            if self.args.train_sampling_strategy != "group_by_length":
+                return super()._get_train_sampler(train_dataset)
+            ds = train_dataset if train_dataset is not None else self.train_dataset
+            return LengthBatches([len(ids) for ids in ds["input_ids"]], self.args.per_device_train_batch_size,
+                                 self.args.seed)
+
         def compute_loss(self, model, inputs, return_outputs=False, num_items_in_batch=None):
             inner = self.accelerator.unwrap_model(model)
             inner = inner.get_base_model() if hasattr(inner, "get_base_model") else inner

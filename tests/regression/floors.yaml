@@ -4,6 +4,9 @@
 # raise them when a change makes the model better, never lower them to make a test pass.
 smollm2-135m-lora-cpu-short:
   config: configs/train/smollm2-135m-lora-cpu.yaml
-  overrides: [train.max_steps=100, data.parse_examples=1400, data.perceive_examples=200, train.save_steps=1000]
+  # one thread: half the speed of two on an idle 2-core machine, but when anything else competes
+  # for the cores two OpenMP threads spin-wait on each other (measured: 25 s a step instead of 2.3)
+  overrides: [train.max_steps=100, data.parse_examples=1400, data.perceive_examples=200, train.save_steps=1000,
+              train.threads=1]
   floors:
     exact_match: 0.0        # set from the first measured run

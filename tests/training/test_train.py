@@ -178,3 +178,23 @@ def test_merged_model_computes_what_the_adapter_does(tiny_run, tmp_path):
         c = adapted(**ids).logits
     assert (a - c).abs().max() > 1e-2
     assert json.loads((merged / "merge.json").read_text())["dtype"] == "float32"
+
+
+def test_length_batches_are_homogeneous_shuffled_and_reproducible():
+    import random
+
+    from ecqa.training.train import _length_batches_class
+
+    LengthBatches = _length_batches_class()
+    lengths = [random.Random(i).randint(20, 80) for i in range(1000)]
+    sampler = LengthBatches(lengths, batch_size=16, seed=0)
+    order = list(sampler)
+    assert sorted(order) == list(range(1000))  # every example once
+    batches = [order[i:i + 16] for i in range(0, 1000, 16)]
+    spread = [max(lengths[j] for j in b) - min(lengths[j] for j in b) for b in batches]
+    assert sum(spread) / len(spread) < 3  # little padding
+    maxima = [max(lengths[j] for j in b) for b in batches[:-1]]
+    assert maxima != sorted(maxima, reverse=True)  # not one long-to-short sweep
+    assert list(sampler) == order  # the same epoch gives the same order: resuming relies on it
+    sampler.set_epoch(1)
+    assert list(sampler) != order
