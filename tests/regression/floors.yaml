@@ -8,5 +8,15 @@ smollm2-135m-lora-cpu-short:
   # for the cores two OpenMP threads spin-wait on each other (measured: 25 s a step instead of 2.3)
   overrides: [train.max_steps=100, data.parse_examples=1400, data.perceive_examples=200, train.save_steps=1000,
               train.threads=1]
+  # measured 2026-12-14 on this machine (2 cores, torch 2.13.0 CPU): 100 steps in 460 s, then
+  # exact 58.5% (test 61.3, unseen phrasing 54.8, unseen vocab 56.5), valid 97.2%, target 89.0%,
+  # step F1 77.8%, perception 71.4%. Floors: about 4 points under each.
   floors:
-    exact_match: 0.0        # set from the first measured run
+    exact_match: 0.54
+    exact_match.test: 0.56
+    exact_match.test_unseen_phrasing: 0.50
+    exact_match.test_unseen_vocab: 0.51
+    valid: 0.93
+    target_accuracy: 0.85
+    step_f1: 0.73
+    perception: 0.66
