@@ -358,8 +358,12 @@ def train(cfg: TrainConfig, force: bool = False, progress: bool = True) -> Path:
     t = cfg.train
     run = Path(t.output_dir)
     rank = int(os.environ.get("RANK", "0"))
-    # Only rank 0 claims the directory; the others wait for it at the first barrier.
-    state = _claim_run_dir(run, cfg, force and rank == 0) if rank == 0 else None
+    # Only rank 0 claims (checks, writes) the directory; the others only read whether it is done,
+    # so that every process skips a finished run together.
+    if rank == 0:
+        state = _claim_run_dir(run, cfg, force)
+    else:
+        state = "done" if (run / "adapter" / "adapter_config.json").exists() and not force else None
     if state == "done":
         print(f"{run}: already trained (adapter/ exists); pass --force to train again")
         return run
