@@ -100,9 +100,16 @@ def _eval(args) -> int:
     from ecqa.eval.run import headline, run_eval
 
     result = run_eval(args.model, args.data, out=args.out, batch_size=args.batch_size, limit=args.limit,
-                      progress=not args.quiet, dtype=args.dtype)
+                      progress=not args.quiet, dtype=args.dtype, threads=args.threads)
     print(headline(result))
     print(f"report: {result['paths']['markdown']}")
+    return 0
+
+
+def _demo(args) -> int:
+    from ecqa.demo import load_demo_config, run_demo
+
+    run_demo(load_demo_config(args.config, args.override), force=args.force)
     return 0
 
 
@@ -165,14 +172,27 @@ def make_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=_merge)
 
     p = sub.add_parser("eval", help="pattern accuracy and perception accuracy of a model")
-    p.add_argument("--model", required=True, help="a run, adapter, merged or base model directory")
+    p.add_argument("--model", required=True, help="a run, adapter, merged or base model directory, or a GGUF file")
     p.add_argument("--data", default="data/eval/regression.jsonl", help="questions JSONL or a dataset directory")
     p.add_argument("--out", help="report directory (default MODEL/eval/DATA_NAME)")
     p.add_argument("--batch-size", type=int, default=32)
     p.add_argument("--limit", type=int, help="only the first N questions (and N perception pairs)")
     p.add_argument("--dtype", choices=["float32", "bfloat16", "float16"], default="float32")
+    p.add_argument("--threads", type=int, help="llama.cpp threads for a GGUF (default: half the cores)")
     p.add_argument("--quiet", action="store_true")
     p.set_defaults(func=_eval)
+
+    from ecqa.export import add_export_arguments, export_main
+
+    p = sub.add_parser("export", help="GGUF export and llama.cpp quantization (a merged model or a LoRA adapter)")
+    add_export_arguments(p)
+    p.set_defaults(func=export_main)
+
+    p = sub.add_parser("demo", help="the main job: every stage on the embedded default (make demo)")
+    p.add_argument("--config", default="configs/demo/smollm2-135m-cpu.yaml")
+    p.add_argument("--force", action="store_true", help="redo every stage")
+    p.add_argument("override", nargs="*", help="config overrides, key=value (questions=3)")
+    p.set_defaults(func=_demo)
     return parser
 
 

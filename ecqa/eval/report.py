@@ -7,15 +7,11 @@ and scoring and the markdown report must work without it.
 
 from __future__ import annotations
 
-import contextlib
-import io
 import json
-import os
-import tempfile
 from pathlib import Path
 from typing import Any
 
-from ecqa.io import atomic_write_text
+from ecqa.io import atomic_savefig, atomic_write_text
 
 PARSE_COLUMNS = (("n", "n"), ("exact_match", "exact"), ("valid", "valid"), ("step_precision", "step P"),
                  ("step_recall", "step R"), ("step_f1", "step F1"), ("target_accuracy", "target"))
@@ -129,25 +125,7 @@ def _new_figure(width: float, height: float):
 
 
 def _save_png(fig, path: str | Path) -> None:
-    """Render to memory, then write next to ``path`` and rename: a reader never sees half a PNG."""
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", bbox_inches="tight")
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        mask = os.umask(0)
-        os.umask(mask)
-        os.chmod(tmp, 0o666 & ~mask)  # mkstemp makes 0600; the chart should read like any file
-        with os.fdopen(fd, "wb") as f:
-            f.write(buf.getvalue())
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        with contextlib.suppress(FileNotFoundError):
-            os.unlink(tmp)
-        raise
+    atomic_savefig(fig, path, bbox_inches="tight")
 
 
 def _section(result: dict[str, Any], name: str) -> dict[str, Any]:

@@ -136,18 +136,28 @@ def evaluate(generator, parse_rows: list[dict], perc_rows: list[dict], progress:
 
 
 def run_eval(model: str | Path, data: str | Path, out: str | Path | None = None, batch_size: int = 32,
-             limit: int | None = None, progress: bool = True, dtype: str = "float32") -> dict:
+             limit: int | None = None, progress: bool = True, dtype: str = "float32",
+             threads: int | None = None) -> dict:
+    """Evaluate a HF model (run, adapter, merged or base directory) or a GGUF file on ``data``
+    and write the report. ``threads`` is llama.cpp's (default half the cores); HF uses torch's."""
     from ecqa.eval.report import write_report
 
     parse_rows, perc_rows, source = load_rows(data, limit)
     model = Path(model)
-    if out is None:
-        if not (model / "adapter").exists() and not (model / "config.json").exists():
-            raise FileNotFoundError(f"{model}: no such model directory")
-        out = model / "eval" / Path(data).stem
-    generator = HFGenerator(model, dtype=dtype, batch_size=batch_size)
+    if model.suffix == ".gguf":
+        # the edge engine: llama.cpp over the exported file, reports beside it (MODEL.eval/DATA)
+        from ecqa.eval.gguf import LlamaCppGenerator
+
+        generator, engine = LlamaCppGenerator(model, n_threads=threads), "llama.cpp"
+        out = out if out is not None else model.with_suffix(".eval") / Path(data).stem
+    else:
+        if out is None:
+            if not (model / "adapter").exists() and not (model / "config.json").exists():
+                raise FileNotFoundError(f"{model}: no such model directory")
+            out = model / "eval" / Path(data).stem
+        generator, engine = HFGenerator(model, dtype=dtype, batch_size=batch_size), "transformers"
     result = evaluate(generator, parse_rows, perc_rows, progress)
-    result["meta"].update({"data": str(data), "perception_source": source, "engine": "transformers"})
+    result["meta"].update({"data": str(data), "perception_source": source, "engine": engine})
     result["paths"] = {k: str(v) for k, v in write_report(result, out).items()}
     return result
 

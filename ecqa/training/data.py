@@ -10,7 +10,7 @@ import random
 from pathlib import Path
 
 from ecqa.io import read_jsonl
-from ecqa.prompts import parse_messages, perceive_messages
+from ecqa.prompts import parse_messages, perceive_messages, perception_pairs_from_patterns
 
 
 def parse_example(row: dict) -> dict:
@@ -32,18 +32,32 @@ def _take(rows: list[dict], n: int | None, rng: random.Random) -> list[dict]:
     return rows if n is None else rows[:n]
 
 
-def load_examples(data_dir: str | Path, split: str, parse_n: int | None, perceive_n: int | None, seed: int) -> list[dict]:
-    """Parse and perceive examples of one split, mixed in a seeded order. ``None``: all rows."""
+def load_examples(data_dir: str | Path, split: str, parse_n: int | None, perceive_n: int | None, seed: int,
+                  perceive_from_questions: int | None = 0) -> list[dict]:
+    """Parse and perceive examples of one split, mixed in a seeded order. ``None``: all rows.
+
+    Perception pairs come from two places: the perception table (every attribute about equally
+    often) and, ``perceive_from_questions`` of them, the attribute targets of the split's
+    questions (attributes as often as people ask about them: color, state and count lead).
+    Without the second kind the model saw "state" in 1% of its pairs and got a third of the
+    state questions wrong.
+    """
     data_dir = Path(data_dir)
     path = data_dir / f"{split}.jsonl"
     if not path.exists():
         raise FileNotFoundError(f"{path}: no such split; generate the dataset with `ecqa data generate`")
     rng = random.Random(f"{seed}:{split}")
-    examples = [parse_example(r) for r in _take(read_jsonl(path), parse_n, rng)]
+    questions = read_jsonl(path)
+    examples = [parse_example(r) for r in _take(questions, parse_n, rng)]
     if perceive_n != 0:
         ppath = data_dir / "perception" / f"{split}.jsonl"
         if not ppath.exists():
             raise FileNotFoundError(f"{ppath}: no such perception split")
         examples += [perceive_example(r) for r in _take(read_jsonl(ppath), perceive_n, rng)]
+    if perceive_from_questions != 0:
+        # its own seeded order, so that adding these pairs leaves the other samples as they were
+        own = random.Random(f"{seed}:{split}:perceive-from-questions")
+        pairs = perception_pairs_from_patterns(_take(questions, None, own))
+        examples += [perceive_example(r) for r in pairs[:perceive_from_questions]]
     rng.shuffle(examples)
     return examples

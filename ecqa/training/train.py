@@ -26,7 +26,7 @@ from typing import Literal
 import yaml
 
 from ecqa.config import ConfigError, load_config, to_dict
-from ecqa.io import atomic_write_text
+from ecqa.io import atomic_savefig, atomic_write_text
 
 
 @dataclass
@@ -46,6 +46,7 @@ class DataSection:
     dir: Path = Path("data/ecqa")            # from `ecqa data generate`
     parse_examples: int | None = None        # training questions to use (null: all)
     perceive_examples: int | None = None     # perception pairs to mix in (null: all, 0: none)
+    perceive_from_questions: int | None = 0  # more pairs, from the questions' attribute targets (null: all)
     val_parse_examples: int | None = 200     # for the validation loss
     val_perceive_examples: int | None = 50
 
@@ -204,9 +205,7 @@ def plot_loss(run: Path) -> Path | None:
     ax.legend()
     fig.tight_layout()
     out = Path(run) / "loss.png"
-    tmp = out.with_name(".loss.png.tmp")
-    fig.savefig(tmp, dpi=110, format="png")
-    os.replace(tmp, out)
+    atomic_savefig(fig, out, dpi=110)
     return out
 
 
@@ -335,7 +334,8 @@ def _datasets(cfg: TrainConfig):
 
     d = cfg.data
     keep = ("prompt", "completion")
-    train = load_examples(d.dir, "train", d.parse_examples, d.perceive_examples, cfg.train.seed)
+    train = load_examples(d.dir, "train", d.parse_examples, d.perceive_examples, cfg.train.seed,
+                          d.perceive_from_questions)
     train_ds = Dataset.from_list([{k: e[k] for k in keep} for e in train])
     val_ds = None
     if cfg.train.eval_steps > 0:

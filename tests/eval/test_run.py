@@ -52,3 +52,19 @@ def test_limit_takes_the_first_rows():
     parse_rows, perc_rows, _ = load_rows(REGRESSION, limit=5)
     assert [r["id"] for r in parse_rows] == [json.loads(line)["id"] for line in REGRESSION.read_text().splitlines()[:5]]
     assert len(perc_rows) <= 5
+
+
+@pytest.mark.slow
+@pytest.mark.llama
+def test_a_gguf_file_is_evaluated_with_llama_cpp(tiny_qwen2_dir, tmp_path):
+    from ecqa.cli import main
+    from ecqa.export.convert import export
+
+    export(tiny_qwen2_dir, tmp_path / "export", "f32", ["Q8_0"], progress=False)
+    gguf = next((tmp_path / "export").glob("*-Q8_0.gguf"))
+    assert main(["eval", "--model", str(gguf), "--limit", "6", "--threads", "1", "--quiet"]) == 0
+    report = gguf.with_suffix(".eval") / "regression" / "eval.json"
+    result = json.loads(report.read_text())
+    assert result["meta"]["engine"] == "llama.cpp" and result["meta"]["questions"] == 6
+    assert len(result["predictions"]["parse"]) == 6
+    assert main(["eval", "--model", str(tmp_path / "missing.gguf"), "--limit", "1"]) == 2

@@ -6,7 +6,8 @@ smollm2-135m-lora-cpu-short:
   config: configs/train/smollm2-135m-lora-cpu.yaml
   # one thread: half the speed of two on an idle 2-core machine, but when anything else competes
   # for the cores two OpenMP threads spin-wait on each other (measured: 25 s a step instead of 2.3)
-  overrides: [train.max_steps=100, data.parse_examples=1400, data.perceive_examples=200, train.save_steps=1000,
+  overrides: [train.max_steps=100, data.parse_examples=1400, data.perceive_examples=200, data.perceive_from_questions=0,
+              train.save_steps=1000,
               train.threads=1]
   # measured 2026-12-14 on this machine (2 cores, torch 2.13.0 CPU): 100 steps in 460 s, then
   # exact 58.5% (test 61.3, unseen phrasing 54.8, unseen vocab 56.5), valid 97.2%, target 89.0%,

@@ -1,0 +1,94 @@
+"""Greedy generation with llama.cpp (llama-cpp-python) over a GGUF file: the engine the edge
+device runs, behind the same ``.name`` / ``.generate(conversations)`` as ``HFGenerator``, so
+``ecqa.eval.run.evaluate`` scores a GGUF exactly as it scores a HF model.
+
+    gen = LlamaCppGenerator("exports/smollm2/smollm2-135m-lora-cpu-Q4_K_M.gguf")
+    result = evaluate(gen, parse_rows, perc_rows)
+
+The prompt is the chat template stored in the GGUF, rendered the way transformers renders it
+(jinja2 sandbox, trim_blocks and lstrip_blocks, loop controls), then tokenized with special
+tokens parsed and nothing added: exactly the ids ``apply_chat_template`` gives. Generation is
+greedy and stops at the end-of-turn token.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+
+
+class LlamaCppGenerator:
+    def __init__(self, path: str | Path, n_ctx: int = 512, n_threads: int | None = None,
+                 lora_path: str | Path | None = None, max_tokens: int = 64):
+        from llama_cpp import Llama
+
+        path = Path(path)
+        if not path.is_file():
+            raise FileNotFoundError(f"{path}: no such GGUF file")
+        if lora_path is not None and not Path(lora_path).is_file():
+            raise FileNotFoundError(f"{lora_path}: no such GGUF LoRA file")
+        self.name = str(path) if lora_path is None else f"{path}+{lora_path}"
+        self.max_tokens = max_tokens
+        # Default half the cores, for the prompt too (llama-cpp-python would take all of them
+        # there). More threads than free cores is far slower, not faster: llama.cpp's threads
+        # spin while they wait, and on a busy 2-core machine 2 threads were 40x slower than 1.
+        n_threads = n_threads or max(1, (os.cpu_count() or 2) // 2)
+        self.llm = Llama(model_path=str(path), n_ctx=n_ctx, n_threads=n_threads, n_threads_batch=n_threads, n_batch=n_ctx,
+                         lora_path=str(lora_path) if lora_path else None, verbose=False)
+        meta = self.llm.metadata
+        source = meta.get("tokenizer.chat_template")
+        if not source:
+            raise ValueError(f"{path}: the GGUF carries no chat template (tokenizer.chat_template)")
+        self.template = _compile(source)
+        self.special = {role: self._text(meta.get(f"tokenizer.ggml.{role}_token_id")) for role in ("bos", "eos")}
+        eot = meta.get("tokenizer.ggml.eot_token_id")
+        self.stop = [t for t in {self._text(eot), self.special["eos"]} if t]
+        self.finish_reasons: list[str] = []  # "stop" or "length", one per conversation of the last call
+
+    def _text(self, token_id: str | None) -> str | None:
+        if token_id is None:
+            return None
+        return self.llm.detokenize([int(token_id)], special=True).decode("utf-8", errors="replace")
+
+    def render(self, messages: list[dict]) -> str:
+        return self.template.render(messages=messages, add_generation_prompt=True,
+                                    bos_token=self.special["bos"] or "", eos_token=self.special["eos"] or "")
+
+    def prompt_tokens(self, messages: list[dict]) -> list[int]:
+        return self.llm.tokenize(self.render(messages).encode("utf-8"), add_bos=False, special=True)
+
+    def generate(self, conversations: list[list[dict]], progress=None) -> list[str]:
+        out, self.finish_reasons = [], []
+        for messages in conversations:
+            # temperature 0 is llama-cpp-python's greedy sampler; the penalties are off so that
+            # nothing but the logits decides, as in HF's do_sample=False.
+            result = self.llm.create_completion(self.prompt_tokens(messages), max_tokens=self.max_tokens,
+                                                temperature=0.0, top_k=1, top_p=1.0, min_p=0.0, repeat_penalty=1.0,
+                                                stop=self.stop)
+            choice = result["choices"][0]
+            out.append(choice["text"].strip())
+            self.finish_reasons.append(choice["finish_reason"])
+            if progress is not None:
+                progress.update(1)
+        return out
+
+    def close(self) -> None:
+        self.llm.close()
+
+
+def _compile(source: str):
+    """A chat template compiled as transformers compiles it, so both render the same text."""
+    from jinja2.ext import loopcontrols
+    from jinja2.sandbox import ImmutableSandboxedEnvironment
+
+    def raise_exception(message):
+        raise ValueError(f"chat template: {message}")
+
+    def tojson(value, ensure_ascii=False, indent=None, separators=None, sort_keys=False):
+        return json.dumps(value, ensure_ascii=ensure_ascii, indent=indent, separators=separators, sort_keys=sort_keys)
+
+    env = ImmutableSandboxedEnvironment(trim_blocks=True, lstrip_blocks=True, extensions=[loopcontrols])
+    env.globals["raise_exception"] = raise_exception
+    env.filters["tojson"] = tojson
+    return env.from_string(source)

@@ -1,0 +1,172 @@
+"""Fidelity: the exported GGUF computes what the HF model computes, in both engines that read it."""
+
+from __future__ import annotations
+
+import pytest
+from conftest import REPO
+from export_helpers import (
+    chat_ids,
+    exported,
+    gguf_of,
+    hf_last_logits,
+    hf_last_logits_batch,
+    llama,
+    llama_last_logits,
+    regression_rows,
+    rel_l2,
+    smollm2_export,
+    tiny_export,
+)
+
+from ecqa.eval.gguf import LlamaCppGenerator
+
+TRAINED_MERGED = REPO / "checkpoints/runs/smollm2-135m-lora-cpu/merged"
+
+
+@pytest.fixture(scope="module")
+def tiny(tmp_path_factory, tiny_qwen2_dir):
+    return tiny_export(tmp_path_factory, tiny_qwen2_dir)
+
+
+@pytest.fixture(scope="module")
+def smollm2(tmp_path_factory, smollm2_dir):
+    return smollm2_export(tmp_path_factory, smollm2_dir)
+
+
+@pytest.mark.llama
+@pytest.mark.slow
+@pytest.mark.parametrize("model, outtype", [("smollm2", "f16"), ("tiny", "f16"), ("tiny", "f32")])
+def test_next_token_logits_match_hf_on_50_prompts(model, outtype, request, tmp_path_factory, smollm2_dir, tiny_qwen2_dir):
+    import torch
+    from transformers import AutoModelForCausalLM, AutoTokenizer
+
+    out, manifest = request.getfixturevalue(model)
+    if model == "tiny" and outtype == "f16":
+        out, manifest = exported(tmp_path_factory, tiny_qwen2_dir, "f16")
+    model_dir = smollm2_dir if model == "smollm2" else tiny_qwen2_dir
+    tok = AutoTokenizer.from_pretrained(model_dir)
+    hf = AutoModelForCausalLM.from_pretrained(model_dir, dtype=torch.float32).eval()
+    prompts = [chat_ids(tok, r["question"]) for r in regression_rows(50)]
+    want = hf_last_logits_batch(hf, prompts, tok.pad_token_id)
+    with llama(gguf_of(out, manifest, outtype), n_ctx=256, logits_all=True) as llm:
+        pairs = [(llama_last_logits(llm, ids), w) for ids, w in zip(prompts, want)]
+    errors = [rel_l2(got, want) for got, want in pairs]
+    assert len(errors) == 50
+    assert max(errors) <= 1e-2, f"max relative L2 {max(errors):.2e}"
+    assert [int(g.argmax()) for g, _ in pairs] == [int(w.argmax()) for _, w in pairs]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("model, outtype, tolerance", [("tiny", "f32", 1e-5), ("smollm2", "f16", 1e-2)])
+def test_the_gguf_loads_in_transformers(model, outtype, tolerance, request, smollm2_dir, tiny_qwen2_dir):
+    """transformers reads the file on its own (dequantizing, undoing Llama's q/k reordering) and
+    gets the original model back, tokenizer included."""
+    import torch
+    from transformers import AutoModelForCausalLM, AutoTokenizer
+
+    out, manifest = request.getfixturevalue(model)
+    path = gguf_of(out, manifest, outtype)
+    model_dir = smollm2_dir if model == "smollm2" else tiny_qwen2_dir
+    back = AutoModelForCausalLM.from_pretrained(str(out), gguf_file=path.name, dtype=torch.float32).eval()
+    tok = AutoTokenizer.from_pretrained(model_dir)
+    hf = AutoModelForCausalLM.from_pretrained(model_dir, dtype=torch.float32).eval()
+    for r in regression_rows(3):
+        ids = chat_ids(tok, r["question"])
+        assert rel_l2(hf_last_logits(back, ids), hf_last_logits(hf, ids)) < tolerance
+    if model == "smollm2":  # transformers rebuilds 152k-token tokenizers slowly; the 49k one shows the same
+        back_tok = AutoTokenizer.from_pretrained(str(out), gguf_file=path.name)
+        questions = [r["question"] for r in regression_rows(200)]
+        assert [back_tok.encode(q, add_special_tokens=False) for q in questions] == \
+            [tok.encode(q, add_special_tokens=False) for q in questions]
+
+
+@pytest.mark.llama
+def test_prompts_render_and_tokenize_exactly_as_hf(tiny, smollm2, tiny_qwen2_dir, smollm2_dir):
+    from transformers import AutoTokenizer
+
+    from ecqa.prompts import parse_messages, perceive_messages
+
+    rows = regression_rows()
+    for (out, manifest), outtype, model_dir in ((tiny, "f32", tiny_qwen2_dir), (smollm2, "f16", smollm2_dir)):
+        tok = AutoTokenizer.from_pretrained(model_dir)
+        gen = LlamaCppGenerator(gguf_of(out, manifest, outtype), n_threads=1)
+        try:
+            convs = [parse_messages(r["question"]) for r in rows] + [perceive_messages("color", "mug"),
+                                                                     [{"role": "user", "content": "no system turn"}]]
+            text = [c for c in convs if gen.render(c) != tok.apply_chat_template(c, add_generation_prompt=True, tokenize=False)]
+            ids = [c for c in convs[:50] if gen.prompt_tokens(c) != tok.apply_chat_template(
+                c, add_generation_prompt=True, tokenize=True, return_dict=False)]
+        finally:
+            gen.close()
+        assert not text and not ids, (model_dir.name, text[:1], ids[:1])
+
+
+@pytest.mark.llama
+@pytest.mark.slow
+def test_greedy_generation_stops_where_hf_stops(smollm2, smollm2_dir):
+    """The instruct model's short answers end with <|im_end|>: llama.cpp must stop there too
+    (eos/eot in the metadata), with the same text, not run on to max_tokens."""
+    from ecqa.eval.run import HFGenerator
+
+    convs = [[{"role": "user", "content": q}] for q in (
+        "Reply with one word: yes or no. Is the sky blue?", "What is 2+2? Answer with the number only.")]
+    want = HFGenerator(smollm2_dir, batch_size=1).generate(convs)
+    out, manifest = smollm2
+    gen = LlamaCppGenerator(gguf_of(out, manifest, "f16"), n_threads=1)
+    try:
+        got = gen.generate(convs)
+        assert gen.finish_reasons == ["stop"] * 2
+    finally:
+        gen.close()
+    assert got == want == ["No", "2 + 2 = 4"]
+    assert all("<|im_end|>" not in g and g for g in got)
+
+
+@pytest.mark.llama
+@pytest.mark.slow
+@pytest.mark.skipif(not (TRAINED_MERGED / "config.json").exists(), reason="no merged SmolLM2 run (ecqa merge RUN)")
+def test_the_trained_model_stops_at_the_end_of_each_pattern(tmp_path_factory):
+    from ecqa.eval.run import HFGenerator
+    from ecqa.pattern import PatternError, parse
+    from ecqa.prompts import parse_messages
+
+    out, manifest = exported(tmp_path_factory, TRAINED_MERGED, "f16")
+    rows = regression_rows(16)
+    convs = [parse_messages(r["question"]) for r in rows]
+    want = HFGenerator(TRAINED_MERGED, batch_size=16).generate(convs)
+    gen = LlamaCppGenerator(gguf_of(out, manifest, "f16"), n_threads=1)
+    try:
+        got = gen.generate(convs)
+        assert gen.finish_reasons == ["stop"] * len(rows)  # no runaway output
+    finally:
+        gen.close()
+    assert sum(g == w for g, w in zip(got, want)) >= len(rows) - 1
+    valid = 0
+    for g in got:
+        try:
+            parse(g)
+            valid += 1
+        except PatternError:
+            pass
+    assert valid >= len(rows) * 0.8
+
+
+@pytest.mark.llama
+@pytest.mark.slow
+def test_exact_match_hf_vs_gguf_is_computed_and_q8_0_agrees(tiny, tiny_qwen2_dir):
+    """The fidelity benchmark's numbers on tiny-qwen2 (random weights: exact match is zero, so
+    the check is agreement): Q8_0 must give HF's text on at least 99% of the questions."""
+    from ecqa.export.fidelity import compare, format_table, gates
+
+    out, manifest = tiny
+    rows = regression_rows(100)
+    result = compare(tiny_qwen2_dir, {q: gguf_of(out, manifest, q) for q in ("Q8_0", "Q4_K_M")}, rows, n_threads=1)
+    assert result["questions"] == 100
+    for q in ("Q8_0", "Q4_K_M"):
+        g = result["gguf"][q]
+        assert 0.0 <= g["exact_match"] <= 1.0 and g["delta_points"] == pytest.approx(
+            100 * (g["exact_match"] - result["hf"]["exact_match"]), abs=0.01)
+        assert g["bytes"] == manifest["files"][g["file"]]["bytes"]
+    assert result["gguf"]["Q8_0"]["same_text_as_hf"] >= 0.99
+    assert set(gates(result)) == {"Q8_0", "Q4_K_M"}
+    assert "| Q8_0 |" in format_table(result)
