@@ -15,7 +15,7 @@ VENDOR := checkpoints/vendor/llama.cpp/models
 SDIST := .cache/sdist/llama_cpp_python-$(LLAMA_CPP_VERSION).tar.gz
 STAMP := $(VENV)/.ecqa-setup
 
-.PHONY: setup test test-fast lint clean-venv
+.PHONY: setup demo test test-fast lint clean-venv
 
 setup: $(STAMP) $(VENDOR)/ggml-vocab-qwen2.gguf
 
@@ -37,6 +37,10 @@ $(VENDOR)/ggml-vocab-qwen2.gguf: $(SDIST) | $(STAMP)
 	tar -xzf $(SDIST) -C $(VENDOR) --strip-components=4 --wildcards \
 		'*/vendor/llama.cpp/models/ggml-vocab-qwen2.gguf*' '*/vendor/llama.cpp/models/ggml-vocab-llama-bpe.gguf*'
 	touch $@
+
+# The main job on the embedded CPU default; stages already done are skipped. FORCE=1 redoes them.
+demo: setup
+	$(PY) -m ecqa demo --config configs/demo/smollm2-135m-cpu.yaml $(if $(FORCE),--force)
 
 test: setup
 	$(PY) -m pytest

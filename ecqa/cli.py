@@ -188,6 +188,19 @@ def make_parser() -> argparse.ArgumentParser:
     add_export_arguments(p)
     p.set_defaults(func=export_main)
 
+    from ecqa.planner.ask import add_ask_arguments, ask_main
+    from ecqa.planner.bench import add_bench_e2e_arguments, bench_e2e_main
+
+    p = sub.add_parser("ask", help="answer a question in a home: parse, plan, move, observe (prints the trace)")
+    add_ask_arguments(p)
+    p.set_defaults(func=ask_main)
+
+    bench = sub.add_parser("bench", help="benchmarks that print a table and write JSON").add_subparsers(
+        dest="action", required=True)
+    p = bench.add_parser("e2e", help="both planners over the test homes: answer accuracy, LLM-Match, moves")
+    add_bench_e2e_arguments(p)
+    p.set_defaults(func=bench_e2e_main)
+
     p = sub.add_parser("demo", help="the main job: every stage on the embedded default (make demo)")
     p.add_argument("--config", default="configs/demo/smollm2-135m-cpu.yaml")
     p.add_argument("--force", action="store_true", help="redo every stage")

@@ -1,0 +1,16 @@
+# The main job on the embedded CPU default: SmolLM2-135M, LoRA, GGUF Q8_0 and Q4_K_M, served on loopback.
+#   make demo                  (sets up .venv first; FORCE=1 redoes every stage)
+#   ecqa demo --config configs/demo/smollm2-135m-cpu.yaml [--force]
+# Override any key: ecqa demo --config configs/demo/smollm2-135m-cpu.yaml questions=3
+out: checkpoints/demo
+base_model: smollm2-135m
+data_config: configs/data/ecqa.yaml
+data_dir: data/ecqa
+train_config: configs/train/smollm2-135m-lora-cpu.yaml
+regression: data/eval/regression.jsonl
+outtype: f16              # the quantizer's input; also what the fidelity gate compares against
+quants: [Q8_0, Q4_K_M]    # the Jetson Orin profile (configs/export/orin.yaml)
+serve_quant: Q4_K_M       # configs/serve/demo.yaml serves this file
+threads: 2
+scene: test-00000
+questions: 6

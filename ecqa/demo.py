@@ -1,0 +1,226 @@
+"""The main job, end to end on the embedded default: ``make demo`` runs this.
+
+    ecqa demo --config configs/demo/smollm2-135m-cpu.yaml [--force]
+
+Stages, each a call to the function behind its own ``ecqa`` command, in this order: prepare the
+base model, generate the dataset, LoRA-train, merge, evaluate the merged model on the
+regression set, export GGUF and quantize, evaluate each GGUF on the regression set, serve the
+Q4_K_M file on loopback, plan answers for a few questions of a sample home through the server,
+then print one summary table and stop the server. A stage whose output is already there is
+skipped, so a second run takes seconds; ``--force`` redoes every stage. What each stage took
+goes to ``OUT/demo.json`` next to its outputs.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from ecqa.config import load_config
+
+
+@dataclass
+class DemoConfig:
+    out: Path = Path("checkpoints/demo")                       # adapter, merged model, GGUFs, reports
+    base_model: str = "smollm2-135m"                           # a name of `ecqa model list`
+    data_config: Path = Path("configs/data/ecqa.yaml")
+    data_dir: Path = Path("data/ecqa")                         # generated once, shared with `ecqa train`
+    data_overrides: list[str] = field(default_factory=list)
+    train_config: Path = Path("configs/train/smollm2-135m-lora-cpu.yaml")
+    train_overrides: list[str] = field(default_factory=list)  # output_dir and data.dir are set by the demo
+    regression: Path = Path("data/eval/regression.jsonl")
+    eval_limit: int | None = None                              # only the first N regression questions (CI)
+    outtype: str = "f16"                                       # the converter's type, the quantizer's input
+    quants: list[str] = field(default_factory=lambda: ["Q8_0", "Q4_K_M"])
+    serve_quant: str = "Q4_K_M"                                # the file the server and the planner use
+    threads: int = 2                                           # llama.cpp threads (eval, server)
+    scene: str = "test-00000"                                  # the sample home, under DATA_DIR/homes
+    questions: int = 6                                         # test questions of that home, of different families
+    port: int = 0                                              # 0: a free port on 127.0.0.1
+
+    def validate(self) -> None:
+        from ecqa.export.quantize import parse_quants
+
+        self.quants = parse_quants(self.quants)
+        if self.serve_quant not in self.quants:
+            raise ValueError(f"serve_quant {self.serve_quant} is not among quants {self.quants}")
+        if self.questions < 1:
+            raise ValueError("questions must be at least 1")
+
+
+@dataclass
+class Paths:
+    out: Path
+
+    @property
+    def run(self) -> Path:
+        return self.out / "run"
+
+    @property
+    def merged(self) -> Path:
+        return self.out / "merged"
+
+    @property
+    def export(self) -> Path:
+        return self.out / "export"
+
+    def eval(self, name: str) -> Path:
+        return self.out / "eval" / name
+
+    def gguf(self, type_: str) -> Path:
+        return self.export / f"ecqa-{type_}.gguf"
+
+
+# ------------------------------------------------------------------------------------------
+# The stages: each returns what the summary shows; `done` says whether its outputs are there.
+
+
+def _prepare(cfg: DemoConfig, p: Paths) -> dict:
+    from ecqa.training.models import BASE_DIR, prepare
+
+    return {"path": str(prepare(cfg.base_model, out=BASE_DIR / cfg.base_model))}
+
+
+def _prepared(cfg: DemoConfig, p: Paths) -> bool:
+    from ecqa.training.models import BASE_DIR, is_prepared
+
+    return is_prepared(BASE_DIR / cfg.base_model)
+
+
+def _data(cfg: DemoConfig, p: Paths, force: bool) -> dict:
+    from ecqa.datagen.generate import generate, load_data_config
+
+    manifest = generate(load_data_config(cfg.data_config, cfg.data_overrides), cfg.data_dir, force=force)
+    return {"counts": manifest["counts"]}
+
+
+def _train_config(cfg: DemoConfig, p: Paths):
+    from ecqa.training.train import load_train_config
+
+    return load_train_config(cfg.train_config, [*cfg.train_overrides, f"train.output_dir={p.run}",
+                                                f"data.dir={cfg.data_dir}"])
+
+
+def _train(cfg: DemoConfig, p: Paths, force: bool) -> dict:
+    from ecqa.training.train import train
+
+    run = train(_train_config(cfg, p), force=force)
+    summary = json.loads((run / "train.json").read_text())
+    return {k: summary.get(k) for k in ("steps", "examples", "tokens_non_padding", "tokens_per_second")}
+
+
+def _merge(cfg: DemoConfig, p: Paths, force: bool) -> dict:
+    from ecqa.training.merge import merge
+
+    return {"path": str(merge(p.run, out=p.merged, force=force))}
+
+
+def _eval(model: Path, out: Path, cfg: DemoConfig) -> dict:
+    from ecqa.eval.run import run_eval
+
+    result = run_eval(model, cfg.regression, out=out, limit=cfg.eval_limit, threads=cfg.threads)
+    return _scores(result)
+
+
+def _scores(result: dict) -> dict:
+    o = result["parse"]["overall"]
+    return {"exact_match": o["exact_match"], "valid": o["valid"], "target_accuracy": o["target_accuracy"],
+            "perception": result["perception"]["accuracy"] if result.get("perception") else None,
+            "questions": result["meta"]["questions"], "seconds": result["meta"]["seconds"]}
+
+
+def _evaluated(out: Path) -> bool:
+    return (out / "eval.json").exists()
+
+
+def _export(cfg: DemoConfig, p: Paths, force: bool) -> dict:
+    from ecqa.export.convert import export
+
+    manifest = export(p.merged, p.export, cfg.outtype, cfg.quants, force=force, name="ecqa", threads=cfg.threads)
+    return {"files": {name: {"type": r["type"], "mib": round(r["bytes"] / 2**20, 1),
+                             "bits_per_weight": round(r["bits_per_weight"], 2)} for name, r in manifest["files"].items()}}
+
+
+def _exported(cfg: DemoConfig, p: Paths) -> bool:
+    return (p.export / "manifest.json").exists() and all(p.gguf(q).exists() for q in cfg.quants)
+
+
+# ------------------------------------------------------------------------------------------
+# The driver
+
+
+def run_demo(cfg: DemoConfig, force: bool = False, log: Callable[[str], None] = print) -> dict:
+    """Run every stage (skipping those already done unless ``force``); return the summary."""
+    cfg.validate()
+    p = Paths(cfg.out)
+    cfg.out.mkdir(parents=True, exist_ok=True)
+    stages: list[tuple[str, Callable[[], bool], Callable[[], dict]]] = [
+        ("prepare", lambda: _prepared(cfg, p), lambda: _prepare(cfg, p)),
+        ("data", lambda: (cfg.data_dir / "manifest.json").exists(), lambda: _data(cfg, p, force)),
+        ("train", lambda: (p.run / "adapter" / "adapter_config.json").exists(), lambda: _train(cfg, p, force)),
+        ("merge", lambda: (p.merged / "merge.json").exists(), lambda: _merge(cfg, p, force)),
+        ("eval hf", lambda: _evaluated(p.eval("hf")), lambda: _eval(p.merged, p.eval("hf"), cfg)),
+        ("export", lambda: _exported(cfg, p), lambda: _export(cfg, p, force)),
+        *[(f"eval {q}", (lambda q=q: _evaluated(p.eval(q))), (lambda q=q: _eval(p.gguf(q), p.eval(q), cfg)))
+          for q in cfg.quants],
+    ]
+    record_path = cfg.out / "demo.json"
+    record = json.loads(record_path.read_text()) if record_path.exists() and not force else {"stages": {}}
+    for name, done, run in stages:
+        if done() and not force:
+            log(f"[{name}] done before, skipped")
+            record["stages"].setdefault(name, {})["skipped"] = True
+            continue
+        log(f"[{name}] ...")
+        t0 = time.perf_counter()
+        result = run()
+        seconds = round(time.perf_counter() - t0, 1)
+        record["stages"][name] = {"seconds": seconds, "skipped": False, **result}
+        log(f"[{name}] {seconds} s")
+        _save(record_path, record)
+    record["summary"] = summary(cfg, p, record)
+    _save(record_path, record)
+    log(format_summary(record))
+    return record
+
+
+def summary(cfg: DemoConfig, p: Paths, record: dict) -> dict:
+    """Accuracy per stage (from the reports on disk, so skipped stages count too) and sizes."""
+    rows = {}
+    for name in ["hf", *cfg.quants]:
+        path = p.eval(name) / "eval.json"
+        if path.exists():
+            rows[name] = _scores(json.loads(path.read_text()))
+    sizes = {}
+    if (p.export / "manifest.json").exists():
+        files = json.loads((p.export / "manifest.json").read_text())["files"]
+        sizes = {r["type"]: round(r["bytes"] / 2**20, 1) for r in files.values() if r["kind"] == "model"}
+    return {"accuracy": rows, "size_mib": sizes,
+            "stage_seconds": {k: v.get("seconds") for k, v in record["stages"].items()}}
+
+
+def format_summary(record: dict) -> str:
+    s = record["summary"]
+    lines = ["", "| model | exact match | valid | target | perception | size (MiB) | eval (s) |",
+             "|---|---|---|---|---|---|---|"]
+    for name, r in s["accuracy"].items():
+        size = s["size_mib"].get(name, "") if name != "hf" else ""
+        perc = f"{r['perception']:.1%}" if r["perception"] is not None else "-"
+        lines.append(f"| {name} | {r['exact_match']:.1%} | {r['valid']:.1%} | {r['target_accuracy']:.1%} | {perc} "
+                     f"| {size} | {r['seconds']} |")
+    lines += ["", "| stage | seconds |", "|---|---|"]
+    lines += [f"| {k} | {v if v is not None else '-'} |" for k, v in s["stage_seconds"].items()]
+    return "\n".join(lines)
+
+
+def _save(path: Path, record: dict) -> None:
+    from ecqa.io import atomic_write_text
+
+    atomic_write_text(path, json.dumps(record, indent=2) + "\n")
+
+
+def load_demo_config(path: str | Path | None, overrides=()) -> DemoConfig:
+    return load_config(DemoConfig, path, overrides)

@@ -1,0 +1,328 @@
+"""``ecqa bench e2e``: both planners over the generated test homes, end to end.
+
+For each parser (the gold patterns, always: the upper bound; the real server through
+``ecqa.client`` when a URL is given) and each planner (sequential, one-step), every question of
+the chosen splits is answered in a simulated home of its scene. Reported per parser and
+planner, overall, per group and per family: answer accuracy (normalised match), LLM-Match
+(OpenEQA's 1-5 judge, as a percentage: mean of (score - 1) / 4), moves and looks per question.
+
+LLM-Match needs a judge model: any OpenAI-compatible endpoint (``judge.url``). Without one the
+score comes from an offline matcher that gives 5 to a normalised match and 1 otherwise; every
+output says which judge scored it.
+
+Writes ``OUT/e2e.json`` and ``OUT/e2e.png`` and prints a table.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import re
+import sys
+import time
+from collections import defaultdict
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from ecqa.planner.answers import answers_match
+
+GROUPS = ("eqa", "template", "multi_step", "small_object", "people", "floor")
+# Lan et al. (TCSVT 2025), LLM-Match: their planner against one-shot planning.
+PAPER = {"template": {"sequential": 66.8, "one-step": 59.1}, "multi_step": {"sequential": 62.0, "one-step": 52.6}}
+
+# OpenEQA's LLM-Match prompt (facebookresearch/open-eqa, prompts/mmbench.txt, after MMBench).
+JUDGE_PROMPT = """You are an AI assistant who will help me to evaluate the response given the question and the correct answer.
+To mark a response, you should output a single integer between 1 and 5 (including 1, 5).
+5 means that the response perfectly matches the answer.
+1 means that the response is completely different from the answer.
+
+Example 1:
+Question: Is it overcast?
+Answer: no
+Response: yes
+Your mark: 1
+
+Example 2:
+Question: Who is standing at the table?
+Answer: woman
+Response: Jessica
+Your mark: 3
+
+Example 3:
+Question: Are there drapes to the right of the bed?
+Answer: yes
+Response: yes
+Your mark: 5
+
+Your Turn:
+Question: {question}
+Answer: {answer}
+Response: {prediction}
+"""
+OFFLINE_JUDGE = "offline matcher (normalised exact match -> 5, else 1; not an LLM judge)"
+
+
+@dataclass
+class JudgeConfig:
+    url: str | None = None  # an OpenAI-compatible base URL ("http://host:8000/v1"); None: the offline matcher
+    model: str = "gpt-4o-mini"
+    api_key_env: str = "OPENAI_API_KEY"  # the environment variable holding the key (none needed locally)
+    timeout_s: float = 60.0
+
+
+@dataclass
+class E2EConfig:
+    data: Path = Path("data/ecqa")  # a generated dataset: SPLIT.jsonl and homes/
+    splits: list[str] = field(default_factory=lambda: ["test"])
+    limit: int = 0  # questions per split (the first N); 0: all
+    server: str | None = None  # an ECQA server URL: also run the real parser (the gold one always runs)
+    planners: list[str] = field(default_factory=lambda: ["sequential", "one-step"])
+    seed: int = 0  # occlusion draws of the simulated homes
+    visibility: float = 0.7  # chance that a small thing on or under furniture is seen from the room
+    budget: int = 40  # looks per question
+    judge: JudgeConfig = field(default_factory=JudgeConfig)
+    out: Path = Path("benchmarks/results/e2e")
+
+    def validate(self) -> None:
+        from ecqa.planner.plan import PLANNERS
+
+        for p in self.planners:
+            if p not in PLANNERS:
+                raise ValueError(f"planners: unknown planner {p!r}; known: {sorted(PLANNERS)}")
+        if not self.splits:
+            raise ValueError("splits: name at least one split")
+        if not 0.0 <= self.visibility <= 1.0:
+            raise ValueError(f"visibility: {self.visibility} is not a probability")
+        if self.limit < 0 or self.budget < 1:
+            raise ValueError("limit must be >= 0 and budget >= 1")
+
+
+# ---------------------------------------------------------------------------------------------
+# Judges
+# ---------------------------------------------------------------------------------------------
+class OfflineJudge:
+    label = OFFLINE_JUDGE
+
+    def score(self, question: str, answer: str, prediction: str) -> int:
+        return 5 if answers_match(prediction, answer) else 1
+
+
+class LLMJudge:
+    """OpenEQA's prompt through an OpenAI-compatible chat endpoint (httpx, temperature 0)."""
+
+    def __init__(self, cfg: JudgeConfig):
+        import httpx
+
+        key = os.environ.get(cfg.api_key_env, "")
+        self.client = httpx.Client(base_url=cfg.url.rstrip("/"), timeout=cfg.timeout_s,
+                                   headers={"Authorization": f"Bearer {key}"} if key else {})
+        self.model = cfg.model
+        self.label = f"LLM judge {cfg.model} at {cfg.url}"
+
+    def score(self, question: str, answer: str, prediction: str) -> int:
+        prompt = JUDGE_PROMPT.format(question=question, answer=answer, prediction=prediction)
+        r = self.client.post("/chat/completions", json={
+            "model": self.model, "temperature": 0, "max_tokens": 8,
+            "messages": [{"role": "user", "content": prompt}]})
+        r.raise_for_status()
+        text = r.json()["choices"][0]["message"]["content"]
+        m = re.search(r"[1-5]", text)
+        if not m:
+            raise ValueError(f"the judge answered {text!r}, not a mark 1-5")
+        return int(m.group())
+
+
+def make_judge(cfg: JudgeConfig):
+    return LLMJudge(cfg) if cfg.url else OfflineJudge()
+
+
+# ---------------------------------------------------------------------------------------------
+# The run
+# ---------------------------------------------------------------------------------------------
+def _parsers(cfg: E2EConfig, rows: list[dict]) -> dict[str, Any]:
+    from ecqa.planner.parsers import GoldParser
+
+    parsers: dict[str, Any] = {"gold": GoldParser.from_rows(rows)}
+    if cfg.server:
+        from ecqa.client import ECQAClient  # only with a server: the planner stays light without it
+
+        parsers["server"] = ECQAClient(cfg.server)
+    return parsers
+
+
+def _summary(records: list[dict]) -> dict[str, Any]:
+    n = len(records)
+    if not n:
+        return {"n": 0}
+    return {"n": n,
+            "accuracy": round(100 * sum(r["correct"] for r in records) / n, 2),
+            "llm_match": round(100 * sum((r["score"] - 1) / 4 for r in records) / n, 2),
+            "moves": round(sum(r["moves"] for r in records) / n, 3),
+            "observations": round(sum(r["observations"] for r in records) / n, 3),
+            "found": round(100 * sum(r["found"] for r in records) / n, 2),
+            "errors": sum(r["error"] is not None for r in records)}
+
+
+def run_e2e(cfg: E2EConfig, progress: bool = False, write: bool = True) -> dict[str, Any]:
+    """Run the benchmark; returns (and writes) the results."""
+    from ecqa.config import to_dict
+    from ecqa.io import read_jsonl
+    from ecqa.planner.plan import PLANNERS
+    from ecqa.planner.scene import load_scene
+    from ecqa.planner.sim import SimulatedHome
+
+    t0 = time.time()
+    rows: list[dict] = []
+    for split in cfg.splits:
+        path = Path(cfg.data) / f"{split}.jsonl"
+        if not path.exists():
+            raise FileNotFoundError(f"{path}: no such split (generate the dataset: ecqa data generate)")
+        part = read_jsonl(path)
+        rows += part[:cfg.limit] if cfg.limit else part
+    scenes = {s: load_scene(Path(cfg.data) / "homes" / f"{s}.json") for s in sorted({r["scene_id"] for r in rows})}
+    maps = {s: g.known() for s, g in scenes.items()}
+    judge = make_judge(cfg.judge)
+    records: dict[str, dict[str, list[dict]]] = defaultdict(lambda: defaultdict(list))
+    examples: dict[str, list[dict]] = {}
+    for parser_name, parser in _parsers(cfg, rows).items():
+        for planner_name in cfg.planners:
+            for i, r in enumerate(rows):
+                sim = SimulatedHome(scenes[r["scene_id"]], seed=cfg.seed, visibility=cfg.visibility)
+                planner = PLANNERS[planner_name](maps[r["scene_id"]], sim, parser, cfg.budget)
+                error = None
+                try:
+                    trace = planner.run(r["question"])
+                    answer, moves, looks, found = trace.answer, trace.moves, trace.observations, trace.found
+                except Exception as e:  # noqa: BLE001 - a failed parse is a wrong answer, and counted
+                    error = f"{type(e).__name__}: {e}"
+                    answer, moves, looks, found = f"error: {error}", sim.moves, sim.observations, False
+                rec = {"id": r["id"], "family": r["family"], "group": r["group"], "split": r["split"],
+                       "answer": r["answer"], "predicted": answer, "correct": answers_match(answer, r["answer"]),
+                       "score": judge.score(r["question"], r["answer"], answer), "moves": moves,
+                       "observations": looks, "found": found, "error": error}
+                records[parser_name][planner_name].append(rec)
+                if progress and (i + 1) % 500 == 0:
+                    print(f"  {parser_name}/{planner_name}: {i + 1}/{len(rows)}", file=sys.stderr)
+            examples[f"{parser_name}/{planner_name}"] = [x for x in records[parser_name][planner_name]
+                                                         if not x["correct"]][:20]
+    results: dict[str, Any] = {}
+    for parser_name, by_planner in records.items():
+        results[parser_name] = {}
+        for planner_name, recs in by_planner.items():
+            by_group, by_family = defaultdict(list), defaultdict(list)
+            for x in recs:
+                by_group[x["group"]].append(x)
+                by_family[x["family"]].append(x)
+            results[parser_name][planner_name] = {
+                "overall": _summary(recs),
+                "groups": {g: _summary(by_group[g]) for g in GROUPS if g in by_group},
+                "families": {f: _summary(by_family[f]) for f in sorted(by_family)}}
+    out = {"benchmark": "e2e", "judge": judge.label, "config": to_dict(cfg), "questions": len(rows),
+           "homes": len(scenes), "seconds": round(time.time() - t0, 2), "results": results,
+           "paper_llm_match": PAPER, "wrong_examples": examples}
+    if write:
+        write_outputs(out, Path(cfg.out))
+    return out
+
+
+# ---------------------------------------------------------------------------------------------
+# Outputs
+# ---------------------------------------------------------------------------------------------
+def format_table(out: dict[str, Any]) -> str:
+    groups = [g for g in GROUPS if any(g in p["groups"] for r in out["results"].values() for p in r.values())]
+    head = f"{'parser/planner':22s} {'acc':>6s} {'LLM-M':>6s} {'moves':>6s} {'looks':>6s}  " + \
+        " ".join(f"{g[:10]:>10s}" for g in groups)
+    lines = [f"e2e: {out['questions']} questions in {out['homes']} homes; LLM-Match by {out['judge']}", head,
+             "-" * len(head)]
+    for parser_name, by_planner in out["results"].items():
+        for planner_name, res in by_planner.items():
+            o = res["overall"]
+            cells = " ".join(f"{res['groups'][g]['llm_match']:10.1f}" if g in res["groups"] else f"{'-':>10s}"
+                             for g in groups)
+            lines.append(f"{parser_name + '/' + planner_name:22s} {o['accuracy']:6.1f} {o['llm_match']:6.1f} "
+                         f"{o['moves']:6.2f} {o['observations']:6.2f}  {cells}")
+    lines.append("paper (LLM-Match, sequential vs one-step): " +
+                 "; ".join(f"{g} {v['sequential']} vs {v['one-step']}" for g, v in PAPER.items()))
+    return "\n".join(lines)
+
+
+def plot(out: dict[str, Any], path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from ecqa.io import atomic_savefig
+
+    series = [(f"{p}/{q}", res) for p, by in out["results"].items() for q, res in by.items()]
+    groups = [g for g in GROUPS if any(g in res["groups"] for _, res in series)]
+    fig, ax = plt.subplots(figsize=(1.6 * len(groups) + 2, 4))
+    width = 0.8 / max(1, len(series))
+    for k, (name, res) in enumerate(series):
+        xs = [i + k * width for i in range(len(groups))]
+        ax.bar(xs, [res["groups"].get(g, {}).get("llm_match", 0) for g in groups], width, label=name)
+    ax.set_xticks([i + width * (len(series) - 1) / 2 for i in range(len(groups))], groups)
+    ax.set_ylabel("LLM-Match")
+    ax.set_ylim(0, 100)
+    ax.set_title(f"e2e, {out['questions']} questions; LLM-Match by {out['judge'].split(' (')[0]}", fontsize=9)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    atomic_savefig(fig, path)
+    plt.close(fig)
+
+
+def write_outputs(out: dict[str, Any], directory: Path) -> None:
+    from ecqa.io import atomic_write_text
+
+    directory.mkdir(parents=True, exist_ok=True)
+    atomic_write_text(directory / "e2e.json", json.dumps(out, indent=2) + "\n")
+    plot(out, directory / "e2e.png")
+    out["paths"] = {"json": str(directory / "e2e.json"), "png": str(directory / "e2e.png")}
+
+
+# ---------------------------------------------------------------------------------------------
+# Command line
+# ---------------------------------------------------------------------------------------------
+def add_bench_e2e_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentParser:
+    parser.add_argument("--config", help="configs/bench/e2e.yaml (defaults < this file < flags)")
+    parser.add_argument("--server", help="an ECQA server URL: also run the real parser through ecqa.client")
+    parser.add_argument("--limit", type=int, help="the first N questions of each split")
+    parser.add_argument("--out", help="output directory (default benchmarks/results/e2e)")
+    parser.add_argument("--quiet", action="store_true", help="no progress lines")
+    parser.add_argument("--json", action="store_true", help="print the results as JSON instead of the table")
+    parser.add_argument("override", nargs="*", help="config overrides, key=value (visibility=0.5)")
+    return parser
+
+
+def load_e2e_config(args) -> E2EConfig:
+    from ecqa.config import load_config
+
+    cfg = load_config(E2EConfig, args.config, getattr(args, "override", None) or ())
+    if getattr(args, "server", None):
+        cfg.server = args.server
+    if getattr(args, "limit", None) is not None:
+        cfg.limit = args.limit
+    if getattr(args, "out", None):
+        cfg.out = Path(args.out)
+    cfg.validate()
+    return cfg
+
+
+def bench_e2e_main(args) -> int:
+    """``ecqa bench e2e``: 0 when the run finished, 2 for bad input (the reason on stderr)."""
+    from ecqa.config import ConfigError
+
+    try:
+        cfg = load_e2e_config(args)
+        out = run_e2e(cfg, progress=not getattr(args, "quiet", False))
+    except (ConfigError, FileNotFoundError, ValueError, ImportError) as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    if getattr(args, "json", False):
+        print(json.dumps({k: v for k, v in out.items() if k != "wrong_examples"}, indent=2))
+    else:
+        print(format_table(out))
+        print(f"wrote {out['paths']['json']} and {out['paths']['png']}")
+    return 0

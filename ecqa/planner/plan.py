@@ -1,0 +1,587 @@
+"""The planners: the sequential loop of the paper, and a one-step baseline.
+
+Sequential (Lan et al., TCSVT 2025): parse the question once, then take the pattern's steps as
+subgoals, coarse to fine. For each: plan (which node of the map, or where to look for a thing
+the map does not hold), move, observe, check the feedback (is the thing seen? do its
+qualifiers match?) and go on or try the next candidate. When a name fits several nodes (two
+tables), candidates are tried in order: qualifiers seen to match first, then those inside the
+node already fixed, then the nearest; a budget of looks bounds the whole run. The target is
+observed where the rule-based plan says (``tools.observation_rule``), and the answer is read
+from the observations.
+
+One-step: plans once from the pattern, as one-shot planners (ReAct-style) do: go to the most
+specific node of the map the pattern names, look once, answer from that one view.
+
+Every run returns a :class:`Trace` (JSON-serialisable; the final answer under ``answer``).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import functools
+from dataclasses import dataclass, field
+from typing import Any
+
+from ecqa.pattern import Attribute, Node, Pattern, Query
+from ecqa.planner.answers import format_count, format_names, format_yesno, not_found
+from ecqa.planner.observe import Observation, Seen, View
+from ecqa.planner.parsers import Parser
+from ecqa.planner.scene import SceneGraph, kind_of_name
+from ecqa.planner.tools import (
+    COLLECTIVE,
+    asked_value,
+    is_yes_no,
+    observation_rule,
+    qualifier_attributes,
+    simplified_question,
+)
+
+DEFAULT_BUDGET = 40  # looks per question: a whole-home search of a 9-room home may take 30
+
+
+# ---------------------------------------------------------------------------------------------
+# The trace
+# ---------------------------------------------------------------------------------------------
+@dataclass
+class Look:
+    at: str | None
+    at_name: str
+    seen: list[str] = field(default_factory=list)
+    remembered: bool = False  # this view was taken before, in an earlier step: no move, no new look
+
+
+@dataclass
+class TraceStep:
+    subgoal: str
+    plan: str
+    position: str | None = None  # where the robot stands at the end of the step
+    observed: list[Look] = field(default_factory=list)
+    check: str = ""
+    ok: bool = True
+
+
+@dataclass
+class Trace:
+    question: str
+    scene_id: str
+    planner: str
+    pattern: str | None = None
+    perception: str | None = None
+    steps: list[TraceStep] = field(default_factory=list)
+    answer: str = ""
+    found: bool = False  # the answer comes from what was observed (not "I could not find ...")
+    searched: list[str] = field(default_factory=list)
+    moves: int = 0
+    observations: int = 0
+    distance: int = 0
+
+    def to_json(self) -> dict[str, Any]:
+        return dataclasses.asdict(self)
+
+    @classmethod
+    def from_json(cls, obj: dict[str, Any]) -> Trace:
+        steps = [TraceStep(**{**s, "observed": [Look(**o) for o in s["observed"]]}) for s in obj["steps"]]
+        return cls(**{**obj, "steps": steps})
+
+    def format(self) -> str:
+        """The trace as readable steps."""
+        lines = [f"question: {self.question}", f"pattern:  {self.pattern}" +
+                 (f"  [{self.perception}]" if self.perception else "")]
+        for i, s in enumerate(self.steps, 1):
+            lines.append(f"{i}. {s.subgoal}: {s.plan}")
+            for look in s.observed:
+                shown = "; ".join(look.seen[:8]) + (f"; ... ({len(look.seen)} in all)" if len(look.seen) > 8 else "")
+                how = "remembered view of" if look.remembered else "look at"
+                lines.append(f"   {how} {look.at_name}: {shown or 'nothing'}")
+            if s.check:
+                lines.append(f"   {'ok' if s.ok else 'FAILED'}: {s.check}")
+        lines.append(f"moves {self.moves}, looks {self.observations}")
+        lines.append(f"answer: {self.answer}")
+        return "\n".join(lines)
+
+
+class _OutOfBudget(Exception):
+    pass
+
+
+@functools.lru_cache(maxsize=1)
+def _hosting_kinds() -> frozenset[str]:
+    """Big-object kinds that can hold small things or seat a person or pet (the lexicon's prior)."""
+    from ecqa.planner.scene import _lexicon
+
+    lex = _lexicon()
+    seats = {k for b in lex.beings.values() for hosts in b.poses.values() for k in hosts if k}
+    return frozenset({k for k, b in lex.big.items() if b.holds} | seats)
+
+
+@functools.cache
+def _likely_hosts(name: str) -> frozenset[str]:
+    """Big-object kinds where a thing of this name is usually found: the commonsense prior an
+    LLM brings to a search, read from the lexicon (empty for a name it does not know)."""
+    from ecqa.planner.scene import _lexicon
+
+    lex = _lexicon()
+    hit = lex.kind_of(name)
+    if hit is None:
+        return frozenset()
+    section, key = hit
+    if section == "items":
+        return frozenset(lex.items[key].hosts)
+    if section == "beings":
+        return frozenset(k for hosts in lex.beings[key].poses.values() for k in hosts if k)
+    return frozenset()
+
+
+def _known_kind(kind: str) -> bool:
+    from ecqa.planner.scene import _lexicon
+
+    return kind in _lexicon().big
+
+
+# ---------------------------------------------------------------------------------------------
+# One episode: the robot's memory of what it saw, and the moves it made
+# ---------------------------------------------------------------------------------------------
+class _Episode:
+    def __init__(self, scene_map: SceneGraph, observer: Observation, budget: int, trace: Trace):
+        self.map, self.obs, self.budget, self.trace = scene_map, observer, budget, trace
+        self.memory: dict[str, Seen] = {}
+        self.views: dict[str | None, View] = {}
+        self.relations: list[tuple[str, str, str]] = []
+        self.looks = 0
+
+    # -- trace ---------------------------------------------------------------------------
+    @property
+    def step(self) -> TraceStep:
+        return self.trace.steps[-1]
+
+    def begin(self, subgoal: str, plan: str) -> TraceStep:
+        self.trace.steps.append(TraceStep(subgoal, plan, position=self.obs.position))
+        return self.step
+
+    def note(self, check: str, ok: bool = True) -> None:
+        self.step.check = check if not self.step.check else f"{self.step.check}; {check}"
+        self.step.ok = self.step.ok and ok
+
+    # -- looking -------------------------------------------------------------------------
+    def look(self, pos: str | None) -> View:
+        """Move to ``pos`` (None: stay) and observe. The home does not change while the robot
+        works, so a place already looked from is remembered, not looked at again."""
+        pos = self.obs.position if pos is None else pos
+        if pos in self.views:
+            view = self.views[pos]
+            if not any(look.at == pos for look in self.step.observed):
+                self.step.observed.append(Look(pos, self.name_of(pos), [self.describe(o) for o in view.objects],
+                                               remembered=True))
+            return view
+        if self.looks >= self.budget:
+            raise _OutOfBudget
+        self.looks += 1
+        if pos is not None:
+            self.obs.move_to(pos)
+        view = self.obs.observe()
+        self.views[pos] = view
+        for o in view.objects:
+            old = self.memory.get(o.id)
+            if old is not None:
+                o = dataclasses.replace(o, attributes={**old.attributes, **o.attributes}, close=old.close or o.close)
+            self.memory[o.id] = o
+        self.relations += [r for r in view.relations if r not in self.relations]
+        name = self.name_of(pos)
+        if name not in self.trace.searched:
+            self.trace.searched.append(name)
+        self.step.observed.append(Look(pos, name, [self.describe(o) for o in view.objects]))
+        self.step.position = pos
+        return view
+
+    def describe(self, o: Seen) -> str:
+        attrs = ", ".join(f"{k}={v}" for k, v in o.attributes.items())
+        where = f" {o.relation} {self.name_of(o.parent)}" if o.parent and o.relation else ""
+        return f"{o.name} [{o.id}]{where}" + (f" ({attrs})" if attrs else "")
+
+    # -- what the robot knows of a node --------------------------------------------------
+    def name_of(self, node_id: str | None) -> str:
+        if node_id is None:
+            return "entrance"
+        if node_id in self.map:
+            return self.map[node_id].name
+        if node_id in self.memory:
+            return self.memory[node_id].name
+        return node_id
+
+    def level_of(self, node_id: str) -> int:
+        return self.map[node_id].level if node_id in self.map else self.memory[node_id].level
+
+    def parent_of(self, node_id: str) -> str | None:
+        if node_id in self.map:
+            return self.map[node_id].parent
+        seen = self.memory.get(node_id)
+        return seen.parent if seen else None
+
+    def ancestors(self, node_id: str) -> list[str]:
+        out, cur = [], self.parent_of(node_id)
+        while cur is not None and cur not in out:
+            out.append(cur)
+            cur = self.parent_of(cur)
+        return out
+
+    def inside(self, node_id: str, scope: str | None) -> bool:
+        return scope is None or scope in self.ancestors(node_id)
+
+    def attrs(self, node_id: str) -> dict[str, str]:
+        seen = self.memory.get(node_id)
+        return seen.attributes if seen else {}
+
+    def qualifiers(self, node_id: str, quals: tuple[str, ...]) -> tuple[str, int]:
+        """("match" | "mismatch" | "unknown", how many qualifiers were seen on the node)."""
+        attrs = self.attrs(node_id)
+        values = set(attrs.values())
+        hits = sum(q in values for q in quals)
+        if hits == len(quals):
+            return "match", hits
+        seen = self.memory.get(node_id)
+        if seen is not None and seen.close:
+            return "mismatch", hits
+        # Seen from afar: "brown" is refuted when the node's color was seen and is another one.
+        for q in quals:
+            kinds = qualifier_attributes(q)
+            if q not in values and kinds and all(k in attrs for k in kinds):
+                return "mismatch", hits
+        return "unknown", hits
+
+    def holder(self, node_id: str) -> str | None:
+        """What a node stands in or on: a big object's room (or its whole), a thing's host."""
+        return self.parent_of(node_id)
+
+    def rank(self, ids: list[str], quals: tuple[str, ...], scope: str | None) -> list[str]:
+        order = {"match": 0, "unknown": 1, "mismatch": 2}
+        here = self.obs.position
+        return sorted(ids, key=lambda i: (order[self.qualifiers(i, quals)[0]], not self.inside(i, scope),
+                                          self.map.distance(here, i) if i in self.map else 0))
+
+    @staticmethod
+    def same_name(name: str, kind: str, step: Node) -> bool:
+        k = kind_of_name(step.name)
+        return name == step.name or (k is not None and kind == k)
+
+    def seen_things(self, step: Node, scope: str | None) -> list[str]:
+        """V4 things seen so far that the step may mean, in the order they were first seen."""
+        return [s.id for s in self.memory.values()
+                if s.level == step.level and self.same_name(s.name, s.kind, step) and self.inside(s.id, scope)]
+
+    # -- where to look for a thing the map does not hold ---------------------------------
+    def hosts(self, room: str) -> list[str]:
+        return [n.id for n in self.map.children(room, "in")
+                if n.level == 3 and (n.kind in _hosting_kinds() or not _known_kind(n.kind))]
+
+    def search_points(self, scope: str | None, name: str | None = None) -> list[str]:
+        """Coarse to fine: a thing or big object is looked at; a room from inside, then each big
+        object in it that can hold things; a floor (or the home) room by room, nearest first.
+        Big objects where a ``name`` is usually found come before the others."""
+        if scope is not None and self.level_of(scope) >= 3:
+            return [scope]
+        if scope is not None and self.level_of(scope) == 2:
+            rooms = [scope]
+        else:
+            here = self.obs.position
+            rooms = sorted((n.id for n in self.map.of_level(2) if self.map.is_inside(n.id, scope)),
+                           key=lambda r: self.map.distance(here, r))
+        likely = _likely_hosts(name) if name else frozenset()
+        hosts = [h for r in rooms for h in self.hosts(r)]
+        return rooms + sorted(hosts, key=lambda h: self.map[h].kind not in likely)
+
+    # -- resolving one step of the pattern -----------------------------------------------
+    def choose(self, step: Node, ordered: list[str], scope: str | None) -> str:
+        """Try candidates: the views that show their qualifiers from afar first, then up close."""
+        quals = step.qualifiers
+        for pass_close in (False, True):
+            for c in self.rank(ordered, quals, scope):
+                status, _ = self.qualifiers(c, quals)
+                if status == "match":
+                    self.note(f"{self.name_of(c)} [{c}] matches ({', '.join(quals)})")
+                    return c
+                if status == "mismatch":
+                    continue
+                point = c if pass_close else self.holder(c)
+                if point is not None and point not in self.views:
+                    self.look(point)
+                    if self.qualifiers(c, quals)[0] == "match":
+                        self.note(f"{self.name_of(c)} [{c}] matches ({', '.join(quals)})")
+                        self.step.ok = True  # the step is fixed, whatever was ruled out on the way
+                        return c
+                    if self.qualifiers(c, quals)[0] == "mismatch":
+                        self.note(f"{self.name_of(c)} [{c}] seen up close: not ({', '.join(quals)})", ok=False)
+        best = max(self.rank(ordered, quals, scope), key=lambda c: self.qualifiers(c, quals)[1])
+        self.note(f"no candidate shows ({', '.join(quals)}); best guess {self.name_of(best)} [{best}]", ok=False)
+        self.step.ok = True  # a best guess still fixes the step
+        return best
+
+    def resolve_known(self, step: Node, scope: str | None) -> str | None:
+        inside = [n.id for n in self.map.candidates(step.name, step.level, scope) if n.relation != "part of"
+                  or step.level == 3]
+        elsewhere = [n.id for n in self.map.candidates(step.name, step.level) if n.id not in inside]
+        where = f" in the {self.name_of(scope)}" if scope else ""
+        self.step.plan = f"find the {step.to_text()[3:]}{where} on the map: " + \
+            (f"{len(inside)} candidate(s) {inside}" if inside else "none there") + \
+            (f", {len(elsewhere)} elsewhere" if elsewhere else "")
+        if not inside and not elsewhere:
+            self.note(f"no {step.name} on the map", ok=False)
+            return None
+        if len(inside) == 1:
+            self.note(f"the only {step.name}{where}: {inside[0]}")
+            return inside[0]
+        ordered = inside or elsewhere
+        if not inside:
+            self.note(f"none{where}: trying the {step.name}s elsewhere, nearest first")
+        if not step.qualifiers:
+            best = self.rank(ordered, (), scope)[0]
+            self.note(f"several and no qualifier: the nearest, {best}")
+            return best
+        return self.choose(step, ordered, scope)
+
+    def find_thing(self, step: Node, scope: str | None) -> str | None:
+        """A V4 step: search coarse to fine until a thing with the name (and qualifiers) is seen."""
+        where = f" in the {self.name_of(scope)}" if scope else " anywhere in the home"
+        points = self.search_points(scope, step.name)
+        self.step.plan = f"search for the {step.to_text()[3:]}{where}: look from " + \
+            ", ".join(self.name_of(p) for p in points[:6]) + (" ..." if len(points) > 6 else "")
+
+        def found() -> str | None:
+            hit = next((c for c in self.seen_things(step, scope) if self.qualifiers(c, step.qualifiers)[0] == "match"),
+                       None)
+            if hit is not None:
+                self.note(f"seen: {self.name_of(hit)} [{hit}] {self.memory[hit].relation} the "
+                          f"{self.name_of(self.parent_of(hit))}")
+            return hit
+
+        for p in points:
+            self.look(p)
+            if (hit := found()) is not None:
+                return hit
+            # Feedback: a thing of that name is in view, but its qualifiers cannot be seen from
+            # here (open, asleep, made of linen): go closer before searching on.
+            for c in self.seen_things(step, scope):
+                if self.qualifiers(c, step.qualifiers)[0] == "unknown":
+                    self.look(c)
+                    if (hit := found()) is not None:
+                        return hit
+        cands = self.seen_things(step, scope)
+        if not cands:
+            self.note(f"no {step.name} seen{where}", ok=False)
+            return None
+        self.note(f"{len(cands)} {step.name}(s) seen, qualifiers not yet: going closer")
+        return self.choose(step, cands, scope)
+
+    def resolve(self, step: Node, scope: str | None) -> str | None:
+        return self.resolve_known(step, scope) if step.level <= 3 else self.find_thing(step, scope)
+
+    # -- targets -------------------------------------------------------------------------
+    def collect(self, step: Node, scope: str | None, existence: bool) -> list[str]:
+        """Every node of the step's kind in the scope (count), or the first (existence)."""
+        quals = step.qualifiers
+        if step.level <= 3:
+            cands = [n.id for n in self.map.candidates(step.name, step.level, scope) if n.relation != "part of"]
+            rooms = [r for r in dict.fromkeys(self.holder(c) for c in cands) if r is not None]
+            self.step.plan += f"; the map holds {len(cands)} {step.name}(s)" + \
+                (f"; look from {', '.join(self.name_of(r) for r in rooms)}" if rooms else "")
+            for r in rooms:
+                self.look(r)
+            for c in cands:
+                if self.qualifiers(c, quals)[0] == "unknown":
+                    self.look(c)
+            return [c for c in cands if self.qualifiers(c, quals)[0] == "match"]
+        points = self.search_points(scope, step.name)
+        self.step.plan += "; sweep " + ", ".join(self.name_of(p) for p in points[:6]) + (" ..." if len(points) > 6 else "")
+
+        def matching() -> list[str]:
+            return [c for c in self.seen_things(step, scope) if self.memory[c].relation != "held by"
+                    and self.qualifiers(c, quals)[0] == "match"]
+
+        for p in points:
+            self.look(p)
+            if existence and matching():
+                break
+        for c in self.seen_things(step, scope):
+            if self.qualifiers(c, quals)[0] == "unknown" and not (existence and matching()):
+                self.look(c)
+        return matching()
+
+    def related_names(self, anchor: str, relation: str) -> str:
+        spatial = "next to" if relation == "near" else relation
+        found = [s.id for s in self.memory.values() if s.parent == anchor and s.relation == relation]
+        found += [s for s, r, o in self.relations if o == anchor and r == spatial]
+        return format_names(self.name_of(i) for i in found)
+
+    def location(self, node_id: str, level: int) -> str:
+        for a in self.ancestors(node_id):
+            if self.level_of(a) == level:
+                return self.name_of(a)
+            if level == 3 and self.level_of(a) < 3:
+                return "floor"  # on a room's floor: the V3 floor (PATTERNS.md rule 7)
+        return not_found(f"{'floor room thing'.split()[level - 1]} of the {self.name_of(node_id)}", [])
+
+    def attribute_answer(self, question: str, node_id: str, attribute: str) -> tuple[str, bool]:
+        value = self.attrs(node_id).get(attribute)
+        if value is None:
+            return f"I could not see the {attribute} of the {self.name_of(node_id)}", False
+        if is_yes_no(question):
+            asked = asked_value(question, attribute, value)
+            if asked is not None:
+                self.note(f"the question tests {attribute}={asked}; seen {value}")
+                return format_yesno(asked == value), True
+        return value, True
+
+
+# ---------------------------------------------------------------------------------------------
+# The planners
+# ---------------------------------------------------------------------------------------------
+class _Planner:
+    name = "planner"
+
+    def __init__(self, scene_map: SceneGraph, observer: Observation, parser: Parser, budget: int = DEFAULT_BUDGET):
+        if any(not n.known for n in scene_map.nodes.values()):
+            scene_map = scene_map.known()  # plan on the map only, never on the truth
+        self.map, self.obs, self.parser, self.budget = scene_map, observer, parser, budget
+
+    def run(self, question: str) -> Trace:
+        trace = Trace(question, self.map.scene_id, self.name)
+        ep = _Episode(self.map, self.obs, self.budget, trace)
+        moves0, looks0, dist0 = self.obs.moves, self.obs.observations, getattr(self.obs, "distance", 0)
+        ep.begin("parse", "Language Parsing: the question -> the standard pattern")
+        pattern = self.parser.parse(question)
+        perception = None
+        if isinstance(pattern.target, Attribute):
+            perception = pattern.perception or self.parser.perceive(pattern.target.name, pattern.last_node.name)
+            pattern = pattern.with_perception(perception)
+        trace.pattern, trace.perception = pattern.to_text(), perception
+        ep.note(f"{pattern}" + (f"; LLM-based Plan: {pattern.target.name} of a {pattern.last_node.name} "
+                                f"is {perception}" if perception else ""))
+        try:
+            trace.answer, trace.found = self.solve(ep, question, pattern)
+        except _OutOfBudget:
+            ep.note(f"out of budget ({self.budget} looks)", ok=False)
+            trace.answer, trace.found = (f"I ran out of my budget of {self.budget} looks "
+                                         f"(searched: {', '.join(trace.searched)})"), False
+        trace.moves = self.obs.moves - moves0
+        trace.observations = self.obs.observations - looks0
+        trace.distance = getattr(self.obs, "distance", 0) - dist0
+        return trace
+
+    def solve(self, ep: _Episode, question: str, pattern: Pattern) -> tuple[str, bool]:
+        raise NotImplementedError
+
+
+class SequentialPlanner(_Planner):
+    """Subgoal by subgoal, with feedback; see the module docstring."""
+
+    name = "sequential"
+
+    def solve(self, ep: _Episode, question: str, pattern: Pattern) -> tuple[str, bool]:
+        target = pattern.target
+        collective = isinstance(target, Attribute) and target.name in COLLECTIVE
+        nodes = pattern.steps[:-1] if collective else pattern.steps
+        scope: str | None = None
+        resolved: list[str] = []
+        for node in nodes:
+            ep.begin(node.to_text(), "")
+            nid = ep.resolve(node, scope)
+            if nid is None:
+                return not_found(node.name, ep.trace.searched), False
+            resolved.append(nid)
+            scope = nid
+        rule = observation_rule(pattern)
+        ep.begin(target.to_text(), f"Rule-based Plan: {rule.describe(pattern)} ({rule.reason}); "
+                 f"final question: {simplified_question(pattern)!r}")
+        if collective:
+            found = ep.collect(pattern.steps[-1], scope, existence=target.name == "existence")
+            ep.note(f"{len(found)} {pattern.last_node.name}(s): {found}")
+            return (format_yesno(bool(found)) if target.name == "existence" else format_count(len(found))), True
+        n = resolved[-1]
+        if isinstance(target, Query):
+            if target.relation is None:
+                answer = ep.location(n, target.level)
+                ep.note(f"the {ep.name_of(n)} [{n}] is in/on the {answer}")
+                return answer, True
+            ep.look(n)
+            answer = ep.related_names(n, target.relation)
+            ep.note(f"{target.relation} the {ep.name_of(n)}: {answer}")
+            return answer, True
+        attribute = target.name
+        if attribute in ep.attrs(n):
+            ep.note(f"already observed: {attribute}={ep.attrs(n)[attribute]}")
+        else:
+            point = self.point(ep, rule, resolved, n)
+            ep.look(point)
+            if attribute not in ep.attrs(n) and point != n:
+                ep.note(f"the {attribute} of the {ep.name_of(n)} is not seen from the {ep.name_of(point)}: "
+                        "going closer", ok=False)
+                ep.step.ok = True
+                ep.look(n)
+        answer, ok = ep.attribute_answer(question, n, attribute)
+        ep.note(answer if ok else f"{attribute} not seen", ok=ok)
+        return answer, ok
+
+    @staticmethod
+    def point(ep: _Episode, rule, resolved: list[str], n: str) -> str:
+        if rule.where != "parent":
+            return n
+        if rule.step is not None and ep.level_of(resolved[rule.step]) >= 2:
+            return resolved[rule.step]
+        return ep.holder(n) or n
+
+
+class OneStepPlanner(_Planner):
+    """Plans once: the most specific node of the map the pattern names, one look, one answer."""
+
+    name = "one-step"
+
+    def solve(self, ep: _Episode, question: str, pattern: Pattern) -> tuple[str, bool]:
+        target = pattern.target
+        collective = isinstance(target, Attribute) and target.name in COLLECTIVE
+        nodes = pattern.steps[:-1] if collective else pattern.steps
+        known = [n for n in nodes if n.level <= 3]
+        ep.begin("plan", "one-shot plan: go to the most specific node of the map the pattern names, look once")
+        scope: str | None = None
+        for node in known:  # the map only; qualifiers cannot be checked without looking
+            cands = self.map.candidates(node.name, node.level, scope) or self.map.candidates(node.name, node.level)
+            if not cands:
+                ep.note(f"no {node.name} on the map", ok=False)
+                return not_found(node.name, []), False
+            here = self.obs.position
+            scope = min(cands, key=lambda c: self.map.distance(here, c.id)).id
+        ep.note(f"go to the {ep.name_of(scope)}" if scope else "the pattern names no node of the map: look from here")
+        ep.begin(target.to_text(), f"look once; final question: {simplified_question(pattern)!r}")
+        view = ep.look(scope)
+        last = pattern.last_node
+        if collective:
+            hits = [o for o in view.objects if o.level == last.level and ep.same_name(o.name, o.kind, last)
+                    and o.relation not in ("held by", "part of") and ep.qualifiers(o.id, last.qualifiers)[0] == "match"]
+            return (format_yesno(bool(hits)) if target.name == "existence" else format_count(len(hits))), True
+        if last.level <= 3:
+            n = scope
+        else:
+            cands = [o.id for o in view.objects if o.level == 4 and ep.same_name(o.name, o.kind, last)]
+            if not cands:
+                ep.note(f"no {last.name} in view", ok=False)
+                return not_found(last.name, ep.trace.searched), False
+            n = max(cands, key=lambda c: ep.qualifiers(c, last.qualifiers)[1])
+        if isinstance(target, Query):
+            if target.relation is None:
+                return ep.location(n, target.level), True
+            return ep.related_names(n, target.relation), True
+        answer, ok = ep.attribute_answer(question, n, target.name)
+        ep.note(answer, ok=ok)
+        return answer, ok
+
+
+PLANNERS = {SequentialPlanner.name: SequentialPlanner, OneStepPlanner.name: OneStepPlanner}
+
+
+def run_question(scene: SceneGraph, question: str, parser: Parser, planner: str = "sequential", seed: int = 0,
+                 visibility: float | None = None, budget: int = DEFAULT_BUDGET) -> Trace:
+    """Answer one question in a simulated home: the simulator holds ``scene``, the planner its map."""
+    from ecqa.planner.sim import DEFAULT_VISIBILITY, SimulatedHome
+
+    if planner not in PLANNERS:
+        raise ValueError(f"unknown planner {planner!r}; known: {sorted(PLANNERS)}")
+    sim = SimulatedHome(scene, seed=seed, visibility=DEFAULT_VISIBILITY if visibility is None else visibility)
+    return PLANNERS[planner](scene.known(), sim, parser, budget).run(question)

@@ -1,0 +1,167 @@
+"""The planner's tools besides Observation (Lan et al., TCSVT 2025, section III):
+
+- Language Parsing: the parser's ``parse`` (``parsers.py``).
+- LLM-based Plan: the parser's ``perceive`` (remote or close look), and the simplified question
+  for the final look, built from the pattern (:func:`simplified_question`: "What is the title
+  of the book?"). Our final look is answered by reading the view (:func:`asked_value` covers
+  the yes/no questions that test one value).
+- Rule-based Plan: where to observe, from the pattern (:func:`observation_rule`), as PATTERNS.md
+  says: an ``attr`` target of class remote is observed from the parent of the last node, close
+  at the node; a query with a relation at the node; a location target is a search for the node,
+  coarse to fine.
+"""
+
+from __future__ import annotations
+
+import difflib
+import functools
+import re
+from dataclasses import dataclass
+
+from ecqa.pattern import Attribute, Pattern, Query
+
+COLLECTIVE = ("count", "existence")  # targets about every node of a kind, not about one node
+
+
+@dataclass(frozen=True)
+class ObservationRule:
+    """Where the robot observes for a pattern's target.
+
+    ``where`` is ``parent`` (stand at the parent of the last node), ``node`` (at the last node)
+    or ``search`` (find the last node, coarse to fine). ``step`` is the index in
+    ``pattern.steps`` of the node to stand at; None with ``parent`` means the node that holds
+    the last node in the home (its room for a big object, its host for a small one), because the
+    pattern names no room or finer node before it.
+    """
+
+    where: str
+    step: int | None
+    reason: str
+
+    def describe(self, pattern: Pattern) -> str:
+        if self.where == "search":
+            return f"search for {pattern.last_node.name}, coarse to fine"
+        if self.step is None:
+            return f"observe from what holds the {pattern.last_node.name}"
+        return f"observe at the {pattern.steps[self.step].name}"
+
+
+def observation_rule(pattern: Pattern, perception: str | None = None) -> ObservationRule:
+    """The rule-based plan of PATTERNS.md for this pattern (``perception`` overrides the class
+    attached to the pattern, as the LLM-based Plan's answer does)."""
+    n = len(pattern.steps) - 1
+    target = pattern.target
+    if isinstance(target, Query):
+        if target.relation is not None:
+            return ObservationRule("node", n, f"a query with a relation ({target.relation}) is observed at its anchor")
+        return ObservationRule("search", n, f"a location target (V{target.level} ?): search the graph for the node")
+    cls = perception or target.perception or "close"
+    if cls == "close":
+        return ObservationRule("node", n, f"{target.name} is close-range: observe at the node itself")
+    before = n - 1
+    if before >= 0 and pattern.steps[before].level >= 2:
+        return ObservationRule("parent", before, f"{target.name} is remote: observe from the node before it")
+    if before >= 0 and target.name in COLLECTIVE:
+        return ObservationRule("parent", before, f"{target.name} is remote: observe from the floor's rooms")
+    return ObservationRule("parent", None, f"{target.name} is remote: observe from what holds the node")
+
+
+# ---------------------------------------------------------------------------------------------
+# The LLM-based Plan's final question, and reading a yes/no question's tested value
+# ---------------------------------------------------------------------------------------------
+def _plural(name: str) -> str:
+    from ecqa.planner.scene import _lexicon
+
+    lex = _lexicon()
+    hit = lex.kind_of(name)
+    if hit:
+        for noun in getattr(lex, hit[0])[hit[1]].nouns:
+            if noun.singular == name:
+                return noun.plural
+    return name if name.endswith("s") else name + "s"
+
+
+_REL_WORDS = {"left of": "to the left of", "right of": "to the right of"}
+_LOCATION = {1: "Which floor is the {n} on?", 2: "Which room is the {n} in?", 3: "Where is the {n}?",
+             4: "What is the {n} with?"}
+
+
+def simplified_question(pattern: Pattern) -> str:
+    """The question asked at the final look, about the last node only: "What is the title of the book?"."""
+    name = pattern.last_node.name
+    t = pattern.target
+    if isinstance(t, Query):
+        if t.relation is None:
+            return _LOCATION[t.level].format(n=name)
+        return f"What is {_REL_WORDS.get(t.relation, t.relation)} the {name}?"
+    if t.name == "count":
+        return f"How many {_plural(name)} are there?"
+    if t.name == "existence":
+        return f"Is there a {name}?"
+    if t.name == "color":
+        return f"What color is the {name}?"
+    return f"What is the {t.name} of the {name}?"
+
+
+_POLITE = re.compile(r"^(?:hey robot|robot|please|excuse me|quick question|hi|yo bot|hello there|"
+                     r"sorry to bother you, but)[,.:!]*\s+")
+_YESNO_START = ("is ", "are ", "isn't ", "aren't ", "does ", "can you tell me whether ", "would you say ",
+                "check if ", "check whether ")
+
+
+def is_yes_no(question: str) -> bool:
+    """A question that tests one value ("Is the mug red?"), as opposed to asking for it.
+    "whether" survives a typo ("whehter"): users misspell, and the answer must not change."""
+    q = _POLITE.sub("", question.strip().lower())
+    if q.startswith(_YESNO_START):
+        return True
+    words = re.findall(r"[a-z']+", q)[:6]
+    return any(difflib.SequenceMatcher(None, w, "whether").ratio() >= 0.8 for w in words)
+
+
+@functools.cache
+def attribute_values(attribute: str) -> tuple[str, ...]:
+    """Every value the lexicon gives the attribute, longest first (for reading a question)."""
+    from ecqa.planner.scene import _lexicon
+
+    lex = _lexicon()
+    values: set[str] = set()
+    for section in (lex.parts, lex.big, lex.items, lex.beings):
+        for kind in section.values():
+            values.update(kind.attributes.get(attribute, ()))
+    return tuple(sorted(values, key=lambda v: (-len(v), v)))
+
+
+@functools.cache
+def qualifier_attributes(value: str) -> frozenset[str]:
+    """The attributes a qualifier may be a value of ("brass": color or material)."""
+    from ecqa.planner.scene import _lexicon
+
+    lex = _lexicon()
+    out = set()
+    for section in (lex.parts, lex.big, lex.items, lex.beings):
+        for kind in section.values():
+            out.update(a for a, vals in kind.attributes.items() if value in vals)
+    if value in {p for b in lex.beings.values() for p in b.poses}:
+        out.add("pose")
+    return frozenset(out)
+
+
+def asked_value(question: str, attribute: str, observed: str | None = None) -> str | None:
+    """The value a yes/no question tests: the known value of ``attribute`` said last in it
+    ("Is the lamp on the white table red?" -> red; the value follows the noun phrase)."""
+    q = " " + re.sub(r"[^a-z0-9'-]+", " ", question.lower()) + " "
+    pool = list(attribute_values(attribute))
+    if observed and observed not in pool:
+        pool.append(observed)
+    best: tuple[int, int, str] | None = None
+    for value in pool:
+        for m in re.finditer(re.escape(f" {value} "), q):
+            key = (m.end(), len(value), value)
+            if best is None or key > best:
+                best = key
+    return best[2] if best else None
+
+
+def is_attribute(pattern: Pattern, *names: str) -> bool:
+    return isinstance(pattern.target, Attribute) and (not names or pattern.target.name in names)

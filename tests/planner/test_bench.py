@@ -1,0 +1,96 @@
+"""The e2e benchmark: a small real run, its outputs, its config, and the LLM judge over HTTP."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import threading
+from http.server import BaseHTTPRequestHandler, HTTPServer
+
+import pytest
+from conftest import REPO
+
+from ecqa.config import ConfigError, load_config
+from ecqa.planner.bench import (
+    OFFLINE_JUDGE,
+    E2EConfig,
+    JudgeConfig,
+    LLMJudge,
+    add_bench_e2e_arguments,
+    bench_e2e_main,
+    run_e2e,
+)
+
+
+def test_shipped_config_loads_and_opens_with_its_command():
+    path = REPO / "configs" / "bench" / "e2e.yaml"
+    assert path.read_text().splitlines()[1].strip() == "#   ecqa bench e2e --config configs/bench/e2e.yaml"
+    cfg = load_config(E2EConfig, path)
+    assert cfg.planners == ["sequential", "one-step"] and cfg.judge.url is None
+
+
+def test_unknown_keys_and_bad_values_are_errors(tmp_path):
+    bad = tmp_path / "e2e.yaml"
+    bad.write_text("planers: [sequential]\n")
+    with pytest.raises(ConfigError, match="unknown key"):
+        load_config(E2EConfig, bad)
+    with pytest.raises(ConfigError, match="unknown planner"):
+        load_config(E2EConfig, None, ["planners=[greedy]"])
+
+
+def test_small_run_writes_json_png_and_ranks_the_planners(dataset_dir, tmp_path):
+    cfg = E2EConfig(data=dataset_dir, limit=120, out=tmp_path / "out")
+    out = run_e2e(cfg)
+    seq, one = out["results"]["gold"]["sequential"], out["results"]["gold"]["one-step"]
+    assert out["questions"] == 120 and out["judge"] == OFFLINE_JUDGE
+    assert seq["overall"]["accuracy"] >= 95 and seq["overall"]["accuracy"] > one["overall"]["accuracy"] + 20
+    # The offline judge maps a match to 5 and a miss to 1: LLM-Match equals accuracy.
+    assert seq["overall"]["llm_match"] == seq["overall"]["accuracy"]
+    assert one["overall"]["observations"] == 1.0 and seq["overall"]["moves"] > one["overall"]["moves"]
+    assert sum(g["n"] for g in seq["groups"].values()) == 120
+    written = json.loads((tmp_path / "out" / "e2e.json").read_text())
+    assert written["results"] == out["results"]
+    assert (tmp_path / "out" / "e2e.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_main_prints_the_table_and_fails_cleanly(dataset_dir, tmp_path, capsys):
+    parser = add_bench_e2e_arguments(argparse.ArgumentParser())
+    args = parser.parse_args(["--limit", "30", "--out", str(tmp_path), "--quiet", f"data={dataset_dir}"])
+    assert bench_e2e_main(args) == 0
+    text = capsys.readouterr().out
+    assert "gold/sequential" in text and "gold/one-step" in text and "offline matcher" in text
+    args = parser.parse_args(["--quiet", f"data={tmp_path / 'none'}"])
+    assert bench_e2e_main(args) == 2
+    assert "no such split" in capsys.readouterr().err
+
+
+class _Judge(BaseHTTPRequestHandler):
+    prompts: list[str] = []
+
+    def do_POST(self):  # noqa: N802 - the http.server hook name
+        body = json.loads(self.rfile.read(int(self.headers["Content-Length"])))
+        prompt = body["messages"][0]["content"]
+        _Judge.prompts.append(prompt)
+        mark = "5" if "Response: yes\n" in prompt.split("Your Turn:")[1] else "Your mark: 2"
+        data = json.dumps({"choices": [{"message": {"content": mark}}]}).encode()
+        self.send_response(200)
+        self.send_header("Content-Type", "application/json")
+        self.send_header("Content-Length", str(len(data)))
+        self.end_headers()
+        self.wfile.write(data)
+
+    def log_message(self, *args):
+        pass
+
+
+def test_llm_judge_over_an_openai_compatible_endpoint():
+    server = HTTPServer(("127.0.0.1", 0), _Judge)
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    try:
+        judge = LLMJudge(JudgeConfig(url=f"http://127.0.0.1:{server.server_port}/v1", model="judge"))
+        assert judge.score("Is the door open?", "yes", "yes") == 5
+        assert judge.score("Is the door open?", "yes", "no") == 2
+        assert "Question: Is the door open?\nAnswer: yes\nResponse: no" in _Judge.prompts[-1]
+        assert "single integer between 1 and 5" in _Judge.prompts[-1]
+    finally:
+        server.shutdown()

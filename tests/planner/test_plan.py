@@ -1,0 +1,174 @@
+"""The sequential loop and the one-step baseline, on generated homes and on hand-built ones."""
+
+from __future__ import annotations
+
+import json
+from collections import defaultdict
+
+import pytest
+from planner_helpers import home, two_tables
+
+from ecqa.io import read_jsonl
+from ecqa.planner.answers import answers_match
+from ecqa.planner.parsers import FixedParser, GoldParser, ParserError
+from ecqa.planner.plan import OneStepPlanner, SequentialPlanner, Trace, run_question
+from ecqa.planner.scene import SceneGraph, load_scene
+from ecqa.planner.sim import SimulatedHome
+
+
+@pytest.fixture(scope="module")
+def test_split(dataset_dir):
+    rows = read_jsonl(dataset_dir / "test.jsonl")
+    scenes = {s: load_scene(dataset_dir / "homes" / f"{s}.json") for s in sorted({r["scene_id"] for r in rows})}
+    return rows, scenes, GoldParser.from_rows(rows)
+
+
+@pytest.fixture(scope="module")
+def results(test_split):
+    rows, scenes, parser = test_split
+    out = {}
+    for planner in ("sequential", "one-step"):
+        out[planner] = [(r, run_question(scenes[r["scene_id"]], r["question"], parser, planner)) for r in rows]
+    return out
+
+
+def _accuracy(pairs) -> float:
+    return sum(answers_match(t.answer, r["answer"]) for r, t in pairs) / len(pairs)
+
+
+def test_sequential_with_gold_patterns_answers_the_test_split(results):
+    # Measured 1.000 on the default dataset (1500 questions, visibility 0.7, seed 0).
+    acc = _accuracy(results["sequential"])
+    assert acc >= 0.98, acc
+    by_group = defaultdict(list)
+    for r, t in results["sequential"]:
+        by_group[r["group"]].append((r, t))
+    for group, pairs in by_group.items():
+        assert _accuracy(pairs) >= 0.95, group
+
+
+def test_one_step_baseline_is_well_behind(results):
+    # Measured 0.517: one look cannot find a small thing the map does not hold, nor see it up close.
+    seq, one = _accuracy(results["sequential"]), _accuracy(results["one-step"])
+    assert one <= seq - 0.3, (seq, one)
+    assert one >= 0.3, one  # ... but it does answer what one look at a known node shows
+    assert all(t.observations == 1 for _, t in results["one-step"])
+
+
+def test_traces_are_json_and_round_trip(results):
+    for _, t in results["sequential"][:200]:
+        obj = json.loads(json.dumps(t.to_json()))
+        assert obj["answer"] == t.answer
+        assert Trace.from_json(obj) == t
+        assert t.moves <= t.observations  # every move was made to look
+
+
+def test_gold_parser_rejects_an_unknown_question(test_split):
+    with pytest.raises(ParserError, match="no gold pattern"):
+        test_split[2].parse("What is the meaning of life?")
+
+
+def test_determinism_with_a_seed(test_split):
+    rows, scenes, parser = test_split
+    sample = rows[:150]
+
+    def run(seed: int) -> list[dict]:
+        return [run_question(scenes[r["scene_id"]], r["question"], parser, seed=seed, visibility=0.5).to_json()
+                for r in sample]
+
+    first = run(3)
+    assert run(3) == first
+    assert run(4) != first  # another seed hides other things (and the robot searches elsewhere)
+
+
+# -- hand-built homes -----------------------------------------------------------------------------
+def _run(doc, pattern, question="?", planner="sequential", **kw) -> Trace:
+    return run_question(SceneGraph.from_json(doc), question, FixedParser(pattern), planner, **kw)
+
+
+def test_two_tables_tries_candidates_in_order():
+    trace = _run(two_tables(), "V2 living room > V3 table (glass) > V4 book > A title",
+                 "What is the title of the book on the glass table in the living room?")
+    assert trace.answer == "dune" and trace.found
+    table = trace.steps[2]
+    assert table.subgoal == "V3 table (glass)" and "2 candidate(s)" in table.plan and "1 elsewhere" in table.plan
+    looked = [look.at for look in table.observed]
+    assert looked == ["lr", "t1", "t2"]  # room view (material is close-range), then each table up close
+    assert "t1] seen up close: not (glass)" in table.check and "t2] matches (glass)" in table.check and table.ok
+    # Without the room, the kitchen's table is a candidate too: the nearest unknown one is tried first.
+    trace = _run(two_tables(), "V3 table (glass) > V4 book > A title")
+    assert trace.answer == "dune" and "3 candidate(s)" in trace.steps[1].plan
+
+
+def test_a_qualifier_seen_from_afar_needs_no_close_look():
+    trace = _run(two_tables(), "V2 living room > V3 table (white) > V4 ? (on)", "What is on the white table?",
+                 visibility=1.0)
+    assert trace.answer == "book"
+    assert [look.at for look in trace.steps[2].observed] == ["lr"]
+
+
+def test_ambiguity_stops_at_the_budget():
+    trace = _run(two_tables(), "V3 table (glass) > V4 book > A title", budget=2)
+    assert not trace.found and "budget of 2 looks" in trace.answer
+    assert trace.observations == 2 and "out of budget" in trace.steps[-1].check
+
+
+def test_a_name_not_in_the_home():
+    trace = _run(two_tables(), "V3 piano > A color", "What color is the piano?")
+    assert not trace.found and trace.answer.startswith("I could not find the piano")
+    assert trace.observations == 0  # not on the map: nothing to search
+    trace = _run(two_tables(), "V2 living room > V4 guitar > A color", "What color is the guitar in the living room?")
+    assert not trace.found
+    assert trace.answer == "I could not find the guitar (searched: living room, sofa, table)"
+
+
+def test_count_and_existence_sweep_the_room():
+    doc = two_tables()
+    assert _run(doc, "V2 kitchen > V4 cup > A count", visibility=0.0).answer == "1"  # found in the table
+    assert _run(doc, "V2 living room > V4 cup > A existence", visibility=0.0).answer == "yes"
+    absent = _run(doc, "V2 living room > V4 guitar > A existence", visibility=0.0)
+    assert absent.answer == "no" and absent.found and absent.searched == ["living room", "sofa", "table"]  # where guitars go first
+    assert _run(doc, "V2 living room > V4 phone > A count").answer == "0"  # a held phone is not counted
+    assert _run(doc, "V3 table > A count").answer == "3"
+    assert _run(doc, "V2 living room > V3 table (white) > A count").answer == "1"
+    # The one-step baseline counts what one look from the room shows: occluded things are missed.
+    assert _run(doc, "V2 kitchen > V4 cup > A count", planner="one-step", visibility=0.0).answer == "0"
+
+
+def test_locations_and_relations():
+    doc = two_tables()
+    assert _run(doc, "V4 phone > V3 ?").answer == "sofa"  # held by a person on the sofa
+    assert _run(doc, "V4 phone > V2 ?").answer == "living room"
+    assert _run(doc, "V3 table (pine) > V1 ?").answer == "ground floor"
+    assert _run(doc, "V3 table (glass) > V3 ? (right of)").answer == "sofa"  # the sofa is right of it
+    assert _run(doc, "V3 table (glass) > V3 ? (left of)").answer == "nothing"
+    assert _run(doc, "V3 sofa > V3 ? (left of)").answer == "table"
+    assert _run(doc, "V2 living room > V3 table (oak) > V3 ? (next to)").answer == "table"
+    assert _run(doc, "V3 sofa > V4 person (sitting) > A activity").answer == "reading"
+    assert _run(doc, "V3 sofa > V4 person > A clothing", "Is the person wearing a black shirt?").answer == "yes"
+    assert _run(doc, "V3 sofa > V4 person > A clothing", "What is the person wearing?").answer == "black shirt"
+    assert _run(doc, "V3 table (oak) > V4 cup > A color", "Is the cup on the oak table red?").answer == "yes"
+    assert _run(doc, "V3 table (oak) > V4 cup > A color", "Is the cup on the oak table blue?").answer == "no"
+
+
+def test_an_empty_home():
+    for pattern in ("V4 cup > A color", "V2 kitchen > V4 cup > A count", "V4 key > V3 ?"):
+        trace = _run(home(), pattern)
+        assert not trace.found and trace.answer.startswith("I could not find") and trace.moves == 0
+    assert _run(home(), "V4 cup > A existence").answer == "no"  # nowhere to look: no cup
+
+
+def test_planners_plan_on_the_map_only():
+    scene = SceneGraph.from_json(two_tables())
+    sim = SimulatedHome(scene)
+    planner = SequentialPlanner(scene, sim, FixedParser("V3 sofa > A color"))
+    assert all(n.known and not n.attributes for n in planner.map.nodes.values())
+    assert planner.run("?").answer == "gray"
+    one = OneStepPlanner(scene.known(), SimulatedHome(scene), FixedParser("V4 cup > A color"))
+    trace = one.run("What color is the cup?")
+    assert not trace.found and trace.observations == 1  # no node of the map named: it looks from the entrance
+
+
+def test_trace_format_is_readable():
+    text = _run(two_tables(), "V3 table (glass) > V4 book > A title", "What is the title of the book?").format()
+    assert "2. V3 table (glass): find the table (glass)" in text and text.endswith("answer: dune")
