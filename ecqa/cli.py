@@ -188,6 +188,12 @@ def make_parser() -> argparse.ArgumentParser:
     add_export_arguments(p)
     p.set_defaults(func=export_main)
 
+    from ecqa.serving import add_serve_arguments, serve_main
+
+    p = sub.add_parser("serve", help="the inference API: parse and perceive over HTTP (llama.cpp + grammar)")
+    add_serve_arguments(p)
+    p.set_defaults(func=serve_main)
+
     from ecqa.planner.ask import add_ask_arguments, ask_main
     from ecqa.planner.bench import add_bench_e2e_arguments, bench_e2e_main
 
@@ -200,6 +206,11 @@ def make_parser() -> argparse.ArgumentParser:
     p = bench.add_parser("e2e", help="both planners over the test homes: answer accuracy, LLM-Match, moves")
     add_bench_e2e_arguments(p)
     p.set_defaults(func=bench_e2e_main)
+    from ecqa.serving.bench import add_bench_serve_arguments, bench_serve_main
+
+    p = bench.add_parser("serve", help="server latency and throughput: engines, grammar, prompt lookup, the floor")
+    add_bench_serve_arguments(p)
+    p.set_defaults(func=bench_serve_main)
 
     p = sub.add_parser("demo", help="the main job: every stage on the embedded default (make demo)")
     p.add_argument("--config", default="configs/demo/smollm2-135m-cpu.yaml")

@@ -37,9 +37,11 @@ class DemoConfig:
     quants: list[str] = field(default_factory=lambda: ["Q8_0", "Q4_K_M"])
     serve_quant: str = "Q4_K_M"                                # the file the server and the planner use
     threads: int = 2                                           # llama.cpp threads (eval, server)
+    serve_config: Path = Path("configs/serve/demo.yaml")       # the server's settings; the model is set here
     scene: str = "test-00000"                                  # the sample home, under DATA_DIR/homes
     questions: int = 6                                         # test questions of that home, of different families
     port: int = 0                                              # 0: a free port on 127.0.0.1
+    ready_timeout_s: float = 120.0                             # for the server to load the model
 
     def validate(self) -> None:
         from ecqa.export.quantize import parse_quants
@@ -126,6 +128,8 @@ def _eval(model: Path, out: Path, cfg: DemoConfig) -> dict:
 
 
 def _scores(result: dict) -> dict:
+    if not result.get("parse"):
+        raise ValueError("the evaluation has no parse results (an empty regression set?)")
     o = result["parse"]["overall"]
     return {"exact_match": o["exact_match"], "valid": o["valid"], "target_accuracy": o["target_accuracy"],
             "perception": result["perception"]["accuracy"] if result.get("perception") else None,
@@ -148,6 +152,111 @@ def _exported(cfg: DemoConfig, p: Paths) -> bool:
     return (p.export / "manifest.json").exists() and all(p.gguf(q).exists() for q in cfg.quants)
 
 
+class _TimedParser:
+    """The client, with the wall time of each parse request kept (the latency the robot sees)."""
+
+    def __init__(self, client):
+        self.client, self.parse_ms = client, []
+
+    def parse(self, question: str):
+        t0 = time.perf_counter()
+        try:
+            return self.client.parse(question)
+        finally:
+            self.parse_ms.append((time.perf_counter() - t0) * 1000)
+
+    def perceive(self, attribute: str, obj: str | None = None) -> str:
+        return self.client.perceive(attribute, obj)
+
+
+def sample_questions(data_dir: Path, scene: str, n: int) -> list[dict]:
+    """Up to ``n`` test questions about ``scene``, one per family first, in file order."""
+    from ecqa.io import read_jsonl
+
+    rows = [r for r in read_jsonl(data_dir / "test.jsonl") if r["scene_id"] == scene]
+    if not rows:
+        raise ValueError(f"{data_dir / 'test.jsonl'}: no question about {scene}")
+    picked, families = [], set()
+    for r in rows:
+        if r["family"] not in families:
+            picked.append(r)
+            families.add(r["family"])
+    picked += [r for r in rows if r not in picked]
+    return picked[:n]
+
+
+def _free_port() -> int:
+    import socket
+
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def _serve_and_plan(cfg: DemoConfig, p: Paths, log: Callable[[str], None]) -> dict:
+    """Start `ecqa serve` on loopback with the quantized file, answer the sample questions through
+    it with the sequential planner in the simulated home, print each trace, stop the server."""
+    import statistics
+    import subprocess
+    import sys
+
+    from ecqa.client import ClientError, ECQAClient
+    from ecqa.planner.answers import normalise_answer
+    from ecqa.planner.plan import run_question
+    from ecqa.planner.scene import load_scene
+
+    scene = load_scene(cfg.data_dir / "homes" / f"{cfg.scene}.json")
+    rows = sample_questions(cfg.data_dir, cfg.scene, cfg.questions)
+    port = cfg.port or _free_port()
+    server_log = cfg.out / "server.log"
+    cmd = [sys.executable, "-m", "ecqa", "serve", "--config", str(cfg.serve_config),
+           "--model", str(p.gguf(cfg.serve_quant)), "--host", "127.0.0.1", "--port", str(port),
+           f"n_threads={cfg.threads}"]
+    with open(server_log, "w") as out:
+        proc = subprocess.Popen(cmd, stdout=out, stderr=subprocess.STDOUT)
+    url = f"http://127.0.0.1:{port}"
+    client = ECQAClient(url, timeout=60.0)
+    try:
+        deadline = time.monotonic() + cfg.ready_timeout_s
+        while not _ready(client):
+            if proc.poll() is not None or time.monotonic() > deadline:
+                raise RuntimeError(f"the server did not become ready at {url}; see {server_log}")
+            time.sleep(0.25)
+        log(f"[serve] {p.gguf(cfg.serve_quant).name} at {url}")
+        timed, answers = _TimedParser(client), []
+        for row in rows:
+            try:
+                trace = run_question(scene, row["question"], timed)
+                answer = trace.answer
+                log(trace.format())
+            except ClientError as e:  # e.g. ModelError: the pattern was cut off at max_tokens
+                answer = f"({type(e).__name__}: {e})"
+                log(f"question: {row['question']}\n{answer}")
+            ok = normalise_answer(answer) == normalise_answer(row["answer"])
+            log(f"gold: {row['answer']} -> {'correct' if ok else 'wrong'}\n")
+            answers.append({"question": row["question"], "family": row["family"], "answer": answer,
+                            "gold": row["answer"], "correct": ok})
+    finally:
+        client.close()
+        proc.terminate()
+        try:
+            proc.wait(timeout=30)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+    ms = sorted(timed.parse_ms)
+    return {"url": url, "model": str(p.gguf(cfg.serve_quant)), "answers": answers,
+            "answer_accuracy": sum(a["correct"] for a in answers) / len(answers),
+            "parse_ms_p50": round(statistics.median(ms), 1) if ms else None,
+            "parse_ms_max": round(ms[-1], 1) if ms else None}
+
+
+def _ready(client) -> bool:
+    try:
+        return client.ready()
+    except Exception:  # noqa: BLE001 - not up yet: connection refused, reset, ...
+        return False
+
+
 # ------------------------------------------------------------------------------------------
 # The driver
 
@@ -157,30 +266,39 @@ def run_demo(cfg: DemoConfig, force: bool = False, log: Callable[[str], None] = 
     cfg.validate()
     p = Paths(cfg.out)
     cfg.out.mkdir(parents=True, exist_ok=True)
-    stages: list[tuple[str, Callable[[], bool], Callable[[], dict]]] = [
-        ("prepare", lambda: _prepared(cfg, p), lambda: _prepare(cfg, p)),
-        ("data", lambda: (cfg.data_dir / "manifest.json").exists(), lambda: _data(cfg, p, force)),
-        ("train", lambda: (p.run / "adapter" / "adapter_config.json").exists(), lambda: _train(cfg, p, force)),
-        ("merge", lambda: (p.merged / "merge.json").exists(), lambda: _merge(cfg, p, force)),
-        ("eval hf", lambda: _evaluated(p.eval("hf")), lambda: _eval(p.merged, p.eval("hf"), cfg)),
-        ("export", lambda: _exported(cfg, p), lambda: _export(cfg, p, force)),
-        *[(f"eval {q}", (lambda q=q: _evaluated(p.eval(q))), (lambda q=q: _eval(p.gguf(q), p.eval(q), cfg)))
+    stages: list[tuple[str, Callable[[], bool], Callable[[bool], dict]]] = [
+        ("prepare", lambda: _prepared(cfg, p), lambda f: _prepare(cfg, p)),
+        ("data", lambda: (cfg.data_dir / "manifest.json").exists(), lambda f: _data(cfg, p, f)),
+        ("train", lambda: (p.run / "adapter" / "adapter_config.json").exists(), lambda f: _train(cfg, p, f)),
+        ("merge", lambda: (p.merged / "merge.json").exists(), lambda f: _merge(cfg, p, f)),
+        ("eval hf", lambda: _evaluated(p.eval("hf")), lambda f: _eval(p.merged, p.eval("hf"), cfg)),
+        ("export", lambda: _exported(cfg, p), lambda f: _export(cfg, p, f)),
+        *[(f"eval {q}", (lambda q=q: _evaluated(p.eval(q))), (lambda f, q=q: _eval(p.gguf(q), p.eval(q), cfg)))
           for q in cfg.quants],
     ]
     record_path = cfg.out / "demo.json"
     record = json.loads(record_path.read_text()) if record_path.exists() and not force else {"stages": {}}
+    redo = force
     for name, done, run in stages:
-        if done() and not force:
+        # Once a stage has run, its outputs are new, so every stage after it runs again too:
+        # a regenerated dataset is trained on, a new adapter merged, exported and evaluated.
+        if done() and not redo:
             log(f"[{name}] done before, skipped")
             record["stages"].setdefault(name, {})["skipped"] = True
             continue
         log(f"[{name}] ...")
         t0 = time.perf_counter()
-        result = run()
+        result = run(redo)
+        redo = True
         seconds = round(time.perf_counter() - t0, 1)
         record["stages"][name] = {"seconds": seconds, "skipped": False, **result}
         log(f"[{name}] {seconds} s")
         _save(record_path, record)
+    # Serving and planning always run: they are the check that the files work, and take seconds.
+    log("[serve + plan] ...")
+    t0 = time.perf_counter()
+    record["stages"]["serve + plan"] = {**_serve_and_plan(cfg, p, log), "skipped": False}
+    record["stages"]["serve + plan"]["seconds"] = round(time.perf_counter() - t0, 1)
     record["summary"] = summary(cfg, p, record)
     _save(record_path, record)
     log(format_summary(record))
@@ -198,7 +316,10 @@ def summary(cfg: DemoConfig, p: Paths, record: dict) -> dict:
     if (p.export / "manifest.json").exists():
         files = json.loads((p.export / "manifest.json").read_text())["files"]
         sizes = {r["type"]: round(r["bytes"] / 2**20, 1) for r in files.values() if r["kind"] == "model"}
-    return {"accuracy": rows, "size_mib": sizes,
+    plan = record["stages"].get("serve + plan", {})
+    return {"accuracy": rows, "size_mib": sizes, "served": cfg.serve_quant,
+            "answer_accuracy": plan.get("answer_accuracy"), "questions_answered": len(plan.get("answers", [])),
+            "parse_ms_p50": plan.get("parse_ms_p50"),
             "stage_seconds": {k: v.get("seconds") for k, v in record["stages"].items()}}
 
 
@@ -211,6 +332,9 @@ def format_summary(record: dict) -> str:
         perc = f"{r['perception']:.1%}" if r["perception"] is not None else "-"
         lines.append(f"| {name} | {r['exact_match']:.1%} | {r['valid']:.1%} | {r['target_accuracy']:.1%} | {perc} "
                      f"| {size} | {r['seconds']} |")
+    if s.get("answer_accuracy") is not None:
+        lines.append(f"\nplanner through the {s['served']} server: {s['answer_accuracy']:.0%} of "
+                     f"{s['questions_answered']} answers right, parse latency p50 {s['parse_ms_p50']} ms")
     lines += ["", "| stage | seconds |", "|---|---|"]
     lines += [f"| {k} | {v if v is not None else '-'} |" for k, v in s["stage_seconds"].items()]
     return "\n".join(lines)

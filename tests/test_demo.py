@@ -16,8 +16,16 @@ def test_demo_runs_every_stage_then_skips_them(tiny_qwen2_dir, tmp_path):
     lines: list[str] = []
     record = run_demo(cfg, log=lines.append)
     stages = record["stages"]
-    assert list(stages) == ["prepare", "data", "train", "merge", "eval hf", "export", "eval Q8_0", "eval Q4_K_M"]
+    assert list(stages) == ["prepare", "data", "train", "merge", "eval hf", "export", "eval Q8_0", "eval Q4_K_M",
+                            "serve + plan"]
     assert all(not s["skipped"] and s["seconds"] >= 0 for name, s in stages.items() if name != "prepare")
+    # the server answered every sample question: a random model's pattern sends the robot astray,
+    # or is cut off at max_tokens (ModelError), but the server is up and every question answered
+    plan = stages["serve + plan"]
+    assert len(plan["answers"]) == 3
+    for a in plan["answers"]:
+        assert a["answer"] and not a["answer"].startswith(("(ServerUnavailable", "(Timeout", "(AuthError")), a
+    assert plan["parse_ms_p50"] > 0 and any(line.startswith("question: ") for line in lines)
     out = tmp_path / "demo"
     for path in ["run/adapter/adapter_config.json", "merged/merge.json", "export/manifest.json",
                  "export/ecqa-Q8_0.gguf", "export/ecqa-Q4_K_M.gguf", "eval/hf/eval.json", "eval/hf/eval.md",
@@ -33,7 +41,7 @@ def test_demo_runs_every_stage_then_skips_them(tiny_qwen2_dir, tmp_path):
     t0 = time.perf_counter()
     again = run_demo(cfg, log=lines.append)
     assert time.perf_counter() - t0 < 30
-    assert all(s["skipped"] for s in again["stages"].values())
+    assert all(s["skipped"] for name, s in again["stages"].items() if name != "serve + plan")
     # what each stage took the first time stays on record
     assert json.loads((out / "demo.json").read_text())["stages"]["train"]["seconds"] == stages["train"]["seconds"]
 

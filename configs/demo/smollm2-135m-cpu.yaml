@@ -11,6 +11,7 @@ regression: data/eval/regression.jsonl
 outtype: f16              # the quantizer's input; also what the fidelity gate compares against
 quants: [Q8_0, Q4_K_M]    # the Jetson Orin profile (configs/export/orin.yaml)
 serve_quant: Q4_K_M       # configs/serve/demo.yaml serves this file
+serve_config: configs/serve/demo.yaml
 threads: 2
 scene: test-00000
 questions: 6

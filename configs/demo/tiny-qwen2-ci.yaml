@@ -15,6 +15,7 @@ eval_limit: 24
 outtype: f32
 quants: [Q8_0, Q4_K_M]
 serve_quant: Q4_K_M
+serve_config: configs/serve/tiny.yaml
 threads: 1
 scene: test-00000
 questions: 3

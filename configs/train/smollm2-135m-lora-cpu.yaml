@@ -9,8 +9,11 @@ model:
 
 data:
   dir: data/ecqa
-  parse_examples: 3800    # of 24,000: a 135M model that already reads English learns the patterns from a few thousand
-  perceive_examples: 1000 # perception pairs: short (about 30 tokens), so cheap; the class belongs to the attribute
+  # The 15-minute budget is about 280k tokens at 333 tokens/s: a parse example is about 50 tokens,
+  # a perception pair about 37.
+  parse_examples: 4400    # of 24,000: a 135M model that already reads English learns the patterns from a few thousand
+  perceive_examples: 700  # perception table pairs: every attribute (80 of them) about equally often
+  perceive_from_questions: 900  # pairs from the questions' attribute targets: as often as people ask
   val_parse_examples: 200
   val_perceive_examples: 50
 

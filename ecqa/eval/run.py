@@ -152,8 +152,8 @@ def run_eval(model: str | Path, data: str | Path, out: str | Path | None = None,
         out = out if out is not None else model.with_suffix(".eval") / Path(data).stem
     else:
         if out is None:
-            if not (model / "adapter").exists() and not (model / "config.json").exists():
-                raise FileNotFoundError(f"{model}: no such model directory")
+            if _adapter_dir(model) is None and not (model / "config.json").exists():
+                raise FileNotFoundError(f"{model}: not a model, adapter or run directory")
             out = model / "eval" / Path(data).stem
         generator, engine = HFGenerator(model, dtype=dtype, batch_size=batch_size), "transformers"
     result = evaluate(generator, parse_rows, perc_rows, progress)

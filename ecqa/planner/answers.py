@@ -39,6 +39,11 @@ def not_found(name: str, searched: Iterable[str]) -> str:
     return f"I could not find the {name}" + (f" (searched: {where})" if where else " (there was nowhere to search)")
 
 
+def none_in(name: str, place: str) -> str:
+    """The map holds no such node in the place the question names (PATTERNS.md rule 3)."""
+    return f"there is no {name} in the {place}"
+
+
 def normalise_answer(text: str) -> str:
     """Lowercase, no punctuation or articles, number words as digits, yes/no words as yes/no,
     and a list as its sorted items (", " / " and " separated), so that "The plate and a cup." and

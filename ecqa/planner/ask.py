@@ -13,39 +13,29 @@ import json
 import sys
 
 
+def _budget(text: str) -> int:
+    n = int(text)
+    if n < 1:
+        raise argparse.ArgumentTypeError(f"the budget is a number of looks, at least 1 (got {n})")
+    return n
+
+
 def add_ask_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentParser:
+    from ecqa.planner.plan import DEFAULT_BUDGET, PLANNERS  # light: no model, no client
+    from ecqa.planner.sim import DEFAULT_VISIBILITY
+
     parser.add_argument("question", help="the question, in quotes")
     parser.add_argument("--scene", required=True, help="a home file (ecqa-home/1, e.g. data/ecqa/homes/test-00001.json)")
     source = parser.add_mutually_exclusive_group()
     source.add_argument("--server", help="an ECQA server URL: parse and perceive through ecqa.client")
     source.add_argument("--gold", metavar="PATTERN", help="use this standard pattern instead of a server")
-    parser.add_argument("--planner", choices=["sequential", "one-step"], default="sequential")
+    parser.add_argument("--planner", choices=sorted(PLANNERS), default="sequential")
     parser.add_argument("--seed", type=int, default=0, help="the simulator's occlusion draws")
-    parser.add_argument("--visibility", type=float, default=0.7,
+    parser.add_argument("--visibility", type=float, default=DEFAULT_VISIBILITY,
                         help="chance that a small thing on furniture is seen from the room")
-    parser.add_argument("--budget", type=int, default=40, help="looks at most")
+    parser.add_argument("--budget", type=_budget, default=DEFAULT_BUDGET, help="looks at most (>= 1)")
     parser.add_argument("--json", action="store_true", help="print the trace as one JSON object")
     return parser
-
-
-def _client_errors() -> tuple[type[BaseException], ...]:
-    """What a failing client raises: the exception classes of ``ecqa.client`` (whatever they are
-    named), httpx's, and the OS's connection errors."""
-    errors: list[type[BaseException]] = [ConnectionError, TimeoutError]
-    try:
-        import ecqa.client as client
-
-        errors += [v for v in vars(client).values() if isinstance(v, type) and issubclass(v, Exception)
-                   and getattr(v, "__module__", "").startswith("ecqa.client")]
-    except ImportError:
-        pass
-    try:
-        import httpx
-
-        errors.append(httpx.HTTPError)
-    except ImportError:
-        pass
-    return tuple(errors)
 
 
 def _make_parser(args):
@@ -62,6 +52,7 @@ def _make_parser(args):
 
 def ask_main(args) -> int:
     from ecqa.pattern import PatternError
+    from ecqa.planner.parsers import client_errors
     from ecqa.planner.plan import run_question
     from ecqa.planner.scene import SceneError, load_scene
 
@@ -74,7 +65,7 @@ def ask_main(args) -> int:
         print(f"error: {e}", file=sys.stderr)
         return 2
     # The client's errors first: whatever they derive from, the message names the server.
-    server_errors = _client_errors() if args.server else ()
+    server_errors = client_errors() if args.server else ()
     try:
         parser = _make_parser(args)
         trace = run_question(scene, args.question, parser, args.planner, seed=args.seed,

@@ -61,6 +61,7 @@ Question: {question}
 Answer: {answer}
 Response: {prediction}
 """
+MAX_CONSECUTIVE_ERRORS = 10  # a server or judge that fails this often in a row is down: stop the run
 OFFLINE_JUDGE = "offline matcher (normalised exact match -> 5, else 1; not an LLM judge)"
 
 
@@ -138,6 +139,26 @@ def make_judge(cfg: JudgeConfig):
     return LLMJudge(cfg) if cfg.url else OfflineJudge()
 
 
+class BenchAborted(RuntimeError):
+    """The ECQA server or the judge failed too many times in a row for the run to mean anything."""
+
+
+class _ErrorStreak:
+    """Counts consecutive failures of one remote service and aborts the run at the limit."""
+
+    def __init__(self, what: str, limit: int = MAX_CONSECUTIVE_ERRORS):
+        self.what, self.limit, self.run = what, limit, 0
+
+    def ok(self) -> None:
+        self.run = 0
+
+    def failed(self, error: str) -> None:
+        self.run += 1
+        if self.run >= self.limit:
+            raise BenchAborted(f"{self.what} failed {self.run} times in a row (last: {error}); "
+                               "stopping the benchmark: check that it is up and reachable")
+
+
 # ---------------------------------------------------------------------------------------------
 # The run
 # ---------------------------------------------------------------------------------------------
@@ -158,11 +179,13 @@ def _summary(records: list[dict]) -> dict[str, Any]:
         return {"n": 0}
     return {"n": n,
             "accuracy": round(100 * sum(r["correct"] for r in records) / n, 2),
+            # A record the judge failed to score counts as a miss (1), and is counted under judge_errors.
             "llm_match": round(100 * sum((r["score"] - 1) / 4 for r in records) / n, 2),
             "moves": round(sum(r["moves"] for r in records) / n, 3),
             "observations": round(sum(r["observations"] for r in records) / n, 3),
             "found": round(100 * sum(r["found"] for r in records) / n, 2),
-            "errors": sum(r["error"] is not None for r in records)}
+            "errors": sum(r["error"] is not None for r in records),
+            "judge_errors": sum(r.get("judge_error") is not None for r in records)}
 
 
 def run_e2e(cfg: E2EConfig, progress: bool = False, write: bool = True) -> dict[str, Any]:
@@ -183,10 +206,15 @@ def run_e2e(cfg: E2EConfig, progress: bool = False, write: bool = True) -> dict[
         rows += part[:cfg.limit] if cfg.limit else part
     scenes = {s: load_scene(Path(cfg.data) / "homes" / f"{s}.json") for s in sorted({r["scene_id"] for r in rows})}
     maps = {s: g.known() for s, g in scenes.items()}
+    from ecqa.planner.parsers import client_errors
+
     judge = make_judge(cfg.judge)
+    remote_errors = client_errors()
+    judge_streak = _ErrorStreak(f"the judge ({judge.label})")
     records: dict[str, dict[str, list[dict]]] = defaultdict(lambda: defaultdict(list))
     examples: dict[str, list[dict]] = {}
     for parser_name, parser in _parsers(cfg, rows).items():
+        server_streak = _ErrorStreak(f"the ECQA server at {cfg.server}")
         for planner_name in cfg.planners:
             for i, r in enumerate(rows):
                 sim = SimulatedHome(scenes[r["scene_id"]], seed=cfg.seed, visibility=cfg.visibility)
@@ -195,13 +223,23 @@ def run_e2e(cfg: E2EConfig, progress: bool = False, write: bool = True) -> dict[
                 try:
                     trace = planner.run(r["question"])
                     answer, moves, looks, found = trace.answer, trace.moves, trace.observations, trace.found
+                    server_streak.ok()
                 except Exception as e:  # noqa: BLE001 - a failed parse is a wrong answer, and counted
                     error = f"{type(e).__name__}: {e}"
                     answer, moves, looks, found = f"error: {error}", sim.moves, sim.observations, False
+                    if isinstance(e, remote_errors):
+                        server_streak.failed(error)
+                judge_error = None
+                try:
+                    score = judge.score(r["question"], r["answer"], answer)
+                    judge_streak.ok()
+                except Exception as e:  # noqa: BLE001 - one network error must not end a long run
+                    judge_error, score = f"{type(e).__name__}: {e}", 1
+                    judge_streak.failed(judge_error)
                 rec = {"id": r["id"], "family": r["family"], "group": r["group"], "split": r["split"],
                        "answer": r["answer"], "predicted": answer, "correct": answers_match(answer, r["answer"]),
-                       "score": judge.score(r["question"], r["answer"], answer), "moves": moves,
-                       "observations": looks, "found": found, "error": error}
+                       "score": score, "moves": moves, "observations": looks, "found": found, "error": error,
+                       "judge_error": judge_error}
                 records[parser_name][planner_name].append(rec)
                 if progress and (i + 1) % 500 == 0:
                     print(f"  {parser_name}/{planner_name}: {i + 1}/{len(rows)}", file=sys.stderr)
@@ -232,7 +270,7 @@ def run_e2e(cfg: E2EConfig, progress: bool = False, write: bool = True) -> dict[
 # ---------------------------------------------------------------------------------------------
 def format_table(out: dict[str, Any]) -> str:
     groups = [g for g in GROUPS if any(g in p["groups"] for r in out["results"].values() for p in r.values())]
-    head = f"{'parser/planner':22s} {'acc':>6s} {'LLM-M':>6s} {'moves':>6s} {'looks':>6s}  " + \
+    head = f"{'parser/planner':22s} {'acc':>6s} {'LLM-M':>6s} {'moves':>6s} {'looks':>6s} {'errors':>6s}  " + \
         " ".join(f"{g[:10]:>10s}" for g in groups)
     lines = [f"e2e: {out['questions']} questions in {out['homes']} homes; LLM-Match by {out['judge']}", head,
              "-" * len(head)]
@@ -242,10 +280,16 @@ def format_table(out: dict[str, Any]) -> str:
             cells = " ".join(f"{res['groups'][g]['llm_match']:10.1f}" if g in res["groups"] else f"{'-':>10s}"
                              for g in groups)
             lines.append(f"{parser_name + '/' + planner_name:22s} {o['accuracy']:6.1f} {o['llm_match']:6.1f} "
-                         f"{o['moves']:6.2f} {o['observations']:6.2f}  {cells}")
+                         f"{o['moves']:6.2f} {o['observations']:6.2f} {_errors(o):>6s}  {cells}")
     lines.append("paper (LLM-Match, sequential vs one-step): " +
                  "; ".join(f"{g} {v['sequential']} vs {v['one-step']}" for g, v in PAPER.items()))
     return "\n".join(lines)
+
+
+def _errors(summary: dict[str, Any]) -> str:
+    """Planner/parser errors, and "+Nj" for answers the judge failed to score."""
+    judge = summary.get("judge_errors", 0)
+    return f"{summary.get('errors', 0)}" + (f"+{judge}j" if judge else "")
 
 
 def plot(out: dict[str, Any], path: Path) -> None:
@@ -317,7 +361,7 @@ def bench_e2e_main(args) -> int:
     try:
         cfg = load_e2e_config(args)
         out = run_e2e(cfg, progress=not getattr(args, "quiet", False))
-    except (ConfigError, FileNotFoundError, ValueError, ImportError) as e:
+    except (ConfigError, FileNotFoundError, ValueError, ImportError, BenchAborted) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
     if getattr(args, "json", False):

@@ -33,6 +33,26 @@ class ParserError(LookupError):
     """A parser with no pattern for a question."""
 
 
+def client_errors() -> tuple[type[BaseException], ...]:
+    """What a failing ECQA client raises: ``ecqa.client.ClientError`` (the base of every client
+    failure), httpx's errors and the OS's connection errors (imported here only: the planner
+    runs without the client installed)."""
+    errors: list[type[BaseException]] = [ConnectionError, TimeoutError]
+    try:
+        from ecqa.client import ClientError
+
+        errors.append(ClientError)
+    except ImportError:
+        pass
+    try:
+        import httpx
+
+        errors.append(httpx.HTTPError)
+    except ImportError:
+        pass
+    return tuple(errors)
+
+
 @functools.lru_cache(maxsize=1)
 def _table() -> dict[str, str]:
     from ecqa.datagen.lexicon import load_lexicon

@@ -5,7 +5,8 @@ subgoals, coarse to fine. For each: plan (which node of the map, or where to loo
 the map does not hold), move, observe, check the feedback (is the thing seen? do its
 qualifiers match?) and go on or try the next candidate. When a name fits several nodes (two
 tables), candidates are tried in order: qualifiers seen to match first, then those inside the
-node already fixed, then the nearest; a budget of looks bounds the whole run. The target is
+node already fixed, then the nearest; when a later step fails inside the chosen one, the next
+candidate is tried (backtracking); a budget of looks bounds the whole run. The target is
 observed where the rule-based plan says (``tools.observation_rule``), and the answer is read
 from the observations.
 
@@ -23,7 +24,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from ecqa.pattern import Attribute, Node, Pattern, Query
-from ecqa.planner.answers import format_count, format_names, format_yesno, not_found
+from ecqa.planner.answers import format_count, format_names, format_yesno, none_in, not_found
 from ecqa.planner.observe import Observation, Seen, View
 from ecqa.planner.parsers import Parser
 from ecqa.planner.scene import SceneGraph, kind_of_name
@@ -136,6 +137,19 @@ def _known_kind(kind: str) -> bool:
     from ecqa.planner.scene import _lexicon
 
     return kind in _lexicon().big
+
+
+@functools.cache
+def _names_a_part(name: str) -> bool:
+    """A name of the lexicon's part kinds (knob, handle, drawer): what is counted is parts."""
+    from ecqa.planner.scene import _lexicon
+
+    hit = _lexicon().kind_of(name)
+    return hit is not None and hit[0] == "parts"
+
+
+def _collective_answer(target: Attribute, n: int) -> str:
+    return format_yesno(n > 0) if target.name == "existence" else format_count(n)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -275,19 +289,34 @@ class _Episode:
 
     def search_points(self, scope: str | None, name: str | None = None) -> list[str]:
         """Coarse to fine: a thing or big object is looked at; a room from inside, then each big
-        object in it that can hold things; a floor (or the home) room by room, nearest first.
-        Big objects where a ``name`` is usually found come before the others."""
+        object in it that can hold things; a floor (or the home) room by room, each room then its
+        hosts where a ``name`` is usually found, the nearest room next (so the robot crosses the home
+        once for the likely places); the other hosts after, room by room."""
         if scope is not None and self.level_of(scope) >= 3:
             return [scope]
         if scope is not None and self.level_of(scope) == 2:
             rooms = [scope]
         else:
-            here = self.obs.position
-            rooms = sorted((n.id for n in self.map.of_level(2) if self.map.is_inside(n.id, scope)),
-                           key=lambda r: self.map.distance(here, r))
+            left = [n.id for n in self.map.of_level(2) if self.map.is_inside(n.id, scope)]
+            rooms, here = [], self.obs.position
+            while left:  # greedy: the nearest room from the last one
+                here = min(left, key=lambda r, at=here: self.map.distance(at, r))
+                rooms.append(here)
+                left.remove(here)
         likely = _likely_hosts(name) if name else frozenset()
-        hosts = [h for r in rooms for h in self.hosts(r)]
-        return rooms + sorted(hosts, key=lambda h: self.map[h].kind not in likely)
+        first = [p for r in rooms for p in (r, *(h for h in self.hosts(r) if self.map[h].kind in likely))]
+        if len(rooms) == 1:
+            return first + [h for h in self.hosts(rooms[0]) if h not in first]
+        # Several rooms: each room, then its big objects where such a thing usually is, then the
+        # next room; the other big objects only when that found nothing (a second round).
+        return first + [h for r in rooms for h in self.hosts(r) if h not in first]
+
+    def counted(self, relation: str | None, parent: str | None, step: Node, scope: str | None) -> bool:
+        """Whether a node of the step's kind counts: a held thing never (it is not in the place);
+        a part when the step names a part kind or the scope is its whole (the knobs of the dresser)."""
+        if relation == "held by":
+            return False
+        return relation != "part of" or parent == scope or _names_a_part(step.name)
 
     # -- resolving one step of the pattern -----------------------------------------------
     def choose(self, step: Node, ordered: list[str], scope: str | None) -> str:
@@ -315,39 +344,52 @@ class _Episode:
         self.step.ok = True  # a best guess still fixes the step
         return best
 
-    def resolve_known(self, step: Node, scope: str | None) -> str | None:
-        inside = [n.id for n in self.map.candidates(step.name, step.level, scope) if n.relation != "part of"
-                  or step.level == 3]
-        elsewhere = [n.id for n in self.map.candidates(step.name, step.level) if n.id not in inside]
+    def resolve_known(self, step: Node, scope: str | None, exclude: frozenset[str] = frozenset()) -> str | None:
+        """A V1-V3 step: a node of the map. The named scope counts (PATTERNS.md rule 3): when
+        nothing in it fits the name, the step fails, whatever the rest of the home holds.
+        ``exclude``: candidates already tried (backtracking), and those seen not to match."""
+        inside = [n.id for n in self.map.candidates(step.name, step.level, scope)
+                  if n.relation != "part of" or step.level == 3]
         where = f" in the {self.name_of(scope)}" if scope else ""
-        self.step.plan = f"find the {step.to_text()[3:]}{where} on the map: " + \
-            (f"{len(inside)} candidate(s) {inside}" if inside else "none there") + \
-            (f", {len(elsewhere)} elsewhere" if elsewhere else "")
-        if not inside and not elsewhere:
-            self.note(f"no {step.name} on the map", ok=False)
-            return None
+        if exclude:
+            inside = [i for i in inside if i not in exclude and self.qualifiers(i, step.qualifiers)[0] != "mismatch"]
+            self.step.plan = f"backtrack: the next {step.to_text()[3:]}{where}: " + \
+                (f"{len(inside)} candidate(s) left {inside}" if inside else "none left")
+            if not inside:
+                self.note(f"no other {step.name}{where} to try", ok=False)
+                return None
+        else:
+            elsewhere = [n.id for n in self.map.candidates(step.name, step.level) if n.id not in inside]
+            self.step.plan = f"find the {step.to_text()[3:]}{where} on the map: " + \
+                (f"{len(inside)} candidate(s) {inside}" if inside else "none there") + \
+                (f", {len(elsewhere)} elsewhere" if elsewhere else "")
+            if not inside:
+                self.note(f"no {step.name}{where}" + (" (the named place counts, not the rest of the home)"
+                                                      if elsewhere else " on the map"), ok=False)
+                return None
         if len(inside) == 1:
-            self.note(f"the only {step.name}{where}: {inside[0]}")
+            self.note(f"the only {step.name}{where}{' left' if exclude else ''}: {inside[0]}")
             return inside[0]
-        ordered = inside or elsewhere
-        if not inside:
-            self.note(f"none{where}: trying the {step.name}s elsewhere, nearest first")
         if not step.qualifiers:
-            best = self.rank(ordered, (), scope)[0]
-            self.note(f"several and no qualifier: the nearest, {best}")
+            best = self.rank(inside, (), scope)[0]
+            self.note(f"{len(inside)} candidates and no qualifier: the nearest, {best}")
             return best
-        return self.choose(step, ordered, scope)
+        return self.choose(step, inside, scope)
 
-    def find_thing(self, step: Node, scope: str | None) -> str | None:
-        """A V4 step: search coarse to fine until a thing with the name (and qualifiers) is seen."""
+    def find_thing(self, step: Node, scope: str | None, exclude: frozenset[str] = frozenset()) -> str | None:
+        """A V4 step: search coarse to fine until a thing with the name (and qualifiers) is seen.
+        ``exclude``: things already tried (backtracking): the search goes on past them."""
         where = f" in the {self.name_of(scope)}" if scope else " anywhere in the home"
         points = self.search_points(scope, step.name)
-        self.step.plan = f"search for the {step.to_text()[3:]}{where}: look from " + \
+        self.step.plan = ("backtrack: another " if exclude else "search for the ") + \
+            f"{step.to_text()[3:]}{where}: look from " + \
             ", ".join(self.name_of(p) for p in points[:6]) + (" ..." if len(points) > 6 else "")
 
+        def candidates() -> list[str]:
+            return [c for c in self.seen_things(step, scope) if c not in exclude]
+
         def found() -> str | None:
-            hit = next((c for c in self.seen_things(step, scope) if self.qualifiers(c, step.qualifiers)[0] == "match"),
-                       None)
+            hit = next((c for c in candidates() if self.qualifiers(c, step.qualifiers)[0] == "match"), None)
             if hit is not None:
                 self.note(f"seen: {self.name_of(hit)} [{hit}] {self.memory[hit].relation} the "
                           f"{self.name_of(self.parent_of(hit))}")
@@ -359,65 +401,124 @@ class _Episode:
                 return hit
             # Feedback: a thing of that name is in view, but its qualifiers cannot be seen from
             # here (open, asleep, made of linen): go closer before searching on.
-            for c in self.seen_things(step, scope):
+            for c in candidates():
                 if self.qualifiers(c, step.qualifiers)[0] == "unknown":
                     self.look(c)
                     if (hit := found()) is not None:
                         return hit
-        cands = self.seen_things(step, scope)
+        cands = candidates()
+        if exclude:  # a best guess was tried already: one refuted up close is no better
+            cands = [c for c in cands if self.qualifiers(c, step.qualifiers)[0] != "mismatch"]
         if not cands:
-            self.note(f"no {step.name} seen{where}", ok=False)
+            self.note(f"no {'other ' if exclude else ''}{step.name} seen{where}", ok=False)
             return None
         self.note(f"{len(cands)} {step.name}(s) seen, qualifiers not yet: going closer")
         return self.choose(step, cands, scope)
 
-    def resolve(self, step: Node, scope: str | None) -> str | None:
-        return self.resolve_known(step, scope) if step.level <= 3 else self.find_thing(step, scope)
+    def resolve(self, step: Node, scope: str | None, exclude: frozenset[str] = frozenset()) -> str | None:
+        return self.resolve_known(step, scope, exclude) if step.level <= 3 else self.find_thing(step, scope, exclude)
+
+    def resolve_chain(self, nodes: tuple[Node, ...] | list[Node]) -> tuple[list[str], tuple[Node, str | None] | None]:
+        """Resolve the steps in order, each inside the one before. When a step fails, the step
+        before it tries its next candidate, in ranked order (two bathrooms: the sock may be in
+        the farther one), within the look budget. Returns the resolved ids, and on failure the
+        first step that failed with its scope (the answer names them)."""
+        resolved: list[str] = []
+        tried: list[set[str]] = [set() for _ in nodes]
+        failed: tuple[Node, str | None] | None = None
+        i = 0
+        for _ in range(200):  # the budget bounds looks; this bounds map-only retries
+            if i == len(nodes):
+                return resolved, None
+            scope = resolved[-1] if resolved else None
+            self.begin(nodes[i].to_text(), "")
+            nid = self.resolve(nodes[i], scope, frozenset(tried[i]))
+            if nid is not None:
+                resolved.append(nid)
+                i += 1
+                continue
+            failed = failed or (nodes[i], scope)
+            tried[i] = set()  # a new scope gives fresh candidates
+            if i == 0:
+                break
+            i -= 1
+            tried[i].add(resolved.pop())
+        return resolved, failed or (nodes[i], resolved[-1] if resolved else None)
 
     # -- targets -------------------------------------------------------------------------
-    def collect(self, step: Node, scope: str | None, existence: bool) -> list[str]:
-        """Every node of the step's kind in the scope (count), or the first (existence)."""
+    def collect(self, step: Node, scope: str | None, existence: bool) -> tuple[list[str], bool]:
+        """Every node of the step's kind in the scope (count), or the first (existence); and
+        whether the search was complete. When the budget ends mid-search the answer is what the
+        looks showed so far (False)."""
+        found: list[str] = []
+        try:
+            self._collect(step, scope, existence, found)
+        except _OutOfBudget:
+            self.note(f"the budget of {self.budget} looks ended mid-search: the answer counts what was seen",
+                      ok=False)
+            return found, False
+        return found, True
+
+    def _collect(self, step: Node, scope: str | None, existence: bool, found: list[str]) -> None:
         quals = step.qualifiers
+
+        def keep(ids: list[str]) -> None:
+            found[:] = [c for c in ids if self.qualifiers(c, quals)[0] == "match"]
+
         if step.level <= 3:
-            cands = [n.id for n in self.map.candidates(step.name, step.level, scope) if n.relation != "part of"]
+            cands = [n.id for n in self.map.candidates(step.name, step.level, scope)
+                     if self.counted(n.relation, n.parent, step, scope)]
             rooms = [r for r in dict.fromkeys(self.holder(c) for c in cands) if r is not None]
             self.step.plan += f"; the map holds {len(cands)} {step.name}(s)" + \
                 (f"; look from {', '.join(self.name_of(r) for r in rooms)}" if rooms else "")
             for r in rooms:
                 self.look(r)
+                keep(cands)
             for c in cands:
                 if self.qualifiers(c, quals)[0] == "unknown":
                     self.look(c)
-            return [c for c in cands if self.qualifiers(c, quals)[0] == "match"]
+                    keep(cands)
+            keep(cands)
+            return
         points = self.search_points(scope, step.name)
         self.step.plan += "; sweep " + ", ".join(self.name_of(p) for p in points[:6]) + (" ..." if len(points) > 6 else "")
 
         def matching() -> list[str]:
-            return [c for c in self.seen_things(step, scope) if self.memory[c].relation != "held by"
-                    and self.qualifiers(c, quals)[0] == "match"]
+            keep([c for c in self.seen_things(step, scope)
+                  if self.counted(self.memory[c].relation, self.memory[c].parent, step, scope)])
+            return found
 
         for p in points:
             self.look(p)
-            if existence and matching():
-                break
+            if matching() and existence:
+                return
         for c in self.seen_things(step, scope):
             if self.qualifiers(c, quals)[0] == "unknown" and not (existence and matching()):
                 self.look(c)
-        return matching()
+        matching()
 
-    def related_names(self, anchor: str, relation: str) -> str:
+    def related_names(self, anchor: str, relation: str, level: int) -> str:
+        """What is <relation> the anchor, at the query's level or finer: "V4 ? (in)" of a room
+        lists the things in it, not its furniture; "V3 ? (under)" of a bed lists what lies under it."""
         spatial = "next to" if relation == "near" else relation
         found = [s.id for s in self.memory.values() if s.parent == anchor and s.relation == relation]
+        if relation == "in" and self.level_of(anchor) <= 2:  # in a room: every thing seen inside it
+            found += [s.id for s in self.memory.values() if self.inside(s.id, anchor)]
         found += [s for s, r, o in self.relations if o == anchor and r == spatial]
-        return format_names(self.name_of(i) for i in found)
+        if relation in ("in", "on"):  # a part is not in or on its whole
+            found = [i for i in found if i not in self.memory or self.memory[i].relation != "part of"]
+        return format_names(self.name_of(i) for i in dict.fromkeys(found) if self.level_of(i) >= level)
 
-    def location(self, node_id: str, level: int) -> str:
+    def location(self, node_id: str, level: int) -> tuple[str, bool]:
+        """The node's place at the level (a room, a floor, the big object it is on) and whether
+        one was found."""
         for a in self.ancestors(node_id):
             if self.level_of(a) == level:
-                return self.name_of(a)
+                return self.name_of(a), True
             if level == 3 and self.level_of(a) < 3:
-                return "floor"  # on a room's floor: the V3 floor (PATTERNS.md rule 7)
-        return not_found(f"{'floor room thing'.split()[level - 1]} of the {self.name_of(node_id)}", [])
+                return "floor", True  # on a room's floor: the V3 floor (PATTERNS.md rule 7)
+        what = "floor room thing".split()[level - 1]
+        return f"I found the {self.name_of(node_id)} but could not tell which {what} it is in", False
 
     def attribute_answer(self, question: str, node_id: str, attribute: str) -> tuple[str, bool]:
         value = self.attrs(node_id).get(attribute)
@@ -479,30 +580,33 @@ class SequentialPlanner(_Planner):
         target = pattern.target
         collective = isinstance(target, Attribute) and target.name in COLLECTIVE
         nodes = pattern.steps[:-1] if collective else pattern.steps
-        scope: str | None = None
-        resolved: list[str] = []
-        for node in nodes:
-            ep.begin(node.to_text(), "")
-            nid = ep.resolve(node, scope)
-            if nid is None:
+        resolved, failed = ep.resolve_chain(nodes)
+        if failed is not None:
+            node, within = failed
+            if within is None:
                 return not_found(node.name, ep.trace.searched), False
-            resolved.append(nid)
-            scope = nid
+            if collective:  # nothing of the kind in the named place: none to count
+                return _collective_answer(target, 0), True
+            if node.level <= 3:
+                return none_in(node.name, ep.name_of(within)), False
+            return not_found(node.name, ep.trace.searched), False
+        scope = resolved[-1] if resolved else None
         rule = observation_rule(pattern)
         ep.begin(target.to_text(), f"Rule-based Plan: {rule.describe(pattern)} ({rule.reason}); "
                  f"final question: {simplified_question(pattern)!r}")
         if collective:
-            found = ep.collect(pattern.steps[-1], scope, existence=target.name == "existence")
-            ep.note(f"{len(found)} {pattern.last_node.name}(s): {found}")
-            return (format_yesno(bool(found)) if target.name == "existence" else format_count(len(found))), True
+            found, complete = ep.collect(pattern.steps[-1], scope, existence=target.name == "existence")
+            ep.note(f"{len(found)} {pattern.last_node.name}(s){'' if complete else ' seen before the budget ended'}: "
+                    f"{found}", ok=complete)
+            return _collective_answer(target, len(found)), complete
         n = resolved[-1]
         if isinstance(target, Query):
             if target.relation is None:
-                answer = ep.location(n, target.level)
-                ep.note(f"the {ep.name_of(n)} [{n}] is in/on the {answer}")
-                return answer, True
+                answer, ok = ep.location(n, target.level)
+                ep.note(f"the {ep.name_of(n)} [{n}] is in/on the {answer}" if ok else answer, ok=ok)
+                return answer, ok
             ep.look(n)
-            answer = ep.related_names(n, target.relation)
+            answer = ep.related_names(n, target.relation, target.level)
             ep.note(f"{target.relation} the {ep.name_of(n)}: {answer}")
             return answer, True
         attribute = target.name
@@ -526,7 +630,8 @@ class SequentialPlanner(_Planner):
             return n
         if rule.step is not None and ep.level_of(resolved[rule.step]) >= 2:
             return resolved[rule.step]
-        return ep.holder(n) or n
+        # Nothing named before n (or only a floor): the room that holds n (PATTERNS.md).
+        return next((a for a in ep.ancestors(n) if ep.level_of(a) == 2), None) or ep.holder(n) or n
 
 
 class OneStepPlanner(_Planner):
@@ -542,7 +647,12 @@ class OneStepPlanner(_Planner):
         ep.begin("plan", "one-shot plan: go to the most specific node of the map the pattern names, look once")
         scope: str | None = None
         for node in known:  # the map only; qualifiers cannot be checked without looking
-            cands = self.map.candidates(node.name, node.level, scope) or self.map.candidates(node.name, node.level)
+            cands = self.map.candidates(node.name, node.level, scope)
+            if not cands and scope is not None:  # the named place counts (PATTERNS.md rule 3)
+                ep.note(f"no {node.name} in the {ep.name_of(scope)} on the map", ok=False)
+                if collective:
+                    return _collective_answer(target, 0), True
+                return none_in(node.name, ep.name_of(scope)), False
             if not cands:
                 ep.note(f"no {node.name} on the map", ok=False)
                 return not_found(node.name, []), False
@@ -554,8 +664,8 @@ class OneStepPlanner(_Planner):
         last = pattern.last_node
         if collective:
             hits = [o for o in view.objects if o.level == last.level and ep.same_name(o.name, o.kind, last)
-                    and o.relation not in ("held by", "part of") and ep.qualifiers(o.id, last.qualifiers)[0] == "match"]
-            return (format_yesno(bool(hits)) if target.name == "existence" else format_count(len(hits))), True
+                    and ep.counted(o.relation, o.parent, last, scope) and ep.qualifiers(o.id, last.qualifiers)[0] == "match"]
+            return _collective_answer(target, len(hits)), True
         if last.level <= 3:
             n = scope
         else:
@@ -566,8 +676,8 @@ class OneStepPlanner(_Planner):
             n = max(cands, key=lambda c: ep.qualifiers(c, last.qualifiers)[1])
         if isinstance(target, Query):
             if target.relation is None:
-                return ep.location(n, target.level), True
-            return ep.related_names(n, target.relation), True
+                return ep.location(n, target.level)
+            return ep.related_names(n, target.relation, target.level), True
         answer, ok = ep.attribute_answer(question, n, target.name)
         ep.note(answer, ok=ok)
         return answer, ok

@@ -24,6 +24,7 @@ import random
 
 from ecqa.planner.answers import format_count, format_names, format_yesno, normalise_answer  # noqa: F401
 from ecqa.planner.observe import Seen, View
+from ecqa.planner.parsers import table_perception
 from ecqa.planner.scene import SceneGraph, SceneNode
 
 DEFAULT_VISIBILITY = 0.7
@@ -33,16 +34,10 @@ class SimError(RuntimeError):
     """The planner asked the simulator for something a robot cannot do."""
 
 
-@functools.lru_cache(maxsize=1)
-def _perception_table() -> dict[str, str]:
-    from ecqa.datagen.lexicon import load_lexicon
-
-    return {**load_lexicon().perception, "pose": "remote"}
-
-
 def perception_class(attribute: str) -> str:
-    """The true class of an attribute: what the simulator's camera can see from afar."""
-    return _perception_table().get(attribute, "close")
+    """The true class of an attribute: what the simulator's camera can see from afar. The
+    lexicon's table (``parsers.table_perception``), and a pose is seen from afar."""
+    return "remote" if attribute == "pose" else table_perception(attribute)
 
 
 class SimulatedHome:

@@ -29,9 +29,9 @@ class ObservationRule:
 
     ``where`` is ``parent`` (stand at the parent of the last node), ``node`` (at the last node)
     or ``search`` (find the last node, coarse to fine). ``step`` is the index in
-    ``pattern.steps`` of the node to stand at; None with ``parent`` means the node that holds
-    the last node in the home (its room for a big object, its host for a small one), because the
-    pattern names no room or finer node before it.
+    ``pattern.steps`` of the node to stand at; None with ``parent`` means the room that holds
+    the last node in the home (PATTERNS.md: "the node before n, or the room that holds n"),
+    because the pattern names no room or finer node before it.
     """
 
     where: str
@@ -42,7 +42,7 @@ class ObservationRule:
         if self.where == "search":
             return f"search for {pattern.last_node.name}, coarse to fine"
         if self.step is None:
-            return f"observe from what holds the {pattern.last_node.name}"
+            return f"observe from the room that holds the {pattern.last_node.name}"
         return f"observe at the {pattern.steps[self.step].name}"
 
 
@@ -63,7 +63,7 @@ def observation_rule(pattern: Pattern, perception: str | None = None) -> Observa
         return ObservationRule("parent", before, f"{target.name} is remote: observe from the node before it")
     if before >= 0 and target.name in COLLECTIVE:
         return ObservationRule("parent", before, f"{target.name} is remote: observe from the floor's rooms")
-    return ObservationRule("parent", None, f"{target.name} is remote: observe from what holds the node")
+    return ObservationRule("parent", None, f"{target.name} is remote: observe from the room that holds the node")
 
 
 # ---------------------------------------------------------------------------------------------

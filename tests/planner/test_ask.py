@@ -50,3 +50,22 @@ def test_ask_with_a_server_that_is_down(tmp_path, capsys):
     assert _ask(["--scene", str(scene), "--server", url, "What color is the sofa?"]) == 2
     err = capsys.readouterr().err
     assert err.startswith("error: ") and url in err
+
+
+def test_ask_takes_its_defaults_from_the_planner_and_checks_the_budget(capsys):
+    import pytest
+
+    from ecqa.planner.parsers import client_errors
+    from ecqa.planner.plan import DEFAULT_BUDGET, PLANNERS
+    from ecqa.planner.sim import DEFAULT_VISIBILITY
+
+    parser = add_ask_arguments(argparse.ArgumentParser())
+    args = parser.parse_args(["--scene", "x.json", "--gold", "V3 sofa > A color", "?"])
+    assert (args.budget, args.visibility) == (DEFAULT_BUDGET, DEFAULT_VISIBILITY)
+    assert set(parser._option_string_actions["--planner"].choices) == set(PLANNERS)
+    with pytest.raises(SystemExit):
+        parser.parse_args(["--scene", "x.json", "--budget", "0", "?"])
+    assert "at least 1" in capsys.readouterr().err
+    from ecqa.client import ClientError
+
+    assert ClientError in client_errors() and ConnectionError in client_errors()

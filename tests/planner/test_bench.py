@@ -94,3 +94,59 @@ def test_llm_judge_over_an_openai_compatible_endpoint():
         assert "single integer between 1 and 5" in _Judge.prompts[-1]
     finally:
         server.shutdown()
+
+
+class _FlakyJudge:
+    """Fails on the calls listed in ``fail`` (a network error), gives 5 otherwise."""
+
+    label = "flaky test judge"
+
+    def __init__(self, fail):
+        self.fail, self.calls = fail, 0
+
+    def score(self, question, answer, prediction):
+        self.calls += 1
+        if self.fail(self.calls):
+            raise ConnectionError("judge unreachable")
+        return 5
+
+
+def test_a_judge_error_is_counted_not_fatal(dataset_dir, tmp_path, monkeypatch):
+    from ecqa.planner import bench
+
+    monkeypatch.setattr(bench, "make_judge", lambda cfg: _FlakyJudge(lambda n: n % 3 == 0))
+    out = run_e2e(E2EConfig(data=dataset_dir, limit=30, planners=["sequential"], out=tmp_path), write=False)
+    seq = out["results"]["gold"]["sequential"]["overall"]
+    assert seq["n"] == 30 and seq["judge_errors"] == 10 and seq["errors"] == 0
+    assert seq["llm_match"] == round(100 * 20 / 30, 2)  # an unscored answer counts as a miss
+    row = next(line for line in bench.format_table(out).splitlines() if line.startswith("gold/sequential"))
+    assert "0+10j" in row and "errors" in bench.format_table(out).splitlines()[1]
+
+
+def test_a_judge_that_is_down_aborts_the_run(dataset_dir, tmp_path, monkeypatch, capsys):
+    from ecqa.planner import bench
+
+    monkeypatch.setattr(bench, "make_judge", lambda cfg: _FlakyJudge(lambda n: n > 2))
+    with pytest.raises(bench.BenchAborted, match="failed 10 times in a row"):
+        run_e2e(E2EConfig(data=dataset_dir, limit=30, planners=["sequential"], out=tmp_path), write=False)
+    args = add_bench_e2e_arguments(argparse.ArgumentParser()).parse_args(
+        ["--limit", "30", "--out", str(tmp_path), "--quiet", f"data={dataset_dir}"])
+    assert bench_e2e_main(args) == 2
+    assert "the judge (flaky test judge) failed 10 times in a row" in capsys.readouterr().err
+
+
+def test_a_server_that_is_down_aborts_the_run(dataset_dir, tmp_path, monkeypatch):
+    from ecqa.client import ServerUnavailable
+    from ecqa.planner import bench
+
+    class Down:
+        def parse(self, question):
+            raise ServerUnavailable("connection refused")
+
+        def perceive(self, attribute, object):
+            raise ServerUnavailable("connection refused")
+
+    monkeypatch.setattr(bench, "_parsers", lambda cfg, rows: {"server": Down()})
+    cfg = E2EConfig(data=dataset_dir, limit=30, planners=["sequential"], out=tmp_path, server="http://127.0.0.1:9")
+    with pytest.raises(bench.BenchAborted, match=r"ECQA server at http://127.0.0.1:9 failed 10 times in a row"):
+        run_e2e(cfg, write=False)

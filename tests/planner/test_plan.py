@@ -6,7 +6,7 @@ import json
 from collections import defaultdict
 
 import pytest
-from planner_helpers import home, two_tables
+from planner_helpers import home, node, two_tables
 
 from ecqa.io import read_jsonl
 from ecqa.planner.answers import answers_match
@@ -172,3 +172,109 @@ def test_planners_plan_on_the_map_only():
 def test_trace_format_is_readable():
     text = _run(two_tables(), "V3 table (glass) > V4 book > A title", "What is the title of the book?").format()
     assert "2. V3 table (glass): find the table (glass)" in text and text.endswith("answer: dune")
+
+
+# -- the reviewer's findings ------------------------------------------------------------------------
+def _two_bathrooms() -> dict:
+    """Two bathrooms on one floor; the sock lies on the rug of the second (file order: farther)."""
+    return home(
+        node("f", 1, "ground floor", None, kind="ground"),
+        node("b1", 2, "bathroom", "f"),
+        node("s1", 3, "sink", "b1", color="white"),
+        node("b2", 2, "bathroom", "f"),
+        node("r2", 3, "rug", "b2", color="blue"),
+        node("sock", 4, "sock", "r2", "on", color="green"),
+        node("br", 2, "bedroom", "f"),
+        node("d1", 3, "dresser", "br", color="white"),
+        node("k1", 3, "knob", "d1", "part of", color="brass"),
+        node("k2", 3, "knob", "d1", "part of", color="brass"),
+        node("k3", 3, "knob", "d1", "part of", color="brass"),
+        node("d2", 3, "dresser", "br", color="brown"),
+        node("k4", 3, "knob", "d2", "part of", color="black"),
+        node("k5", 3, "knob", "d2", "part of", color="black"),
+        node("bed", 3, "bed", "br", color="gray"),
+        node("toy", 4, "toy", "bed", "on", color="red"),
+    )
+
+
+def test_the_named_room_counts():
+    # PATTERNS.md rule 3: the sofa is in the living room, not in the kitchen the question names.
+    doc = two_tables()
+    trace = _run(doc, "V2 kitchen > V3 sofa > A color", "What color is the sofa in the kitchen?")
+    assert trace.answer == "there is no sofa in the kitchen" and not trace.found
+    assert "the named place counts" in trace.steps[2].check and "several" not in trace.steps[2].check
+    assert _run(doc, "V2 kitchen > V3 sofa > V4 person > A existence").answer == "no"
+    assert _run(doc, "V2 kitchen > V3 sofa > V4 person > A count").answer == "0"
+    one = _run(doc, "V2 kitchen > V3 sofa > A color", planner="one-step")
+    assert one.answer == "there is no sofa in the kitchen" and not one.found
+    assert _run(doc, "V2 kitchen > V3 sofa > V4 person > A existence", planner="one-step").answer == "no"
+    # Several candidates: the note says how many.
+    assert "3 candidates and no qualifier" in _run(doc, "V3 table > A color").steps[1].check
+
+
+def test_a_failed_step_backtracks_to_the_previous_step_s_next_candidate():
+    trace = _run(_two_bathrooms(), "V2 bathroom > V4 sock > A color", "What color is the sock in the bathroom?",
+                 visibility=1.0)
+    assert trace.answer == "green" and trace.found
+    looked = [look.at for s in trace.steps for look in s.observed if not look.remembered]
+    assert looked == ["b1", "s1", "b2"]  # the nearer bathroom and its sink, then the other bathroom
+    assert any(s.plan.startswith("backtrack") for s in trace.steps)
+    # Nothing to go back to: the failure names the first place searched.
+    trace = _run(_two_bathrooms(), "V2 bathroom > V4 guitar > A color", visibility=1.0)
+    assert not trace.found and trace.answer.startswith("I could not find the guitar")
+
+
+def test_counting_parts_of_a_whole():
+    doc = _two_bathrooms()
+    trace = _run(doc, "V3 dresser (white) > V3 knob > A count", "How many knobs are on the white dresser?")
+    assert trace.answer == "3" and trace.found
+    assert _run(doc, "V3 dresser (brown) > V3 knob > A count").answer == "2"
+    assert _run(doc, "V2 bedroom > V3 knob > A count").answer == "5"  # the step names a part kind
+    assert _run(doc, "V2 bedroom > V3 dresser > A count").answer == "2"
+    assert _run(doc, "V3 dresser (white) > V3 knob > A count", planner="one-step").answer == "3"
+
+
+def test_an_unscoped_sweep_goes_room_by_room_and_answers_what_the_budget_allowed():
+    doc = two_tables()
+    trace = _run(doc, "V4 cup > A count", visibility=0.0)
+    assert trace.answer == "2" and trace.found
+    looked = [look.at for s in trace.steps for look in s.observed if not look.remembered]
+    assert looked == ["lr", "t1", "t2", "k", "t3", "s1"]  # each room, then its likely hosts; the others last
+    assert _run(doc, "V4 dog > A existence").answer == "no"
+    short = _run(doc, "V4 cup > A count", visibility=0.0, budget=3)
+    assert short.answer == "1" and not short.found and short.observations == 3
+    assert "ended mid-search" in short.steps[-1].check and not short.steps[-1].ok
+
+
+def test_what_is_in_a_room_lists_things_not_furniture():
+    doc = two_tables()
+    doc["nodes"].append(node("sh", 4, "shoe", "t1", "under", color="black"))
+    inside = _run(doc, "V2 living room > V4 ? (in)", visibility=1.0).answer
+    assert "table" not in inside and "sofa" not in inside and "cup" in inside.split(", ")
+    assert _run(doc, "V2 living room > V3 table (oak) > V3 ? (under)", visibility=1.0).answer == "shoe"
+    assert _run(doc, "V3 table (oak) > V4 ? (on)", visibility=1.0).answer == "cup"
+
+
+def test_a_location_not_found_says_so():
+    from ecqa.planner.plan import Trace as T
+    from ecqa.planner.plan import _Episode
+
+    scene = SceneGraph.from_json(two_tables())
+    ep = _Episode(scene.known(), SimulatedHome(scene), 40, T("?", "t-0", "sequential"))
+    assert ep.location("t1", 1) == ("ground floor", True)
+    text, found = ep.location("f", 2)
+    assert not found and "nowhere to search" not in text and "ground floor" in text
+
+
+def test_a_remote_attribute_with_nothing_before_is_observed_from_the_room():
+    class Remote(FixedParser):
+        def perceive(self, attribute, object):
+            return "remote"  # wrong for material: the look from the room shows no material
+
+    from ecqa.pattern import parse
+
+    parser = Remote(parse("V4 cup > A material"))
+    parser.pattern = parse("V4 cup > A material")  # no class attached: perceive() decides
+    trace = run_question(SceneGraph.from_json(two_tables()), "What is the cup made of?", parser, visibility=1.0)
+    assert trace.answer == "ceramic"
+    assert [look.at for look in trace.steps[-1].observed] == ["lr", "c1"]  # the room holding it, then closer

@@ -1,0 +1,18 @@
+"""The client of ``ecqa serve``: ``from ecqa.client import ECQAClient``.
+
+Needs httpx and the core ecqa only (``pip install 'ecqa[client]'``); docs/serving.md has the API.
+"""
+
+from ecqa.client.client import AsyncECQAClient, ECQAClient
+from ecqa.client.errors import (
+    AuthError,
+    ClientError,
+    InvalidRequest,
+    ModelError,
+    ServerError,
+    ServerUnavailable,
+    Timeout,
+)
+
+__all__ = ["ECQAClient", "AsyncECQAClient", "ClientError", "ServerUnavailable", "AuthError", "InvalidRequest",
+           "ModelError", "Timeout", "ServerError"]

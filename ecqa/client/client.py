@@ -1,0 +1,199 @@
+"""ECQAClient and AsyncECQAClient: the planner's side of ``ecqa serve``.
+
+Light on purpose: httpx and ``ecqa.pattern`` (torch-free); never torch,
+transformers or llama_cpp. Patterns come back as :class:`ecqa.pattern.Pattern` objects with
+the perception class attached, rebuilt from the JSON form and checked by ``from_json``.
+
+    client = ECQAClient("http://127.0.0.1:8000", api_key="...")
+    p = client.parse("What color is the sofa in the living room?")
+    p.to_text(), p.perception        # 'V2 living room > V3 sofa > A color', 'remote'
+
+Retries: a 503 (overloaded or not ready) and a failed connection are retried up to ``retries``
+times, waiting ``backoff * 2**attempt`` seconds (capped at ``max_backoff``), or the server's
+Retry-After when it sends one. Nothing else is retried: a 422 will be a 422 again.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import time
+from typing import Any
+
+import httpx
+
+from ecqa.client.errors import (
+    AuthError,
+    ClientError,
+    InvalidRequest,
+    ModelError,
+    ServerError,
+    ServerUnavailable,
+    Timeout,
+)
+from ecqa.pattern import Pattern, PatternError, from_json
+
+
+class _Core:
+    def __init__(self, base_url: str, api_key: str | None = None, timeout: float = 30.0, retries: int = 3,
+                 backoff: float = 0.25, max_backoff: float = 8.0):
+        self.base_url = base_url.rstrip("/")
+        self.headers = {"Authorization": f"Bearer {api_key}"} if api_key else {}
+        self.timeout, self.retries, self.backoff, self.max_backoff = timeout, retries, backoff, max_backoff
+
+    def _wait(self, attempt: int, response: httpx.Response | None) -> float:
+        if response is not None:
+            try:
+                return min(float(response.headers.get("retry-after", "")), self.max_backoff)
+            except ValueError:
+                pass
+        return min(self.backoff * 2 ** attempt, self.max_backoff)
+
+    @staticmethod
+    def _retryable(response: httpx.Response) -> bool:
+        return response.status_code == 503
+
+    @staticmethod
+    def _result(response: httpx.Response) -> dict:
+        try:
+            body = response.json()
+        except ValueError:
+            body = None
+        if response.status_code == 200 and isinstance(body, dict):
+            return body
+        err = body.get("error", {}) if isinstance(body, dict) and isinstance(body.get("error"), dict) else {}
+        status, code = response.status_code, err.get("code")
+        message = f"{status} {code or response.reason_phrase}: {err.get('message') or response.text[:200]}"
+        kind = {401: AuthError, 413: InvalidRequest, 503: ServerUnavailable, 504: Timeout}.get(status)
+        if status == 422:
+            kind = ModelError if code == "unparseable" else InvalidRequest
+        raise (kind or ServerError)(message, status=status, code=code, detail=err.get("detail"))
+
+    @staticmethod
+    def _pattern(item: dict) -> Pattern:
+        try:
+            pattern = from_json(item["parsed"])
+        except (KeyError, TypeError, PatternError) as e:
+            raise ServerError(f"the server sent an invalid pattern: {e}") from None
+        if pattern.to_text() != item.get("pattern"):
+            raise ServerError(f"the server's text {item.get('pattern')!r} and JSON form disagree")
+        return pattern
+
+    @staticmethod
+    def _patterns(body: dict) -> list[Pattern | ClientError]:
+        out: list[Pattern | ClientError] = []
+        for item in body["results"]:
+            if item.get("error"):
+                e = item["error"]
+                out.append(ModelError(e.get("message", "unparseable"), status=422, code=e.get("code"),
+                                      detail=e.get("detail")))
+            else:
+                out.append(_Core._pattern(item))
+        return out
+
+
+class ECQAClient(_Core):
+    """Blocking client. Use as a context manager, or call close()."""
+
+    def __init__(self, base_url: str, api_key: str | None = None, timeout: float = 30.0, retries: int = 3,
+                 backoff: float = 0.25, max_backoff: float = 8.0, transport: httpx.BaseTransport | None = None):
+        super().__init__(base_url, api_key, timeout, retries, backoff, max_backoff)
+        self._http = httpx.Client(base_url=self.base_url, headers=self.headers, timeout=timeout, transport=transport)
+
+    def _request(self, method: str, path: str, json: Any = None) -> dict:
+        last: httpx.Response | None = None
+        for attempt in range(self.retries + 1):
+            try:
+                response = self._http.request(method, path, json=json)
+            except httpx.TimeoutException as e:
+                raise Timeout(f"no answer within {self.timeout} s: {type(e).__name__}") from None
+            except httpx.TransportError as e:  # refused, reset: the server may be restarting
+                if attempt == self.retries:
+                    raise ServerUnavailable(f"cannot reach {self.base_url}: {type(e).__name__}: {e}") from None
+                time.sleep(self._wait(attempt, None))
+                continue
+            if not self._retryable(response) or attempt == self.retries:
+                return self._result(response)
+            last = response
+            time.sleep(self._wait(attempt, response))
+        return self._result(last)  # not reached
+
+    def parse(self, question: str) -> Pattern:
+        return self._pattern(self._request("POST", "/v1/parse", {"question": question}))
+
+    def parse_many(self, questions: list[str]) -> list[Pattern | ClientError]:
+        """One batch request; an unparseable question gives a ModelError in its place, not an exception."""
+        return self._patterns(self._request("POST", "/v1/parse/batch", {"questions": list(questions)}))
+
+    def perceive(self, attribute: str, object: str | None = None) -> str:  # noqa: A002 - the API's name
+        return self._request("POST", "/v1/perceive", {"attribute": attribute, "object": object})["perception"]
+
+    def models(self) -> list[dict]:
+        return self._request("GET", "/v1/models")["data"]
+
+    def ready(self) -> bool:
+        try:
+            return self._http.get("/readyz").status_code == 200
+        except httpx.HTTPError:
+            return False
+
+    def close(self) -> None:
+        self._http.close()
+
+    def __enter__(self) -> ECQAClient:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+
+class AsyncECQAClient(_Core):
+    """The same methods, awaitable. Use as an async context manager, or await aclose()."""
+
+    def __init__(self, base_url: str, api_key: str | None = None, timeout: float = 30.0, retries: int = 3,
+                 backoff: float = 0.25, max_backoff: float = 8.0, transport: httpx.AsyncBaseTransport | None = None):
+        super().__init__(base_url, api_key, timeout, retries, backoff, max_backoff)
+        self._http = httpx.AsyncClient(base_url=self.base_url, headers=self.headers, timeout=timeout,
+                                       transport=transport)
+
+    async def _request(self, method: str, path: str, json: Any = None) -> dict:
+        for attempt in range(self.retries + 1):
+            try:
+                response = await self._http.request(method, path, json=json)
+            except httpx.TimeoutException as e:
+                raise Timeout(f"no answer within {self.timeout} s: {type(e).__name__}") from None
+            except httpx.TransportError as e:
+                if attempt == self.retries:
+                    raise ServerUnavailable(f"cannot reach {self.base_url}: {type(e).__name__}: {e}") from None
+                await asyncio.sleep(self._wait(attempt, None))
+                continue
+            if not self._retryable(response) or attempt == self.retries:
+                return self._result(response)
+            await asyncio.sleep(self._wait(attempt, response))
+        raise AssertionError("not reached")
+
+    async def parse(self, question: str) -> Pattern:
+        return self._pattern(await self._request("POST", "/v1/parse", {"question": question}))
+
+    async def parse_many(self, questions: list[str]) -> list[Pattern | ClientError]:
+        return self._patterns(await self._request("POST", "/v1/parse/batch", {"questions": list(questions)}))
+
+    async def perceive(self, attribute: str, object: str | None = None) -> str:  # noqa: A002
+        return (await self._request("POST", "/v1/perceive", {"attribute": attribute, "object": object}))["perception"]
+
+    async def models(self) -> list[dict]:
+        return (await self._request("GET", "/v1/models"))["data"]
+
+    async def ready(self) -> bool:
+        try:
+            return (await self._http.get("/readyz")).status_code == 200
+        except httpx.HTTPError:
+            return False
+
+    async def aclose(self) -> None:
+        await self._http.aclose()
+
+    async def __aenter__(self) -> AsyncECQAClient:
+        return self
+
+    async def __aexit__(self, *exc) -> None:
+        await self.aclose()

@@ -1,0 +1,5 @@
+import sys
+
+from ecqa.serving import main
+
+sys.exit(main())

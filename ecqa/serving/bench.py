@@ -1,0 +1,188 @@
+"""``ecqa bench serve``: latency and throughput of the server, against its floor.
+
+    ecqa bench serve                                          # the demo GGUF (configs/serve/demo.yaml)
+    python benchmarks/serve.py --model /tmp/smol-export/smollm2-135m-lora-cpu-Q8_0.gguf \\
+        --hf-model checkpoints/runs/smollm2-135m-lora-cpu/merged
+
+What it measures, each through the real HTTP server on loopback (a subprocess):
+- p50/p95 latency and requests/s at concurrency 1, 4 and 16 (llama.cpp, the default settings);
+- prompt lookup on vs off, and the grammar on vs off, at concurrency 1;
+- the transformers engine on the same model (``--hf-model``, its HF directory), at concurrency 1;
+- the floor: one forward pass (``llm.eval``) over the prompt and the pattern tokens together, on a
+  fresh KV cache: what the answer costs if generating it were free. The server has to run the
+  prompt plus one forward pass per generated token (plus the perception question's prompt for
+  an attribute target), so it cannot reach the floor; the target is within 2x of it.
+Writes benchmarks/results/serve.json and prints a table.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import statistics
+import sys
+import time
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+DEFAULT_OUT = Path("benchmarks/results/serve.json")
+DEFAULT_CONFIG = Path("configs/serve/demo.yaml")
+
+
+def add_bench_serve_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentParser:
+    parser.add_argument("--model", help="a GGUF (default: the model of --config)")
+    parser.add_argument("--config", default=str(DEFAULT_CONFIG), help="the serve config whose settings are used")
+    parser.add_argument("--hf-model", help="the same model as a HF directory, for the transformers engine")
+    parser.add_argument("--data", default="data/eval/regression.jsonl", help="questions JSONL")
+    parser.add_argument("--requests", type=int, default=32, help="requests per measurement")
+    parser.add_argument("--concurrency", default="1,4,16")
+    parser.add_argument("--threads", type=int, default=1, help="n_threads and n_threads_batch of every engine")
+    parser.add_argument("--out", default=str(DEFAULT_OUT))
+    return parser
+
+
+def _questions(path: str, n: int) -> list[str]:
+    from ecqa.io import read_jsonl
+
+    rows = [r["question"] for r in read_jsonl(path) if "question" in r]
+    return (rows * (n // max(len(rows), 1) + 1))[:n]
+
+
+def _server(model: str, config: str, overrides: list[str]):
+    import subprocess
+
+    import httpx
+
+    from ecqa.serving.settings import load_settings  # noqa: F401 - fail here on a bad config, not in the child
+
+    with __import__("socket").socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    env = {k: v for k, v in os.environ.items() if not k.startswith("ECQA_")}
+    proc = subprocess.Popen([sys.executable, "-m", "ecqa.serving", "--config", config, "--model", model, "--port",
+                             str(port), "--log-level", "warning", "queue_size=64", "deadline_s=600", *overrides],
+                            env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    url = f"http://127.0.0.1:{port}"
+    t_end = time.monotonic() + 600
+    while time.monotonic() < t_end:
+        if proc.poll() is not None:
+            raise RuntimeError(f"server failed: {proc.stderr.read().decode()[-2000:]}")
+        try:
+            if httpx.get(url + "/readyz", timeout=1).status_code == 200:
+                return proc, url
+        except httpx.HTTPError:
+            pass
+        time.sleep(0.2)
+    proc.kill()
+    raise RuntimeError("server did not start")
+
+
+def _load(url: str, questions: list[str], concurrency: int) -> dict:
+    import httpx
+
+    def one(q: str) -> float:
+        with httpx.Client(timeout=600) as c:
+            t = time.perf_counter()
+            r = c.post(url + "/v1/parse", json={"question": q})
+            dt = time.perf_counter() - t
+        return dt if r.status_code == 200 else -dt
+
+    with httpx.Client(timeout=600) as c:  # warm: the first request pays for the prefix
+        c.post(url + "/v1/parse", json={"question": questions[0]})
+    t0 = time.perf_counter()
+    with ThreadPoolExecutor(concurrency) as pool:
+        times = list(pool.map(one, questions))
+    wall = time.perf_counter() - t0
+    ok = sorted(t for t in times if t > 0)
+    q = statistics.quantiles(ok, n=20) if len(ok) >= 2 else [ok[0]] * 19
+    return {"concurrency": concurrency, "requests": len(times), "ok": len(ok), "p50_ms": round(statistics.median(ok) * 1000, 1),
+            "p95_ms": round(q[18] * 1000, 1), "rps": round(len(times) / wall, 2)}
+
+
+def _measure(model: str, config: str, overrides: list[str], questions: list[str], levels: list[int]) -> list[dict]:
+    proc, url = _server(model, config, overrides)
+    try:
+        return [_load(url, questions, c) for c in levels]
+    finally:
+        proc.terminate()
+        proc.wait(60)
+
+
+def floor_ms(model: str, questions: list[str], threads: int) -> dict:
+    """Median time of one llm.eval over prompt + pattern tokens, on a fresh KV cache."""
+    from llama_cpp import Llama
+
+    from ecqa.prompts import parse_messages
+    from ecqa.serving.engine import LlamaCppEngine
+    from ecqa.serving.settings import load_settings
+
+    engine = LlamaCppEngine(load_settings(None, [f"n_threads={threads}"], environ={}, model=model))
+    llm: Llama = engine.llm
+    times, n_tokens = [], []
+    for q in questions:
+        pattern = engine.complete("parse", parse_messages(q), time.monotonic() + 600).text
+        tokens = engine.prompt_tokens(parse_messages(q)) + llm.tokenize(pattern.encode(), add_bos=False, special=False)
+        llm.reset()
+        llm._ctx.kv_cache_clear() if hasattr(llm._ctx, "kv_cache_clear") else None
+        t = time.perf_counter()
+        llm.eval(tokens)
+        times.append(time.perf_counter() - t)
+        n_tokens.append(len(tokens))
+    engine.close()
+    return {"p50_ms": round(statistics.median(times) * 1000, 1), "tokens_median": statistics.median(n_tokens)}
+
+
+def bench_serve(args: argparse.Namespace) -> dict:
+    from ecqa.io import atomic_write_text
+    from ecqa.serving.settings import load_settings
+
+    model = args.model or load_settings(args.config, environ={}).model
+    if not Path(model).is_file():
+        raise FileNotFoundError(f"{model}: no such GGUF file (pass --model)")
+    levels = [int(c) for c in args.concurrency.split(",")]
+    questions = _questions(args.data, args.requests)
+    t = [f"n_threads={args.threads}", f"n_threads_batch={args.threads}"]
+    result = {"model": model, "hf_model": args.hf_model, "requests": args.requests, "threads": args.threads,
+              "machine": {"cpus": os.cpu_count(), "platform": platform.platform(), "load": os.getloadavg()},
+              "runs": {}}
+    runs = result["runs"]
+    runs["llama-cpp"] = _measure(model, args.config, t, questions, levels)
+    runs["llama-cpp prompt_lookup"] = _measure(model, args.config, [*t, "prompt_lookup=true"], questions, [1])
+    runs["llama-cpp no grammar"] = _measure(model, args.config, [*t, "grammar=false"], questions, [1])
+    runs["llama-cpp no perception"] = _measure(model, args.config, [*t, "perception=false"], questions, [1])
+    if args.hf_model:
+        runs["transformers"] = _measure(args.hf_model, args.config, [*t, "engine=transformers"],
+                                        questions[: max(8, args.requests // 4)], [1])
+    result["floor"] = floor_ms(model, questions[:16], args.threads)
+    c1 = runs["llama-cpp"][0]["p50_ms"]
+    result["ratios"] = {"p50_c1_over_floor": round(c1 / result["floor"]["p50_ms"], 2)}
+    if args.hf_model:
+        result["ratios"]["transformers_p50_over_llama_cpp"] = round(runs["transformers"][0]["p50_ms"] / c1, 2)
+    atomic_write_text(args.out, json.dumps(result, indent=2) + "\n")
+    print(format_table(result))
+    print(f"wrote {args.out}")
+    return result
+
+
+def format_table(result: dict) -> str:
+    lines = [f"model {result['model']} ({result['threads']} thread(s), load {result['machine']['load'][0]:.1f})",
+             f"{'run':<28} {'conc':>4} {'p50 ms':>8} {'p95 ms':>8} {'req/s':>7} {'ok':>5}"]
+    for name, rows in result["runs"].items():
+        for r in rows:
+            lines.append(f"{name:<28} {r['concurrency']:>4} {r['p50_ms']:>8} {r['p95_ms']:>8} {r['rps']:>7} "
+                         f"{r['ok']:>2}/{r['requests']}")
+    lines.append(f"floor: one forward pass over prompt+pattern ({result['floor']['tokens_median']} tokens): "
+                 f"{result['floor']['p50_ms']} ms; ratios {result['ratios']}")
+    return "\n".join(lines)
+
+
+def bench_serve_main(args: argparse.Namespace) -> int:
+    bench_serve(args)
+    return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="ecqa bench serve", description=__doc__.split("\n")[0])
+    return bench_serve_main(add_bench_serve_arguments(parser).parse_args(argv))

@@ -1,0 +1,414 @@
+"""What answers a request: three engines behind one ``complete(task, messages, deadline)``,
+and the two tasks built on it (:func:`parse_question`, :func:`perceive`).
+
+- ``llama-cpp``: llama-cpp-python over a GGUF, greedy, constrained by ``ecqa.pattern.gbnf()``.
+  One ``Llama`` per instance; consecutive prompts share the fixed instruction prefix, which
+  llama-cpp-python keeps in the KV cache (it evaluates only the tokens after the longest
+  common prefix of the previous prompt).
+- ``transformers``: ``ecqa.eval.run.HFGenerator``'s greedy generation, unconstrained; the text
+  is then checked with ``ecqa.pattern.parse`` like every engine's. No grammar: a model that
+  writes an invalid pattern gets a 422, never a 200.
+- ``openai``: any OpenAI-compatible ``/v1/completions`` server, sent the prompt rendered with
+  the model's chat template and the GBNF grammar in the ``grammar`` field (llama.cpp's server
+  and llama-cpp-python's read it) or ``ecqa.pattern.regex()`` as ``guided_regex`` (vLLM).
+
+Engines are not thread-safe; the pool (:mod:`ecqa.serving.pool`) gives each to one thread at a time.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import math
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Literal
+
+import numpy as np
+
+from ecqa.eval.gguf import LlamaCppGenerator, _compile
+from ecqa.pattern import Attribute, Pattern, PatternError, gbnf, parse, regex
+from ecqa.prompts import PERCEPTION_CLASSES, parse_messages, perceive_messages
+from ecqa.serving.settings import ServeSettings
+
+Task = Literal["parse", "perceive"]
+PERCEIVE_GBNF = "root ::= " + " | ".join(f'"{c}"' for c in PERCEPTION_CLASSES) + "\n"
+PERCEIVE_MAX_TOKENS = 4  # "remote" and "close" are one or two tokens in every tokenizer we ship
+_USER_SLOT = "\x00ecqa-user-text\x00"  # stands for the user's text while the template renders
+
+
+@dataclass
+class Generation:
+    text: str
+    finish_reason: str  # "stop" | "length" | "deadline"
+    prompt_tokens: int = 0
+    completion_tokens: int = 0
+    seconds: float = 0.0
+
+
+class DeadlineExceeded(Exception):
+    """The request's deadline passed while it waited or while the model wrote."""
+
+
+class ModelOutputError(Exception):
+    """The model's answer is not a valid pattern (or perception class)."""
+
+    def __init__(self, message: str, output: str, detail: dict | None = None):
+        super().__init__(message)
+        self.output = output
+        self.detail = detail or {}
+
+
+# ---------------------------------------------------------------------------------------------
+# llama.cpp
+# ---------------------------------------------------------------------------------------------
+class GreedyGrammar:
+    """Greedy decoding under a GBNF grammar, best candidates first: a logits processor for
+    llama-cpp-python that returns the highest-logit token the grammar accepts, exactly what
+    llama.cpp's grammar sampler followed by greedy returns.
+
+    llama.cpp's grammar sampler checks every token of the vocabulary at every step (a few ms
+    for SmolLM2's 49k tokens, 35 ms for Qwen2's 151k). A tuned model's best token is nearly
+    always legal, so this checks the ``top`` best first, one at a time, and runs the whole
+    vocabulary through the grammar only when none of them is legal (as llama.cpp's own
+    ``common_sampler`` does). One per request: it holds the grammar's parse state. Not for
+    speculative decoding, where the processor cannot tell which position it samples.
+    """
+
+    def __init__(self, llm, grammar: str, n_prompt: int, buffers: dict, top: int = 16):
+        import llama_cpp as lc
+
+        self.lc, self.n_seen, self.top, self.buffers = lc, n_prompt, top, buffers
+        self.smpl = lc.llama_sampler_init_grammar(llm._model.vocab, grammar.encode(), b"root")
+        if not self.smpl:
+            raise ValueError("llama.cpp rejected the grammar")
+        self.one = (lc.llama_token_data * 1)()
+
+    def _legal(self, data, size: int) -> None:
+        arr = self.lc.llama_token_data_array(data=data, size=size, selected=-1, sorted=False)
+        self.lc.llama_sampler_apply(self.smpl, ctypes.byref(arr))
+
+    def __call__(self, input_ids, logits):
+        for t in input_ids[self.n_seen:]:  # the tokens sampled since the last call
+            self.lc.llama_sampler_accept(self.smpl, int(t))
+        self.n_seen = len(input_ids)
+        k = min(self.top, len(logits) - 1)
+        best = np.argpartition(-logits, k)[:k]
+        for t in best[np.argsort(-logits[best], kind="stable")]:
+            self.one[0].id, self.one[0].logit, self.one[0].p = int(t), float(logits[t]), 0.0
+            self._legal(self.one, 1)
+            if self.one[0].logit != -math.inf:
+                out = np.full_like(logits, -np.inf)
+                out[t] = logits[t]
+                return out
+        n = len(logits)
+        if self.buffers.get("n") != n:
+            buf = (self.lc.llama_token_data * n)()
+            view = np.frombuffer(buf, dtype=np.dtype([("id", np.intc), ("logit", np.single), ("p", np.single)],
+                                                      align=True))
+            view["id"] = np.arange(n)
+            self.buffers.update(n=n, buf=buf, view=view)
+        view = self.buffers["view"]
+        view["logit"], view["p"] = logits, 0.0
+        self._legal(self.buffers["buf"], n)
+        return view["logit"].copy()
+
+    def close(self) -> None:
+        if self.smpl:
+            self.lc.llama_sampler_free(self.smpl)
+            self.smpl = None
+
+
+class LlamaCppEngine:
+    """A GGUF under llama-cpp-python. The prompt is rendered by the same code as the evaluation
+    (``LlamaCppGenerator.render``: the GGUF's template as transformers renders it), but the
+    user's text is tokenized without parsing special tokens, so a question that contains
+    "<|im_end|>" cannot close its own turn. For ordinary questions the ids are the same as
+    ``LlamaCppGenerator.prompt_tokens`` (tests/serving/test_engine.py checks it)."""
+
+    render = LlamaCppGenerator.render  # reads self.template and self.special
+    _text = LlamaCppGenerator._text    # reads self.llm
+
+    def __init__(self, settings: ServeSettings):
+        from llama_cpp import Llama, LlamaGrammar, LlamaRAMCache
+        from llama_cpp.llama_speculative import LlamaPromptLookupDecoding
+
+        path = Path(settings.model)
+        if not path.is_file():
+            raise FileNotFoundError(f"{path}: no such GGUF file")
+        self.name = settings.name
+        self.perception_cache = PerceptionCache(settings.perception_cache) if settings.perception_cache else None
+        self.settings = settings
+        draft = LlamaPromptLookupDecoding(num_pred_tokens=settings.prompt_lookup_tokens) if settings.prompt_lookup else None
+        # n_threads_batch too: llama-cpp-python's default for the prompt is every core.
+        self.llm = Llama(model_path=str(path), n_ctx=settings.n_ctx, n_batch=settings.n_ctx,
+                         n_threads=settings.threads, n_threads_batch=settings.threads_batch,
+                         n_gpu_layers=settings.n_gpu_layers, draft_model=draft, seed=0, verbose=False)
+        if settings.ram_cache_mb:
+            self.llm.set_cache(LlamaRAMCache(capacity_bytes=settings.ram_cache_mb << 20))
+        meta = self.llm.metadata
+        source = meta.get("tokenizer.chat_template")
+        if not source:
+            raise ValueError(f"{path}: the GGUF carries no chat template (tokenizer.chat_template)")
+        self.template = _compile(source)
+        self.special = {role: self._text(meta.get(f"tokenizer.ggml.{role}_token_id")) for role in ("bos", "eos")}
+        eot = meta.get("tokenizer.ggml.eot_token_id")
+        self.stop = [t for t in {self._text(eot), self.special["eos"]} if t]
+        self.grammar_text = {"parse": gbnf(), "perceive": PERCEIVE_GBNF}
+        # With prompt lookup the draft tokens sit in the sequence before they are checked, so the
+        # grammar goes through llama.cpp's own sampler; otherwise GreedyGrammar, which is faster.
+        self.grammars = {task: LlamaGrammar.from_string(g, verbose=False) for task, g in self.grammar_text.items()}
+        self._buffers: dict = {}
+        self.prompt_tokens(parse_messages("What color is the vase?"))  # fails now if the template hides the user text
+
+    def prompt_tokens(self, messages: list[dict]) -> list[int]:
+        *head_msgs, user = messages
+        text = self.render([*head_msgs, {**user, "content": _USER_SLOT}])
+        if text.count(_USER_SLOT) != 1:
+            raise ValueError("the chat template does not place the user's text verbatim once")
+        head, tail = text.split(_USER_SLOT)
+
+        def tok(s: str, special: bool) -> list[int]:
+            return self.llm.tokenize(s.encode("utf-8"), add_bos=False, special=special) if s else []
+
+        return tok(head, True) + tok(user["content"], False) + tok(tail, True)
+
+    def complete(self, task: Task, messages: list[dict], deadline: float, max_tokens: int | None = None) -> Generation:
+        from llama_cpp import LogitsProcessorList, StoppingCriteriaList
+
+        t0 = time.perf_counter()
+        tokens = self.prompt_tokens(messages)
+        if len(tokens) >= self.settings.n_ctx - 8:
+            raise ModelOutputError(f"the prompt is {len(tokens)} tokens; the context holds {self.settings.n_ctx}", "")
+        limit = max_tokens or (self.settings.max_tokens if task == "parse" else PERCEIVE_MAX_TOKENS)
+        limit = min(limit, self.settings.n_ctx - len(tokens))
+        late = StoppingCriteriaList([lambda ids, logits: time.monotonic() > deadline])
+        grammar = processor = None
+        if self.settings.grammar and self.settings.prompt_lookup:
+            grammar = self.grammars[task]
+        elif self.settings.grammar:
+            processor = GreedyGrammar(self.llm, self.grammar_text[task], len(tokens), self._buffers)
+        # temperature 0 is the greedy sampler; penalties off so that only the logits decide.
+        try:
+            out = self.llm.create_completion(tokens, max_tokens=limit, temperature=0.0, top_k=1, top_p=1.0, min_p=0.0,
+                                             repeat_penalty=1.0, stop=self.stop, stopping_criteria=late, grammar=grammar,
+                                             logits_processor=LogitsProcessorList([processor]) if processor else None)
+        finally:
+            if processor is not None:
+                processor.close()
+        choice, usage = out["choices"][0], out["usage"]
+        reason = "deadline" if time.monotonic() > deadline and choice["finish_reason"] != "length" else choice["finish_reason"]
+        return Generation(choice["text"].strip(), reason, usage["prompt_tokens"], usage["completion_tokens"],
+                          time.perf_counter() - t0)
+
+    def close(self) -> None:
+        self.llm.close()
+
+
+# ---------------------------------------------------------------------------------------------
+# transformers
+# ---------------------------------------------------------------------------------------------
+class TransformersEngine:
+    """HFGenerator's greedy generation, one conversation at a time. No constrained decoding:
+    the answer is validated afterwards, and the deadline is checked after generation only."""
+
+    def __init__(self, settings: ServeSettings):
+        import torch
+
+        from ecqa.eval.run import HFGenerator
+
+        torch.set_num_threads(settings.threads)
+        self.settings = settings
+        self.name = settings.name
+        self.perception_cache = PerceptionCache(settings.perception_cache) if settings.perception_cache else None
+        self.generators = {"parse": HFGenerator(settings.model, dtype=settings.dtype, batch_size=1,
+                                                max_new_tokens=settings.max_tokens, device="cpu")}
+        # the perception answer is one word: the same model, a shorter budget
+        self.generators["perceive"] = _shorter(self.generators["parse"], PERCEIVE_MAX_TOKENS)
+
+    def complete(self, task: Task, messages: list[dict], deadline: float, max_tokens: int | None = None) -> Generation:
+        t0 = time.perf_counter()
+        gen = self.generators[task]
+        text = gen.generate([messages])[0]
+        reason = "deadline" if time.monotonic() > deadline else "stop"
+        return Generation(text, reason, seconds=time.perf_counter() - t0)
+
+    def close(self) -> None:
+        self.generators.clear()
+
+
+def _shorter(gen, max_new_tokens: int):
+    import copy
+
+    short = copy.copy(gen)  # shares the model and the tokenizer
+    short.max_new_tokens = max_new_tokens
+    return short
+
+
+# ---------------------------------------------------------------------------------------------
+# An OpenAI-compatible server
+# ---------------------------------------------------------------------------------------------
+class OpenAIEngine:
+    """Forwards to ``{base_url}/v1/completions``. The prompt is rendered here with the served
+    model's template (read from a GGUF with gguf-py), so the remote model sees what it was
+    trained on; the constraint travels as ``grammar`` (llama.cpp) or ``guided_regex`` (vLLM)."""
+
+    def __init__(self, settings: ServeSettings):
+        import httpx
+
+        self.settings = settings
+        self.name = settings.name
+        self.perception_cache = PerceptionCache(settings.perception_cache) if settings.perception_cache else None
+        self.template, self.special, self.stop = _template_from_gguf(Path(settings.chat_template))
+        headers = {"Authorization": f"Bearer {settings.upstream_api_key}"} if settings.upstream_api_key else {}
+        self.http = httpx.Client(base_url=settings.base_url.rstrip("/"), headers=headers,
+                                 timeout=settings.deadline_s)
+
+    render = LlamaCppGenerator.render
+
+    def complete(self, task: Task, messages: list[dict], deadline: float, max_tokens: int | None = None) -> Generation:
+        import httpx
+
+        t0 = time.perf_counter()
+        body = {"model": self.settings.model, "prompt": self.render(messages),
+                "max_tokens": max_tokens or (self.settings.max_tokens if task == "parse" else PERCEIVE_MAX_TOKENS),
+                "temperature": 0.0, "top_k": 1, "top_p": 1.0, "min_p": 0.0, "repeat_penalty": 1.0,
+                "frequency_penalty": 0.0, "presence_penalty": 0.0, "stop": self.stop}
+        constraint = self.settings.constraint
+        if constraint == "grammar":
+            body["grammar"] = gbnf() if task == "parse" else PERCEIVE_GBNF
+        elif constraint == "guided_regex":
+            body["guided_regex"] = regex() if task == "parse" else "|".join(PERCEPTION_CLASSES)
+        remaining = deadline - time.monotonic()
+        if remaining <= 0:
+            raise DeadlineExceeded("the deadline passed before the upstream call")
+        try:
+            r = self.http.post("/v1/completions", json=body, timeout=remaining)
+        except httpx.TimeoutException:
+            raise DeadlineExceeded("the upstream server did not answer before the deadline") from None
+        except httpx.HTTPError as e:
+            raise UpstreamError(f"the upstream server failed: {type(e).__name__}") from None
+        if r.status_code != 200:
+            raise UpstreamError(f"the upstream server answered {r.status_code}")
+        out = r.json()
+        choice, usage = out["choices"][0], out.get("usage") or {}
+        return Generation(choice["text"].strip(), choice.get("finish_reason") or "stop",
+                          usage.get("prompt_tokens", 0), usage.get("completion_tokens", 0), time.perf_counter() - t0)
+
+    def close(self) -> None:
+        self.http.close()
+
+
+class UpstreamError(Exception):
+    """The OpenAI-compatible server behind the openai engine failed."""
+
+
+def _template_from_gguf(path: Path):
+    from gguf import GGUFReader
+
+    if not path.is_file():
+        raise FileNotFoundError(f"{path}: no such GGUF file (chat_template)")
+    reader = GGUFReader(str(path))
+
+    def value(key: str):
+        f = reader.fields.get(key)
+        return None if f is None else f.contents()
+
+    source = value("tokenizer.chat_template")
+    if not source:
+        raise ValueError(f"{path}: the GGUF carries no chat template")
+    tokens = value("tokenizer.ggml.tokens")
+
+    def text(key):
+        i = value(key)
+        return None if i is None else tokens[int(i)]
+
+    special = {"bos": text("tokenizer.ggml.bos_token_id"), "eos": text("tokenizer.ggml.eos_token_id")}
+    stop = [t for t in {text("tokenizer.ggml.eot_token_id"), special["eos"]} if t]
+    return _compile(source), special, stop
+
+
+ENGINES = {"llama-cpp": LlamaCppEngine, "transformers": TransformersEngine, "openai": OpenAIEngine}
+
+
+def load_engine(settings: ServeSettings):
+    return ENGINES[settings.engine](settings)
+
+
+# ---------------------------------------------------------------------------------------------
+# The two tasks
+# ---------------------------------------------------------------------------------------------
+@dataclass
+class ParseResult:
+    pattern: Pattern
+    timing_ms: dict[str, float] = field(default_factory=dict)
+    tokens: dict[str, int] = field(default_factory=dict)
+
+
+def _check_deadline(gen: Generation) -> Generation:
+    if gen.finish_reason == "deadline":
+        raise DeadlineExceeded("the deadline passed while the model was writing")
+    return gen
+
+
+class PerceptionCache:
+    """The model's perception answers by (attribute, object), least recently used out first.
+
+    Decoding is greedy and deterministic, so a cached answer is the answer the model would give;
+    a robot asks about the same few dozen attributes all day, and the second prompt costs as
+    much as the parse (and evicts the parse instruction from the KV cache)."""
+
+    def __init__(self, size: int):
+        from collections import OrderedDict
+
+        self.size, self.items, self.hits, self.misses = size, OrderedDict(), 0, 0
+
+    def get(self, key: tuple[str, str | None]) -> str | None:
+        value = self.items.get(key)
+        if value is None:
+            self.misses += 1
+            return None
+        self.hits += 1
+        self.items.move_to_end(key)
+        return value
+
+    def put(self, key: tuple[str, str | None], value: str) -> None:
+        self.items[key] = value
+        self.items.move_to_end(key)
+        while len(self.items) > self.size:
+            self.items.popitem(last=False)
+
+
+def perceive(engine, attribute: str, obj: str | None, deadline: float) -> tuple[str, Generation]:
+    # one cache per engine instance: each runs on its own worker thread, so no lock is needed
+    cache: PerceptionCache | None = getattr(engine, "perception_cache", None)
+    if cache is not None and (hit := cache.get((attribute, obj))) is not None:
+        return hit, Generation(hit, "stop")
+    gen = _check_deadline(engine.complete("perceive", perceive_messages(attribute, obj), deadline))
+    if gen.text not in PERCEPTION_CLASSES:
+        raise ModelOutputError(f"the model's perception answer {gen.text[:40]!r} is not one of "
+                               f"{list(PERCEPTION_CLASSES)}", gen.text)
+    if cache is not None:
+        cache.put((attribute, obj), gen.text)
+    return gen.text, gen
+
+
+def parse_question(engine, question: str, deadline: float, with_perception: bool = True) -> ParseResult:
+    """The model's pattern for ``question``, valid by ``ecqa.pattern.parse`` or an exception."""
+    gen = _check_deadline(engine.complete("parse", parse_messages(question), deadline))
+    try:
+        pattern = parse(gen.text)
+    except PatternError as e:
+        why = "it stopped at the token limit" if gen.finish_reason == "length" else "it broke the pattern rules"
+        raise ModelOutputError(f"the model's output is not a valid pattern ({why}): {e.message}", gen.text,
+                               {"position": e.position, "rule": e.rule, "incomplete": e.incomplete,
+                                "finish_reason": gen.finish_reason}) from None
+    result = ParseResult(pattern, {"parse": gen.seconds * 1000},
+                         {"prompt": gen.prompt_tokens, "generated": gen.completion_tokens})
+    if with_perception and pattern.perception is None and isinstance(pattern.target, Attribute):
+        cls, pgen = perceive(engine, pattern.target.name, pattern.last_node.name, deadline)
+        result.pattern = pattern.with_perception(cls)
+        result.timing_ms["perceive"] = pgen.seconds * 1000
+        result.tokens["prompt"] += pgen.prompt_tokens
+        result.tokens["generated"] += pgen.completion_tokens
+    return result

@@ -1,0 +1,79 @@
+"""Request and response bodies. Field limits that depend on settings (question length, batch
+size) are checked in the routes, with messages that say the limit."""
+
+from __future__ import annotations
+
+from typing import Literal
+
+from pydantic import BaseModel, ConfigDict, Field, StrictStr
+
+Perception = Literal["remote", "close"]
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid")  # a misspelt field is a 422, not ignored
+
+
+class ParseRequest(_Strict):
+    question: StrictStr = Field(examples=["What color is the sofa in the living room?"])
+
+
+class BatchParseRequest(_Strict):
+    questions: list[StrictStr] = Field(examples=[["Where are the keys?", "Is the door open?"]])
+
+
+class PerceiveRequest(_Strict):
+    attribute: StrictStr = Field(examples=["material"])
+    object: StrictStr | None = Field(default=None, examples=["table"])
+
+
+class ParseResponse(BaseModel):
+    pattern: str = Field(description="the text form (PATTERNS.md)", examples=["V2 living room > V3 sofa > A color"])
+    parsed: dict = Field(description="the JSON form; target.perception is set for an attribute target")
+    perception: Perception | None
+    model: str
+    timing_ms: dict[str, float] = Field(description="queue, parse, perceive (when asked), total")
+    tokens: dict[str, int] = Field(description="prompt and generated tokens")
+
+
+class BatchItem(BaseModel):
+    """One question of a batch: a result, or the error that question got."""
+
+    pattern: str | None = None
+    parsed: dict | None = None
+    perception: Perception | None = None
+    error: dict | None = None
+
+
+class BatchParseResponse(BaseModel):
+    results: list[BatchItem]
+    model: str
+    timing_ms: dict[str, float]
+
+
+class PerceiveResponse(BaseModel):
+    perception: Perception
+    model: str
+    timing_ms: dict[str, float]
+
+
+class ModelInfo(BaseModel):
+    id: str
+    object: Literal["model"] = "model"
+    engine: str
+    owned_by: str = "ecqa"
+
+
+class ModelList(BaseModel):
+    object: Literal["list"] = "list"
+    data: list[ModelInfo]
+
+
+class ErrorBody(BaseModel):
+    code: str
+    message: str
+    detail: dict | list | None = None
+
+
+class ErrorResponse(BaseModel):
+    error: ErrorBody

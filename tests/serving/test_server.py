@@ -1,0 +1,175 @@
+"""The real server (python -m ecqa.serving, uvicorn on loopback) on a tiny GGUF: routes, auth,
+limits, overload, deadlines and graceful shutdown."""
+
+from __future__ import annotations
+
+import json
+import threading
+import time
+from concurrent.futures import ThreadPoolExecutor
+
+import httpx
+import pytest
+from serve_helpers import Server
+
+from ecqa.pattern import from_json, parse
+
+pytestmark = pytest.mark.llama
+pytest_plugins = ["serve_helpers"]  # the fixtures tiny_chat_gguf and server
+
+
+def _post(url, path, body, **kw):
+    return httpx.post(url + path, json=body, timeout=kw.pop("timeout", 30), **kw)
+
+
+def test_parse_returns_a_valid_pattern_with_perception(server):
+    r = _post(server.url, "/v1/parse", {"question": "  What color is the sofa in the living room?  "})
+    assert r.status_code == 200, r.text
+    body = r.json()
+    pattern = parse(body["pattern"])
+    assert from_json(body["parsed"]).to_text() == body["pattern"]
+    assert body["model"] == "tiny-chat"
+    assert set(body["timing_ms"]) >= {"queue", "parse", "total"} and body["tokens"]["generated"] > 0
+    if pattern.target.__class__.__name__ == "Attribute":
+        assert body["perception"] in ("remote", "close") and body["parsed"]["target"]["perception"] == body["perception"]
+        assert "perceive" in body["timing_ms"]
+    else:
+        assert body["perception"] is None
+
+
+def test_batch_perceive_models_health(server):
+    r = _post(server.url, "/v1/parse/batch", {"questions": ["Where are my keys?", "Is the door open?"]})
+    assert r.status_code == 200, r.text
+    results = r.json()["results"]
+    assert len(results) == 2 and all(parse(x["pattern"]) for x in results)
+    single = _post(server.url, "/v1/parse", {"question": "Where are my keys?"}).json()
+    assert results[0]["pattern"] == single["pattern"]  # a batch answers as single requests do
+
+    r = _post(server.url, "/v1/perceive", {"attribute": "material", "object": "table"})
+    assert r.status_code == 200 and r.json()["perception"] in ("remote", "close")
+    assert _post(server.url, "/v1/perceive", {"attribute": "color"}).status_code == 200
+
+    assert httpx.get(server.url + "/v1/models").json()["data"][0] == {"id": "tiny-chat", "object": "model",
+                                                                     "engine": "llama-cpp", "owned_by": "ecqa"}
+    assert httpx.get(server.url + "/healthz").json() == {"status": "ok"}
+    assert httpx.get(server.url + "/readyz").json()["status"] == "ready"
+    assert "swagger" in httpx.get(server.url + "/docs").text.lower()
+    spec = httpx.get(server.url + "/openapi.json").json()
+    assert {"/v1/parse", "/v1/parse/batch", "/v1/perceive", "/v1/models"} <= set(spec["paths"])
+
+    metrics = httpx.get(server.url + "/metrics").text
+    assert 'ecqa_requests_total{method="POST",route="/v1/parse",status="200"}' in metrics
+    assert 'ecqa_request_duration_seconds_bucket{route="/v1/parse",le="+Inf"}' in metrics
+    assert "ecqa_queue_depth 0" in metrics and "ecqa_ready 1" in metrics
+    generated = [ln for ln in metrics.splitlines() if ln.startswith('ecqa_tokens_total{kind="generated"}')]
+    assert int(generated[0].split()[-1]) > 0
+
+
+@pytest.mark.parametrize("path, body, status, message", [
+    ("/v1/parse", {"question": "x" * 513}, 422, "at most 512"),
+    ("/v1/parse", {"question": ""}, 422, "empty"),
+    ("/v1/parse", {"question": " \n\t "}, 422, "empty"),
+    ("/v1/parse", {"question": 3}, 422, "question"),
+    ("/v1/parse", {"question": None}, 422, "question"),
+    ("/v1/parse", {"questions": "x"}, 422, ""),
+    ("/v1/parse", ["What?"], 422, ""),
+    ("/v1/parse/batch", {"questions": ["Where is it?"] * 65}, 422, "at most 64"),
+    ("/v1/parse/batch", {"questions": []}, 422, "empty"),
+    ("/v1/parse/batch", {"questions": ["ok?", ""]}, 422, "questions[1]"),
+    ("/v1/perceive", {"attribute": ""}, 422, "attribute"),
+    ("/v1/perceive", {"attribute": "color", "object": 7}, 422, "object"),
+])
+def test_limits(server, path, body, status, message):
+    r = _post(server.url, path, body)
+    assert r.status_code == status, r.text
+    err = r.json()["error"]
+    assert err["code"] == "invalid_request" and message in err["message"]
+    assert "Traceback" not in r.text and len(r.content) < 3000  # the 10 kB input is not echoed
+
+
+def test_limits_at_the_edge_and_odd_bodies(server):
+    assert _post(server.url, "/v1/parse", {"question": "x" * 512}).status_code in (200, 422)
+    r = _post(server.url, "/v1/parse", {"question": "x" * 512})
+    assert r.status_code == 200 or r.json()["error"]["code"] == "unparseable"
+    assert len(_post(server.url, "/v1/parse/batch", {"questions": ["Where?"] * 64}).json()["results"]) == 64
+    r = httpx.post(server.url + "/v1/parse", content=b"{not json", headers={"content-type": "application/json"})
+    assert r.status_code == 422
+    r = httpx.post(server.url + "/v1/parse", content=json.dumps({"question": "x" * 70000}))
+    assert r.status_code == 413 and r.json()["error"]["code"] == "body_too_large"
+    assert httpx.get(server.url + "/nope").json()["error"]["code"] == "not_found"
+    assert httpx.get(server.url + "/v1/parse").status_code == 405
+
+
+def test_api_key(tiny_chat_gguf):
+    with Server(tiny_chat_gguf, env={"ECQA_API_KEY": "s3cret"}) as s:
+        q = {"question": "Where is the cup?"}
+        assert _post(s.url, "/v1/parse", q).status_code == 401
+        assert _post(s.url, "/v1/parse", q, headers={"Authorization": "Bearer wrong"}).status_code == 401
+        assert _post(s.url, "/v1/parse", q, headers={"Authorization": "Basic s3cret"}).status_code == 401
+        assert _post(s.url, "/v1/parse", q, headers={"Authorization": "Bearer s3cret"}).status_code == 200
+        r = httpx.get(s.url + "/metrics")
+        assert r.status_code == 401 and r.headers["www-authenticate"] == "Bearer"
+        for path in ("/v1/models", "/readyz", "/docs", "/openapi.json"):
+            assert httpx.get(s.url + path).status_code == 401, path
+            assert httpx.get(s.url + path, headers={"Authorization": "Bearer s3cret"}).status_code == 200, path
+        assert httpx.get(s.url + "/healthz").status_code == 200  # the one open route
+
+
+def test_overload_gives_503_with_retry_after(tiny_chat_gguf):
+    """One instance, one waiting slot: of many concurrent slow requests most are refused at once."""
+    with Server(tiny_chat_gguf, "queue_size=1", "retry_after_s=2", "deadline_s=30") as s:
+        body = {"questions": [f"Where is the cup number {i}?" for i in range(16)]}
+        with ThreadPoolExecutor(12) as pool:
+            rs = list(pool.map(lambda _: _post(s.url, "/v1/parse/batch", body, timeout=120), range(12)))
+        codes = sorted(r.status_code for r in rs)
+        assert set(codes) == {200, 503} and codes.count(200) >= 2 and codes.count(503) >= 5, codes
+        refused = next(r for r in rs if r.status_code == 503)
+        assert refused.headers["retry-after"] == "2" and refused.json()["error"]["code"] == "overloaded"
+        assert _post(s.url, "/v1/parse", {"question": "Where is it?"}).status_code == 200  # and it recovers
+        assert "ecqa_queue_depth 0" in httpx.get(s.url + "/metrics").text
+
+
+def test_deadline(tiny_chat_gguf):
+    """A batch longer than its deadline (20 ms a question) is cut off with a 504, and so is a
+    request that waits for the busy instance longer than its own 20 ms."""
+    with Server(tiny_chat_gguf, "deadline_s=0.02") as s:
+        body = {"questions": [f"Where is the cup number {i}?" for i in range(64)]}
+        with ThreadPoolExecutor(2) as pool:
+            batch = pool.submit(_post, s.url, "/v1/parse/batch", body)
+            time.sleep(0.3)
+            single = _post(s.url, "/v1/parse", {"question": "What color is the vase?"})
+            batch = batch.result()
+        for r in (batch, single):
+            assert r.status_code == 504 and r.json()["error"]["code"] == "deadline_exceeded", r.text
+        assert "waited for a model instance" in single.json()["error"]["message"]
+        assert 'ecqa_model_errors_total{code="deadline_exceeded"} 2' in httpx.get(s.url + "/metrics").text
+
+
+def test_graceful_shutdown_finishes_the_request_in_flight(tiny_chat_gguf):
+    s = Server(tiny_chat_gguf, "deadline_s=30").wait_ready()
+    body = {"questions": [f"Where is the cup number {i}?" for i in range(64)]}
+    out = {}
+
+    def call():
+        out["r"] = _post(s.url, "/v1/parse/batch", body, timeout=120)
+
+    t = threading.Thread(target=call)
+    t.start()
+    deadline = time.monotonic() + 10
+    while "ecqa_in_flight 1" not in httpx.get(s.url + "/metrics").text:  # wait until it is in the model
+        assert time.monotonic() < deadline
+        time.sleep(0.02)
+    t_term = time.monotonic()
+    rc = s.terminate()
+    t.join()
+    assert out["r"].status_code == 200 and len(out["r"].json()["results"]) == 64
+    assert rc == 0 and time.monotonic() - t_term > 0.1
+    with pytest.raises(httpx.ConnectError):
+        httpx.get(s.url + "/healthz")
+
+
+def test_a_missing_model_fails_fast(tmp_path):
+    s = Server(tmp_path / "missing.gguf")
+    assert s.proc.wait(30) == 2
+    assert "no such GGUF file" in s.output()
+    s.terminate()

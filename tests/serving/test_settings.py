@@ -1,0 +1,39 @@
+"""Settings: defaults < YAML < environment < flags; every shipped config loads."""
+
+from __future__ import annotations
+
+import pytest
+from conftest import REPO
+
+from ecqa.config import ConfigError
+from ecqa.serving.settings import load_settings
+
+
+def test_precedence(tmp_path):
+    cfg = tmp_path / "s.yaml"
+    cfg.write_text("model: a.gguf\nport: 9000\nqueue_size: 3\n")
+    s = load_settings(cfg, ["queue_size=5"], environ={"ECQA_PORT": "9100", "ECQA_API_KEY": "0123"}, port=9200)
+    assert (s.model, s.port, s.queue_size, s.api_key) == ("a.gguf", 9200, 5, "0123")  # the key stays a string
+    assert load_settings(cfg, environ={"ECQA_PORT": "9100"}).port == 9100
+    assert s.host == "127.0.0.1" and s.threads >= 1 and s.threads_batch == s.threads
+
+
+@pytest.mark.parametrize("environ, overrides, message", [
+    ({"ECQA_N_THREAD": "2"}, [], "ECQA_N_THREAD"),
+    ({}, ["queue_sise=2"], "queue_sise"),
+    ({"ECQA_PORT": "eighty"}, [], "port"),
+    ({}, ["instances=0"], "instances"),
+    ({}, ["engine=openai"], "base_url"),
+])
+def test_errors_name_the_key(tmp_path, environ, overrides, message):
+    with pytest.raises(ConfigError, match=message):
+        load_settings(None, overrides, environ=environ, model="a.gguf")
+
+
+def test_shipped_configs_load():
+    paths = sorted((REPO / "configs/serve").glob("*.yaml"))
+    assert {p.name for p in paths} >= {"demo.yaml", "tiny.yaml"}
+    for p in paths:
+        assert p.read_text().startswith("#") and "ecqa serve --config configs/serve/" in p.read_text().splitlines()[1]
+        s = load_settings(p, environ={})
+        assert s.model.endswith(".gguf") and s.host == "127.0.0.1"
