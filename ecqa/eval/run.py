@@ -17,6 +17,7 @@ from pathlib import Path
 
 from ecqa.io import read_jsonl
 from ecqa.prompts import parse_messages, perceive_messages, perception_pairs_from_patterns
+from ecqa.training.merge import adapter_dir_of
 
 TEST_SPLITS = ("test", "test_unseen_phrasing", "test_unseen_vocab")
 PERCEPTION_TEST_SPLITS = ("test", "test_unseen")
@@ -59,7 +60,7 @@ class HFGenerator:
 
         path = Path(path)
         self.name = str(path)
-        adapter = _adapter_dir(path)
+        adapter = adapter_dir_of(path)
         base = _base_of(adapter) if adapter else path
         if not (Path(base) / "config.json").exists():
             raise FileNotFoundError(f"{path}: not a model, adapter or run directory (no config.json)")
@@ -96,14 +97,6 @@ class HFGenerator:
             if progress is not None:
                 progress.update(len(idx))
         return out
-
-
-def _adapter_dir(path: Path) -> Path | None:
-    if (path / "adapter_config.json").exists():
-        return path
-    if (path / "adapter" / "adapter_config.json").exists():  # a run directory
-        return path / "adapter"
-    return None
 
 
 def _base_of(adapter: Path) -> str:
@@ -152,7 +145,7 @@ def run_eval(model: str | Path, data: str | Path, out: str | Path | None = None,
         out = out if out is not None else model.with_suffix(".eval") / Path(data).stem
     else:
         if out is None:
-            if _adapter_dir(model) is None and not (model / "config.json").exists():
+            if adapter_dir_of(model) is None and not (model / "config.json").exists():
                 raise FileNotFoundError(f"{model}: not a model, adapter or run directory")
             out = model / "eval" / Path(data).stem
         generator, engine = HFGenerator(model, dtype=dtype, batch_size=batch_size), "transformers"

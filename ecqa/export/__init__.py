@@ -85,8 +85,9 @@ def export_main(args) -> int:
     """``ecqa export``: returns the exit status (2 for bad input, with the reason on stderr)."""
     from ecqa.config import ConfigError
     from ecqa.export.convert import ExportError, dry_run, export, format_dry_run
-    from ecqa.export.lora import adapter_dir_of, export_lora
+    from ecqa.export.lora import export_lora
     from ecqa.io import OutputExistsError
+    from ecqa.training.merge import adapter_dir_of
 
     try:
         cfg = load_export_config(args)

@@ -37,6 +37,7 @@ from ecqa.export.convert import (
     write_gguf,
     write_manifest,
 )
+from ecqa.training.merge import adapter_dir_of
 
 Q = GGMLQuantizationType
 # LoRA tensors stay in float: a rank-16 B has rows of 16, not whole Q8_0 blocks of 32.
@@ -53,14 +54,6 @@ UNSUPPORTED = {
     "alora_invocation_tokens": "activated LoRA (aLoRA)",
     "fan_in_fan_out": "fan_in_fan_out (Conv1D) layers",
 }
-
-
-def adapter_dir_of(path: Path) -> Path | None:
-    if (path / "adapter_config.json").exists():
-        return path
-    if (path / "adapter" / "adapter_config.json").exists():  # a run directory
-        return path / "adapter"
-    return None
 
 
 def read_adapter(adapter: Path) -> tuple[dict, dict[str, np.ndarray]]:

@@ -15,6 +15,15 @@ from pathlib import Path
 from ecqa.io import atomic_dir
 
 
+def adapter_dir_of(path: Path) -> Path | None:
+    """The PEFT adapter directory of ``path``: the path itself, or a run's ``adapter/``; else None."""
+    if (path / "adapter_config.json").exists():
+        return path
+    if (path / "adapter" / "adapter_config.json").exists():  # a run directory
+        return path / "adapter"
+    return None
+
+
 def _run_dtype(run: Path) -> str:
     import yaml
 
@@ -30,8 +39,8 @@ def merge(run: str | Path, out: str | Path | None = None, dtype: str | None = No
     from transformers import AutoModelForCausalLM, AutoTokenizer
 
     run = Path(run)
-    adapter = run / "adapter" if (run / "adapter" / "adapter_config.json").exists() else run
-    if not (adapter / "adapter_config.json").exists():
+    adapter = adapter_dir_of(run)
+    if adapter is None:
         raise FileNotFoundError(f"{run}: no adapter/ (has training finished?)")
     out = Path(out) if out else run / "merged"
     if out.exists() and (out / "config.json").exists() and not force:

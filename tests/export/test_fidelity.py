@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import pytest
-from conftest import REPO
 from export_helpers import (
     chat_ids,
     exported,
@@ -19,8 +18,6 @@ from export_helpers import (
 )
 
 from ecqa.eval.gguf import LlamaCppGenerator
-
-TRAINED_MERGED = REPO / "checkpoints/runs/smollm2-135m-lora-cpu/merged"
 
 
 @pytest.fixture(scope="module")
@@ -120,35 +117,6 @@ def test_greedy_generation_stops_where_hf_stops(smollm2, smollm2_dir):
         gen.close()
     assert got == want == ["No", "2 + 2 = 4"]
     assert all("<|im_end|>" not in g and g for g in got)
-
-
-@pytest.mark.llama
-@pytest.mark.slow
-@pytest.mark.skipif(not (TRAINED_MERGED / "config.json").exists(), reason="no merged SmolLM2 run (ecqa merge RUN)")
-def test_the_trained_model_stops_at_the_end_of_each_pattern(tmp_path_factory):
-    from ecqa.eval.run import HFGenerator
-    from ecqa.pattern import PatternError, parse
-    from ecqa.prompts import parse_messages
-
-    out, manifest = exported(tmp_path_factory, TRAINED_MERGED, "f16")
-    rows = regression_rows(16)
-    convs = [parse_messages(r["question"]) for r in rows]
-    want = HFGenerator(TRAINED_MERGED, batch_size=16).generate(convs)
-    gen = LlamaCppGenerator(gguf_of(out, manifest, "f16"), n_threads=1)
-    try:
-        got = gen.generate(convs)
-        assert gen.finish_reasons == ["stop"] * len(rows)  # no runaway output
-    finally:
-        gen.close()
-    assert sum(g == w for g, w in zip(got, want)) >= len(rows) - 1
-    valid = 0
-    for g in got:
-        try:
-            parse(g)
-            valid += 1
-        except PatternError:
-            pass
-    assert valid >= len(rows) * 0.8
 
 
 @pytest.mark.llama

@@ -6,7 +6,6 @@ import json
 import shutil
 
 import pytest
-from conftest import REPO
 from export_helpers import (
     chat_ids,
     exported,
@@ -17,15 +16,12 @@ from export_helpers import (
     random_adapter,
     regression_rows,
     rel_l2,
-    smollm2_export,
     tiny_export,
     tiny_llama_dir,
 )
 
 from ecqa.export.convert import ExportError, Reader, field
 from ecqa.export.lora import export_lora
-
-TRAINED_RUN = REPO / "checkpoints/runs/smollm2-135m-lora-cpu"
 
 
 def _peft_logits(base_dir, adapter, prompts):
@@ -122,17 +118,3 @@ def test_an_adapter_on_the_wrong_base_is_refused(tmp_path_factory, tmp_path, tin
     with pytest.raises(ExportError, match="is not here"):
         export_lora(adapter, tmp_path / "never", base=tmp_path / "gone", progress=False)
     assert not (tmp_path / "never").exists()
-
-
-@pytest.mark.llama
-@pytest.mark.slow
-@pytest.mark.skipif(not (TRAINED_RUN / "adapter/adapter_config.json").exists(), reason="no trained SmolLM2 run here")
-def test_the_trained_smollm2_adapter_matches_peft(tmp_path_factory, tmp_path, smollm2_dir):
-    base_out, base_manifest = smollm2_export(tmp_path_factory, smollm2_dir)
-    manifest = export_lora(TRAINED_RUN, tmp_path, "f16", progress=False)
-    (name,) = manifest["files"]
-    prompts = _prompts(smollm2_dir, 6)
-    want = _peft_logits(smollm2_dir, TRAINED_RUN / "adapter", prompts)
-    got = _llama_logits(gguf_of(base_out, base_manifest, "f16"), tmp_path / name, prompts)
-    assert max(rel_l2(g, w) for g, w in zip(got, want)) < 1e-2
-    assert all(g.argmax() == w.argmax() for g, w in zip(got, want))

@@ -65,3 +65,34 @@ def test_merged_model_answers_exactly_like_the_adapter(results):
     a, m = results["adapter"]["predictions"], results["merged"]["predictions"]
     assert a["parse"] == m["parse"]
     assert a["perception"] == m["perception"]
+
+
+def _gguf_parse(path: Path, rows: list[dict], lora: Path | None = None) -> tuple[list[str], list[str]]:
+    from ecqa.eval.gguf import LlamaCppGenerator
+    from ecqa.prompts import parse_messages
+
+    gen = LlamaCppGenerator(path, n_threads=1, lora_path=lora)
+    try:
+        return gen.generate([parse_messages(r["question"]) for r in rows]), gen.finish_reasons
+    finally:
+        gen.close()
+
+
+@pytest.mark.slow
+@pytest.mark.llama
+def test_the_trained_model_as_gguf_writes_the_same_patterns_and_stops(results, short_run, tmp_path):
+    """The trained model exported to GGUF (merged, and as base + LoRA adapter GGUF) answers as the
+    HF model does under llama.cpp, and every answer ends at the end-of-turn token."""
+    from ecqa.export.convert import export
+    from ecqa.export.lora import export_lora
+
+    rows = load_rows(REGRESSION)[0][::42]  # 16 questions across the families
+    want = [results["merged"]["predictions"]["parse"][r["id"]] for r in rows]
+    merged = export(merge(short_run), tmp_path / "merged", "f16", progress=False)
+    base = export(REPO / "checkpoints/base/smollm2-135m", tmp_path / "base", "f16", progress=False)
+    lora = export_lora(short_run, tmp_path / "lora", "f16", progress=False)
+    for model, adapter in [(tmp_path / "merged" / next(iter(merged["files"])), None),
+                           (tmp_path / "base" / next(iter(base["files"])), tmp_path / "lora" / next(iter(lora["files"])))]:
+        got, finish = _gguf_parse(model, rows, adapter)
+        assert finish == ["stop"] * len(rows), (model, adapter)  # no runaway output
+        assert sum(g == w for g, w in zip(got, want)) >= len(rows) - 1, list(zip(got, want))

@@ -33,4 +33,4 @@ def test_unknown_model_exits_2():
 
 def test_eval_of_a_missing_model_exits_2(tmp_path):
     r = ecqa("eval", "--model", str(tmp_path / "nope"), "--data", "data/eval/regression.jsonl")
-    assert r.returncode == 2 and "no such model directory" in r.stderr
+    assert r.returncode == 2 and "not a model, adapter or run directory" in r.stderr
