@@ -2,12 +2,16 @@
 
 from __future__ import annotations
 
+import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 REPO = Path(__file__).resolve().parents[1]
+# The server fixtures (tiny_chat_gguf, server, ...) for every test module that wants them.
+sys.path.insert(0, str(Path(__file__).resolve().parent / "serving"))
+pytest_plugins = ["serve_helpers"]
 VENDOR = REPO / "checkpoints" / "vendor" / "llama.cpp" / "models"
 QWEN2_VOCAB = VENDOR / "ggml-vocab-qwen2.gguf"
 

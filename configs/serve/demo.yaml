@@ -10,7 +10,7 @@ n_threads: 0          # half the cores, for the prompt too (n_threads_batch 0 = 
 n_ctx: 512            # a 512-character question is ~150 tokens, the prompt ~30 more, a pattern <64
 max_tokens: 64
 grammar: true         # every 200 is a valid pattern by construction, and ecqa.pattern.parse checks it again
-prompt_lookup: false  # measured slower than plain greedy decoding on CPU (docs/serving.md)
+prompt_lookup: true   # speculative decoding with lookup drafts: ~30% less time per pattern here (docs/serving.md)
 instances: 1          # one model copy; a second helps only with free cores and memory
 queue_size: 8
 deadline_s: 10.0

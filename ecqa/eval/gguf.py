@@ -8,20 +8,24 @@ device runs, behind the same ``.name`` / ``.generate(conversations)`` as ``HFGen
 The prompt is the chat template stored in the GGUF, rendered the way transformers renders it
 (jinja2 sandbox, trim_blocks and lstrip_blocks, loop controls), then tokenized with special
 tokens parsed and nothing added: exactly the ids ``apply_chat_template`` gives. Generation is
-greedy and stops at the end-of-turn token.
+``ecqa.decoding.greedy_decode``, the server's loop, without the grammar; it stops at an
+end-of-generation token.
 """
 
 from __future__ import annotations
 
 import json
+import math
 import os
 from pathlib import Path
+
+from ecqa.decoding import DEFAULT_DRAFT, Drafter, Greedy, KVSlot, greedy_decode
 
 
 class LlamaCppGenerator:
     def __init__(self, path: str | Path, n_ctx: int = 512, n_threads: int | None = None,
-                 lora_path: str | Path | None = None, max_tokens: int = 64):
-        from llama_cpp import Llama
+                 lora_path: str | Path | None = None, max_tokens: int = 64, n_draft: int = DEFAULT_DRAFT):
+        from llama_cpp import Llama, llama_vocab_is_eog
 
         path = Path(path)
         if not path.is_file():
@@ -30,26 +34,31 @@ class LlamaCppGenerator:
             raise FileNotFoundError(f"{lora_path}: no such GGUF LoRA file")
         self.name = str(path) if lora_path is None else f"{path}+{lora_path}"
         self.max_tokens = max_tokens
+        self.drafter = Drafter(n_draft) if n_draft else None  # speculative; the output is the greedy output
         # Default half the cores, for the prompt too (llama-cpp-python would take all of them
         # there). More threads than free cores is far slower, not faster: llama.cpp's threads
         # spin while they wait, and on a busy 2-core machine 2 threads were 40x slower than 1.
         n_threads = n_threads or max(1, (os.cpu_count() or 2) // 2)
         self.llm = Llama(model_path=str(path), n_ctx=n_ctx, n_threads=n_threads, n_threads_batch=n_threads, n_batch=n_ctx,
                          lora_path=str(lora_path) if lora_path else None, verbose=False)
-        meta = self.llm.metadata
+        self.template, self.special = self.chat_of(self.llm, path)
+        vocab = self.llm._model.vocab
+        self.is_stop = lambda t: llama_vocab_is_eog(vocab, t)
+        self.slot = KVSlot.of(self.llm)
+        self.finish_reasons: list[str] = []  # "stop" or "length", one per conversation of the last call
+
+    @staticmethod
+    def chat_of(llm, path: Path) -> tuple:
+        """The GGUF's chat template, compiled, and the text of its bos and eos tokens."""
+        meta = llm.metadata
         source = meta.get("tokenizer.chat_template")
         if not source:
             raise ValueError(f"{path}: the GGUF carries no chat template (tokenizer.chat_template)")
-        self.template = _compile(source)
-        self.special = {role: self._text(meta.get(f"tokenizer.ggml.{role}_token_id")) for role in ("bos", "eos")}
-        eot = meta.get("tokenizer.ggml.eot_token_id")
-        self.stop = [t for t in {self._text(eot), self.special["eos"]} if t]
-        self.finish_reasons: list[str] = []  # "stop" or "length", one per conversation of the last call
 
-    def _text(self, token_id: str | None) -> str | None:
-        if token_id is None:
-            return None
-        return self.llm.detokenize([int(token_id)], special=True).decode("utf-8", errors="replace")
+        def text(token_id: str | None) -> str | None:
+            return None if token_id is None else llm.detokenize([int(token_id)], special=True).decode("utf-8", "replace")
+
+        return _compile(source), {role: text(meta.get(f"tokenizer.ggml.{role}_token_id")) for role in ("bos", "eos")}
 
     def render(self, messages: list[dict]) -> str:
         return self.template.render(messages=messages, add_generation_prompt=True,
@@ -59,16 +68,14 @@ class LlamaCppGenerator:
         return self.llm.tokenize(self.render(messages).encode("utf-8"), add_bos=False, special=True)
 
     def generate(self, conversations: list[list[dict]], progress=None) -> list[str]:
+        """Greedy, unconstrained (the evaluation measures the model, not the grammar), stopping at
+        an end-of-generation token: what HF's ``generate(do_sample=False)`` writes."""
         out, self.finish_reasons = [], []
         for messages in conversations:
-            # temperature 0 is llama-cpp-python's greedy sampler; the penalties are off so that
-            # nothing but the logits decides, as in HF's do_sample=False.
-            result = self.llm.create_completion(self.prompt_tokens(messages), max_tokens=self.max_tokens,
-                                                temperature=0.0, top_k=1, top_p=1.0, min_p=0.0, repeat_penalty=1.0,
-                                                stop=self.stop)
-            choice = result["choices"][0]
-            out.append(choice["text"].strip())
-            self.finish_reasons.append(choice["finish_reason"])
+            ids, reason = greedy_decode(self.slot, self.prompt_tokens(messages), Greedy(), self.is_stop,
+                                        self.max_tokens, math.inf, self.drafter)
+            out.append(self.llm.detokenize(ids).decode("utf-8", errors="replace").strip())
+            self.finish_reasons.append(reason)
             if progress is not None:
                 progress.update(1)
         return out

@@ -36,6 +36,7 @@ class ExportConfig:
     quants: list[str] = field(default_factory=list)       # llama_model_quantize mixes, e.g. [Q4_K_M, Q8_0]
     name: str | None = None                                # file stem; default the model (or run) directory name
     threads: int = 0                                       # quantizer threads; 0: all cores
+    imatrix: str | None = None                             # importance matrix .npz (python -m ecqa.export.imatrix)
     target: TargetConfig = field(default_factory=TargetConfig)
 
     def validate(self) -> None:
@@ -56,6 +57,7 @@ def add_export_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentPa
     parser.add_argument("--name", help="file stem (default: the model or run directory's name)")
     parser.add_argument("--base", help="for an adapter: its base model directory (default: from adapter_config.json)")
     parser.add_argument("--threads", type=int, help="quantizer threads (0: all cores)")
+    parser.add_argument("--imatrix", help="an importance matrix .npz for the quantizer (python -m ecqa.export.imatrix)")
     parser.add_argument("--dry-run", action="store_true", help="print file sizes and memory per type; write nothing")
     parser.add_argument("--tokenizer", help="with --dry-run: a tokenizer directory, so the metadata size is exact")
     parser.add_argument("--force", action="store_true", help="replace output files that exist")
@@ -78,6 +80,8 @@ def load_export_config(args) -> ExportConfig:
         cfg.name = args.name
     if args.threads is not None:
         cfg.threads = args.threads
+    if getattr(args, "imatrix", None):
+        cfg.imatrix = args.imatrix
     return cfg
 
 
@@ -103,7 +107,7 @@ def export_main(args) -> int:
                                    name=cfg.name, base=args.base)
         else:
             manifest = export(model, args.out, cfg.outtype, cfg.quants, force=args.force, progress=not args.quiet,
-                              name=cfg.name, threads=cfg.threads)
+                              name=cfg.name, threads=cfg.threads, imatrix=cfg.imatrix)
     except (ExportError, ConfigError, OutputExistsError, FileNotFoundError, ValueError) as e:
         # ValueError covers the tokenizer's and the quantization names' errors, which say what is wrong
         print(f"error: {e}", file=sys.stderr)

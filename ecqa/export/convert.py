@@ -645,9 +645,12 @@ def prepare(model_dir: str | Path, name: str | None = None) -> Prepared:
 
 
 def export(model_dir: str | Path, out_dir: str | Path, outtype: str = "f16", quants: list[str] | tuple = (),
-           force: bool = False, progress: bool = True, name: str | None = None, threads: int = 0) -> dict:
+           force: bool = False, progress: bool = True, name: str | None = None, threads: int = 0,
+           imatrix: str | Path | None = None) -> dict:
     """Convert HF model ``model_dir`` to ``out_dir/NAME-OUTTYPE.gguf`` and quantize it to
-    ``NAME-QUANT.gguf`` for each of ``quants``; write ``manifest.json``. Returns the manifest."""
+    ``NAME-QUANT.gguf`` for each of ``quants``; write ``manifest.json``. Returns the manifest.
+    ``imatrix``: an importance matrix (.npz, ``python -m ecqa.export.imatrix``) for the quantizer."""
+    from ecqa.export.imatrix import load_imatrix
     from ecqa.export.quantize import QuantizeError, ftype, parse_quants, quantize
 
     if outtype not in OUTTYPES:
@@ -657,6 +660,10 @@ def export(model_dir: str | Path, out_dir: str | Path, outtype: str = "f16", qua
     except ValueError as e:
         raise ExportError(str(e)) from None
     t0 = time.perf_counter()
+    importance, imatrix_rec = None, None
+    if imatrix is not None:
+        importance = load_imatrix(imatrix)  # fails before any output is staged
+        imatrix_rec = {"path": str(imatrix), "sha256": sha256_file(Path(imatrix)), "tensors": len(importance)}
     m = prepare(model_dir, name)
     base_name = f"{m.name}-{outtype}.gguf"
     quant_names = {q: f"{m.name}-{q}.gguf" for q in quants if not (q == "Q8_0" and outtype == "q8_0")}
@@ -690,14 +697,15 @@ def export(model_dir: str | Path, out_dir: str | Path, outtype: str = "f16", qua
                            desc=f"{m.name}-{inter} (intermediate)")
             for q, fname in quant_names.items():
                 try:
-                    types = quantize(qsrc, stage / fname, q, threads=threads, progress=progress)
+                    types = quantize(qsrc, stage / fname, q, threads=threads, progress=progress, imatrix=importance)
                 except QuantizeError as e:
                     raise ExportError(str(e)) from None
                 qexpect = {p.name: (p.shape, types.get(p.name)) for p in plans}
                 qinfo = read_back(stage / fname, m.conv.arch, qexpect, None,
                                   {"general.file_type": ftype(q), "tokenizer.ggml.pre": m.vocab.pre})
                 files[fname] = file_record(stage / fname, qinfo, kind="model", type=q, quantized_from=qsrc_name,
-                                           source=source, tokenizer=tokenizer)
+                                           source=source, tokenizer=tokenizer,
+                                           **({"imatrix": imatrix_rec} if imatrix_rec else {}))
             if qsrc != base:
                 qsrc.unlink()
         for rec in files.values():

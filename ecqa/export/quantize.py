@@ -96,28 +96,39 @@ def llama_log(on_line: Callable[[str], None]) -> Iterator[None]:
 
 
 def quantize(src: str | Path, dst: str | Path, quant: str, threads: int = 0, progress: bool = False,
-             dry_run: bool = False) -> dict[str, GGMLQuantizationType]:
+             dry_run: bool = False, imatrix: dict | None = None) -> dict[str, GGMLQuantizationType]:
     """Quantize GGUF ``src`` into ``dst`` with llama.cpp's ``quant`` mix. Returns the type llama.cpp
-    chose for every tensor. With ``dry_run`` nothing is written and no tensor data is read."""
+    chose for every tensor. With ``dry_run`` nothing is written and no tensor data is read.
+    ``imatrix``: GGUF weight name -> importance per input column (``ecqa.export.imatrix``)."""
     import llama_cpp
     from tqdm import tqdm
+
+    from ecqa.export.imatrix import ImatrixParam
 
     params = llama_cpp.llama_model_quantize_default_params()
     params.ftype = ftype(quant)
     params.nthread = threads
     params.dry_run = dry_run
+    held = ImatrixParam(imatrix) if imatrix else None  # alive until the quantizer returns
+    if held is not None:
+        params.imatrix = held.pointer()
     lines: list[str] = []
     types: dict[str, GGMLQuantizationType] = {}
     bar = tqdm(desc=f"{Path(dst).name}", unit="tensor", disable=not progress or dry_run, leave=False)
+
+    waiting: list[str] = []  # a tensor whose line broke off (with an imatrix, a note comes in between)
 
     def on_line(line: str) -> None:
         lines.append(line)
         m = _TENSOR_LINE.search(line)
         if not m:
+            if waiting and (cont := re.match(r"converting to (\w+)", line)):
+                types[waiting.pop()] = ggml_type(cont.group(1))
             return
         done, total, name, old, rest = m.groups()
         new = _NEW_TYPE.search(rest)
         types[name] = ggml_type(next(g for g in new.groups() if g) if new else old)
+        waiting[:] = [name] if not new and "size =" not in rest else []
         bar.total = int(total)
         bar.update(1)
 

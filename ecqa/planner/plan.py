@@ -570,6 +570,14 @@ class _Planner:
     def solve(self, ep: _Episode, question: str, pattern: Pattern) -> tuple[str, bool]:
         raise NotImplementedError
 
+    @staticmethod
+    def _nodes(pattern: Pattern) -> tuple[bool, list]:
+        """Whether the target is collective (count, existence: over every match of the last
+        step), and the steps to locate: all of them, or all but that last one."""
+        target = pattern.target
+        collective = isinstance(target, Attribute) and target.name in COLLECTIVE
+        return collective, (pattern.steps[:-1] if collective else pattern.steps)
+
 
 class SequentialPlanner(_Planner):
     """Subgoal by subgoal, with feedback; see the module docstring."""
@@ -578,8 +586,7 @@ class SequentialPlanner(_Planner):
 
     def solve(self, ep: _Episode, question: str, pattern: Pattern) -> tuple[str, bool]:
         target = pattern.target
-        collective = isinstance(target, Attribute) and target.name in COLLECTIVE
-        nodes = pattern.steps[:-1] if collective else pattern.steps
+        collective, nodes = self._nodes(pattern)
         resolved, failed = ep.resolve_chain(nodes)
         if failed is not None:
             node, within = failed
@@ -641,8 +648,7 @@ class OneStepPlanner(_Planner):
 
     def solve(self, ep: _Episode, question: str, pattern: Pattern) -> tuple[str, bool]:
         target = pattern.target
-        collective = isinstance(target, Attribute) and target.name in COLLECTIVE
-        nodes = pattern.steps[:-1] if collective else pattern.steps
+        collective, nodes = self._nodes(pattern)
         known = [n for n in nodes if n.level <= 3]
         ep.begin("plan", "one-shot plan: go to the most specific node of the map the pattern names, look once")
         scope: str | None = None

@@ -6,7 +6,7 @@
 
 What it measures, each through the real HTTP server on loopback (a subprocess):
 - p50/p95 latency and requests/s at concurrency 1, 4 and 16 (llama.cpp, the default settings);
-- prompt lookup on vs off, and the grammar on vs off, at concurrency 1;
+- prompt lookup (speculative decoding) off, the grammar off, the perception question off, at concurrency 1;
 - the transformers engine on the same model (``--hf-model``, its HF directory), at concurrency 1;
 - the floor: one forward pass (``llm.eval``) over the prompt and the pattern tokens together, on a
   fresh KV cache: what the answer costs if generating it were free. The server has to run the
@@ -112,22 +112,20 @@ def _measure(model: str, config: str, overrides: list[str], questions: list[str]
 
 def floor_ms(model: str, questions: list[str], threads: int) -> dict:
     """Median time of one llm.eval over prompt + pattern tokens, on a fresh KV cache."""
-    from llama_cpp import Llama
-
     from ecqa.prompts import parse_messages
     from ecqa.serving.engine import LlamaCppEngine
     from ecqa.serving.settings import load_settings
 
     engine = LlamaCppEngine(load_settings(None, [f"n_threads={threads}"], environ={}, model=model))
-    llm: Llama = engine.llm
+    slot = engine.slots["parse"]
     times, n_tokens = [], []
     for q in questions:
         pattern = engine.complete("parse", parse_messages(q), time.monotonic() + 600).text
-        tokens = engine.prompt_tokens(parse_messages(q)) + llm.tokenize(pattern.encode(), add_bos=False, special=False)
-        llm.reset()
-        llm._ctx.kv_cache_clear() if hasattr(llm._ctx, "kv_cache_clear") else None
+        tokens = engine.prompt_tokens(parse_messages(q)) + engine.llm.tokenize(pattern.encode(), add_bos=False,
+                                                                               special=False)
+        slot.keep(0)
         t = time.perf_counter()
-        llm.eval(tokens)
+        slot.eval(tokens)
         times.append(time.perf_counter() - t)
         n_tokens.append(len(tokens))
     engine.close()
@@ -149,7 +147,7 @@ def bench_serve(args: argparse.Namespace) -> dict:
               "runs": {}}
     runs = result["runs"]
     runs["llama-cpp"] = _measure(model, args.config, t, questions, levels)
-    runs["llama-cpp prompt_lookup"] = _measure(model, args.config, [*t, "prompt_lookup=true"], questions, [1])
+    runs["llama-cpp no prompt lookup"] = _measure(model, args.config, [*t, "prompt_lookup=false"], questions, [1])
     runs["llama-cpp no grammar"] = _measure(model, args.config, [*t, "grammar=false"], questions, [1])
     runs["llama-cpp no perception"] = _measure(model, args.config, [*t, "perception=false"], questions, [1])
     if args.hf_model:

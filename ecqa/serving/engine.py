@@ -17,15 +17,12 @@ Engines are not thread-safe; the pool (:mod:`ecqa.serving.pool`) gives each to o
 
 from __future__ import annotations
 
-import ctypes
-import math
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Literal
 
-import numpy as np
-
+from ecqa.decoding import Drafter, Greedy, GreedyGrammar, KVSlot, greedy_decode
 from ecqa.eval.gguf import LlamaCppGenerator, _compile
 from ecqa.pattern import Attribute, Pattern, PatternError, gbnf, parse, regex
 from ecqa.prompts import PERCEPTION_CLASSES, parse_messages, perceive_messages
@@ -62,76 +59,18 @@ class ModelOutputError(Exception):
 # ---------------------------------------------------------------------------------------------
 # llama.cpp
 # ---------------------------------------------------------------------------------------------
-class GreedyGrammar:
-    """Greedy decoding under a GBNF grammar, best candidates first: a logits processor for
-    llama-cpp-python that returns the highest-logit token the grammar accepts, exactly what
-    llama.cpp's grammar sampler followed by greedy returns.
-
-    llama.cpp's grammar sampler checks every token of the vocabulary at every step (a few ms
-    for SmolLM2's 49k tokens, 35 ms for Qwen2's 151k). A tuned model's best token is nearly
-    always legal, so this checks the ``top`` best first, one at a time, and runs the whole
-    vocabulary through the grammar only when none of them is legal (as llama.cpp's own
-    ``common_sampler`` does). One per request: it holds the grammar's parse state. Not for
-    speculative decoding, where the processor cannot tell which position it samples.
-    """
-
-    def __init__(self, llm, grammar: str, n_prompt: int, buffers: dict, top: int = 16):
-        import llama_cpp as lc
-
-        self.lc, self.n_seen, self.top, self.buffers = lc, n_prompt, top, buffers
-        self.smpl = lc.llama_sampler_init_grammar(llm._model.vocab, grammar.encode(), b"root")
-        if not self.smpl:
-            raise ValueError("llama.cpp rejected the grammar")
-        self.one = (lc.llama_token_data * 1)()
-
-    def _legal(self, data, size: int) -> None:
-        arr = self.lc.llama_token_data_array(data=data, size=size, selected=-1, sorted=False)
-        self.lc.llama_sampler_apply(self.smpl, ctypes.byref(arr))
-
-    def __call__(self, input_ids, logits):
-        for t in input_ids[self.n_seen:]:  # the tokens sampled since the last call
-            self.lc.llama_sampler_accept(self.smpl, int(t))
-        self.n_seen = len(input_ids)
-        k = min(self.top, len(logits) - 1)
-        best = np.argpartition(-logits, k)[:k]
-        for t in best[np.argsort(-logits[best], kind="stable")]:
-            self.one[0].id, self.one[0].logit, self.one[0].p = int(t), float(logits[t]), 0.0
-            self._legal(self.one, 1)
-            if self.one[0].logit != -math.inf:
-                out = np.full_like(logits, -np.inf)
-                out[t] = logits[t]
-                return out
-        n = len(logits)
-        if self.buffers.get("n") != n:
-            buf = (self.lc.llama_token_data * n)()
-            view = np.frombuffer(buf, dtype=np.dtype([("id", np.intc), ("logit", np.single), ("p", np.single)],
-                                                      align=True))
-            view["id"] = np.arange(n)
-            self.buffers.update(n=n, buf=buf, view=view)
-        view = self.buffers["view"]
-        view["logit"], view["p"] = logits, 0.0
-        self._legal(self.buffers["buf"], n)
-        return view["logit"].copy()
-
-    def close(self) -> None:
-        if self.smpl:
-            self.lc.llama_sampler_free(self.smpl)
-            self.smpl = None
-
-
 class LlamaCppEngine:
-    """A GGUF under llama-cpp-python. The prompt is rendered by the same code as the evaluation
+    """A GGUF under llama-cpp-python, decoded by :func:`greedy_decode` under the pattern grammar,
+    one :class:`KVSlot` per task. The prompt is rendered by the same code as the evaluation
     (``LlamaCppGenerator.render``: the GGUF's template as transformers renders it), but the
     user's text is tokenized without parsing special tokens, so a question that contains
     "<|im_end|>" cannot close its own turn. For ordinary questions the ids are the same as
     ``LlamaCppGenerator.prompt_tokens`` (tests/serving/test_engine.py checks it)."""
 
     render = LlamaCppGenerator.render  # reads self.template and self.special
-    _text = LlamaCppGenerator._text    # reads self.llm
 
     def __init__(self, settings: ServeSettings):
-        from llama_cpp import Llama, LlamaGrammar, LlamaRAMCache
-        from llama_cpp.llama_speculative import LlamaPromptLookupDecoding
+        from llama_cpp import Llama, llama_vocab_is_eog
 
         path = Path(settings.model)
         if not path.is_file():
@@ -139,25 +78,17 @@ class LlamaCppEngine:
         self.name = settings.name
         self.perception_cache = PerceptionCache(settings.perception_cache) if settings.perception_cache else None
         self.settings = settings
-        draft = LlamaPromptLookupDecoding(num_pred_tokens=settings.prompt_lookup_tokens) if settings.prompt_lookup else None
         # n_threads_batch too: llama-cpp-python's default for the prompt is every core.
         self.llm = Llama(model_path=str(path), n_ctx=settings.n_ctx, n_batch=settings.n_ctx,
                          n_threads=settings.threads, n_threads_batch=settings.threads_batch,
-                         n_gpu_layers=settings.n_gpu_layers, draft_model=draft, seed=0, verbose=False)
-        if settings.ram_cache_mb:
-            self.llm.set_cache(LlamaRAMCache(capacity_bytes=settings.ram_cache_mb << 20))
-        meta = self.llm.metadata
-        source = meta.get("tokenizer.chat_template")
-        if not source:
-            raise ValueError(f"{path}: the GGUF carries no chat template (tokenizer.chat_template)")
-        self.template = _compile(source)
-        self.special = {role: self._text(meta.get(f"tokenizer.ggml.{role}_token_id")) for role in ("bos", "eos")}
-        eot = meta.get("tokenizer.ggml.eot_token_id")
-        self.stop = [t for t in {self._text(eot), self.special["eos"]} if t]
+                         n_gpu_layers=settings.n_gpu_layers, seed=0, verbose=False)
+        self.template, self.special = LlamaCppGenerator.chat_of(self.llm, path)
+        vocab = self.llm._model.vocab
+        self.is_stop = lambda t: llama_vocab_is_eog(vocab, t)
         self.grammar_text = {"parse": gbnf(), "perceive": PERCEIVE_GBNF}
-        # With prompt lookup the draft tokens sit in the sequence before they are checked, so the
-        # grammar goes through llama.cpp's own sampler; otherwise GreedyGrammar, which is faster.
-        self.grammars = {task: LlamaGrammar.from_string(g, verbose=False) for task, g in self.grammar_text.items()}
+        self.slots = {"parse": KVSlot.of(self.llm), "perceive": KVSlot.new(self.llm, settings.n_ctx)}
+        self.drafters = {task: Drafter(settings.prompt_lookup_tokens) if settings.prompt_lookup else None
+                         for task in self.slots}
         self._buffers: dict = {}
         self.prompt_tokens(parse_messages("What color is the vase?"))  # fails now if the template hides the user text
 
@@ -174,34 +105,30 @@ class LlamaCppEngine:
         return tok(head, True) + tok(user["content"], False) + tok(tail, True)
 
     def complete(self, task: Task, messages: list[dict], deadline: float, max_tokens: int | None = None) -> Generation:
-        from llama_cpp import LogitsProcessorList, StoppingCriteriaList
-
         t0 = time.perf_counter()
         tokens = self.prompt_tokens(messages)
         if len(tokens) >= self.settings.n_ctx - 8:
             raise ModelOutputError(f"the prompt is {len(tokens)} tokens; the context holds {self.settings.n_ctx}", "")
         limit = max_tokens or (self.settings.max_tokens if task == "parse" else PERCEIVE_MAX_TOKENS)
         limit = min(limit, self.settings.n_ctx - len(tokens))
-        late = StoppingCriteriaList([lambda ids, logits: time.monotonic() > deadline])
-        grammar = processor = None
-        if self.settings.grammar and self.settings.prompt_lookup:
-            grammar = self.grammars[task]
-        elif self.settings.grammar:
-            processor = GreedyGrammar(self.llm, self.grammar_text[task], len(tokens), self._buffers)
-        # temperature 0 is the greedy sampler; penalties off so that only the logits decide.
+        s = self.settings
+        chooser = GreedyGrammar(self.llm._model.vocab, self.grammar_text[task], self._buffers) if s.grammar else Greedy()
+        # under its grammar a perception answer ends with its class: no pass for the end of turn
+        done = self._is_class if task == "perceive" and s.grammar else None
         try:
-            out = self.llm.create_completion(tokens, max_tokens=limit, temperature=0.0, top_k=1, top_p=1.0, min_p=0.0,
-                                             repeat_penalty=1.0, stop=self.stop, stopping_criteria=late, grammar=grammar,
-                                             logits_processor=LogitsProcessorList([processor]) if processor else None)
+            out, reason = greedy_decode(self.slots[task], tokens, chooser, self.is_stop, limit, deadline,
+                                        self.drafters[task], done)
         finally:
-            if processor is not None:
-                processor.close()
-        choice, usage = out["choices"][0], out["usage"]
-        reason = "deadline" if time.monotonic() > deadline and choice["finish_reason"] != "length" else choice["finish_reason"]
-        return Generation(choice["text"].strip(), reason, usage["prompt_tokens"], usage["completion_tokens"],
-                          time.perf_counter() - t0)
+            chooser.close()
+        text = self.llm.detokenize(out).decode("utf-8", errors="replace").strip()
+        return Generation(text, reason, len(tokens), len(out), time.perf_counter() - t0)
+
+    def _is_class(self, out: list[int]) -> bool:
+        return self.llm.detokenize(out).decode("utf-8", errors="replace") in PERCEPTION_CLASSES
 
     def close(self) -> None:
+        for slot in self.slots.values():
+            slot.close()
         self.llm.close()
 
 

@@ -16,6 +16,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Literal
 
+from ecqa.decoding import DEFAULT_DRAFT
+
 ENV_PREFIX = "ECQA_"
 # Environment variables that start with the prefix but are not settings (other ecqa tools).
 _ENV_IGNORED = frozenset({"ECQA_HOME"})
@@ -36,10 +38,9 @@ class ServeSettings:
     n_threads_batch: int = 0         # 0: as n_threads. llama.cpp's own default (all cores) was 45x slower on a busy CPU
     n_ctx: int = 512                 # prompts are ~40 tokens, patterns ~30: 512 leaves room for 512-char questions
     grammar: bool = True             # constrain decoding to ecqa.pattern.gbnf(); off only to measure it
-    prompt_lookup: bool = False      # prompt-lookup speculative decoding; measured slower here (docs/serving.md)
-    prompt_lookup_tokens: int = 10   # draft length when prompt_lookup is on
+    prompt_lookup: bool = True       # speculative decoding with lookup drafts (ecqa.decoding.Drafter); ~30% faster here
+    prompt_lookup_tokens: int = DEFAULT_DRAFT  # draft tokens per pass: 2-4 tokens cost one token's pass on CPU, 5+ do not
     n_gpu_layers: int = 0            # layers offloaded to the GPU (a CUDA build, e.g. on a Jetson): -1 for all
-    ram_cache_mb: int = 0            # >0: llama-cpp-python's LlamaRAMCache of KV states; 0: the automatic prefix reuse only
     # -- generation ---------------------------------------------------------------------------
     max_tokens: int = 64             # the longest gold pattern is ~45 tokens; a cut-off pattern is an error, never returned
     perception: bool = True          # ask the perception question for an attribute target
@@ -68,7 +69,7 @@ class ServeSettings:
                      "max_body_bytes", "prompt_lookup_tokens"):
             if getattr(self, name) < 1:
                 raise ValueError(f"{name}: must be at least 1")
-        for name in ("n_threads", "n_threads_batch", "ram_cache_mb", "retry_after_s", "perception_cache"):
+        for name in ("n_threads", "n_threads_batch", "retry_after_s", "perception_cache"):
             if getattr(self, name) < 0:
                 raise ValueError(f"{name}: must be 0 or more")
         if self.deadline_s <= 0 or self.shutdown_timeout_s < 0:

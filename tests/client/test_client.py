@@ -7,14 +7,11 @@ import subprocess
 import sys
 import threading
 import time
-from pathlib import Path
 
 import pytest
+from serve_helpers import Server, free_port  # tests/serving, on the path by conftest
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "serving"))  # the server fixtures
-from serve_helpers import Server, free_port  # noqa: E402
-
-from ecqa.client import (  # noqa: E402
+from ecqa.client import (
     AsyncECQAClient,
     AuthError,
     ECQAClient,
@@ -23,10 +20,9 @@ from ecqa.client import (  # noqa: E402
     ServerUnavailable,
     Timeout,
 )
-from ecqa.pattern import Pattern, parse  # noqa: E402
+from ecqa.pattern import Pattern, parse
 
 pytestmark = pytest.mark.llama
-pytest_plugins = ["serve_helpers"]
 
 
 def test_the_client_is_light():

@@ -13,7 +13,6 @@ from serve_helpers import Server, free_port
 from ecqa.pattern import parse
 
 pytestmark = [pytest.mark.llama, pytest.mark.slow]
-pytest_plugins = ["serve_helpers"]
 QUESTIONS = ["What color is the sofa in the living room?", "Where are my scissors?", "Is the door open?"]
 
 

@@ -15,7 +15,6 @@ from serve_helpers import Server
 from ecqa.pattern import from_json, parse
 
 pytestmark = pytest.mark.llama
-pytest_plugins = ["serve_helpers"]  # the fixtures tiny_chat_gguf and server
 
 
 def _post(url, path, body, **kw):

@@ -1,0 +1,247 @@
+"""Greedy decoding on llama.cpp, shared by the evaluation (``ecqa.eval.gguf``) and the server
+(``ecqa.serving.engine``), so a GGUF is scored with the very loop that serves it.
+
+llama-cpp-python's ``create_completion`` is not used: it keeps one prompt per ``Llama``, and its
+speculative path computes the output layer for every prompt token (``logits_all``), which made
+prompt lookup slower than plain decoding here. This loop evaluates what follows the cached
+prefix, verifies prompt-lookup drafts in one batch, and applies the grammar to the few best
+candidates only.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import math
+import time
+
+import numpy as np
+
+# Draft tokens per pass. Measured on SmolLM2 Q4_K_M, one thread: a pass over 2-4 tokens costs
+# 22-29 ms like a pass over one, over 5 or more it jumps (docs/serving.md).
+DEFAULT_DRAFT = 3
+
+
+class GreedyGrammar:
+    """Greedy choice under a GBNF grammar, best candidates first: ``choose(logits)`` returns the
+    highest-logit token the grammar accepts, exactly what llama.cpp's grammar sampler followed by
+    greedy returns; ``accept(token)`` advances the grammar's parse state.
+
+    llama.cpp's grammar sampler checks every token of the vocabulary at every step (a few ms
+    for SmolLM2's 49k tokens, 35 ms for Qwen2's 151k). A tuned model's best token is nearly
+    always legal, so this checks the ``top`` best first, one at a time, and runs the whole
+    vocabulary through the grammar only when none of them is legal (as llama.cpp's own
+    ``common_sampler`` does). One per request: it holds the parse state.
+    """
+
+    def __init__(self, vocab, grammar: str, buffers: dict, top: int = 16):
+        import llama_cpp as lc
+
+        self.lc, self.top, self.buffers = lc, top, buffers
+        self.smpl = lc.llama_sampler_init_grammar(vocab, grammar.encode(), b"root")
+        if not self.smpl:
+            raise ValueError("llama.cpp rejected the grammar")
+        self.one = (lc.llama_token_data * 1)()
+
+    def _legal(self, data, size: int) -> None:
+        arr = self.lc.llama_token_data_array(data=data, size=size, selected=-1, sorted=False)
+        self.lc.llama_sampler_apply(self.smpl, ctypes.byref(arr))
+
+    def choose(self, logits: np.ndarray) -> int:
+        k = min(self.top, len(logits) - 1)
+        best = np.argpartition(-logits, k)[:k]
+        for t in best[np.argsort(-logits[best], kind="stable")]:
+            self.one[0].id, self.one[0].logit, self.one[0].p = int(t), float(logits[t]), 0.0
+            self._legal(self.one, 1)
+            if self.one[0].logit != -math.inf:
+                return int(t)
+        n = len(logits)
+        if self.buffers.get("n") != n:
+            buf = (self.lc.llama_token_data * n)()
+            view = np.frombuffer(buf, dtype=np.dtype([("id", np.intc), ("logit", np.single), ("p", np.single)],
+                                                      align=True))
+            view["id"] = np.arange(n)
+            self.buffers.update(n=n, buf=buf, view=view)
+        view = self.buffers["view"]
+        view["logit"], view["p"] = logits, 0.0
+        self._legal(self.buffers["buf"], n)
+        return int(np.argmax(view["logit"]))
+
+    def accept(self, token: int) -> None:
+        self.lc.llama_sampler_accept(self.smpl, token)
+
+    def close(self) -> None:
+        if self.smpl:
+            self.lc.llama_sampler_free(self.smpl)
+            self.smpl = None
+
+
+class Greedy:
+    """Plain greedy choice (the grammar off): the same interface as GreedyGrammar."""
+
+    @staticmethod
+    def choose(logits: np.ndarray) -> int:
+        return int(np.argmax(logits))
+
+    def accept(self, token: int) -> None:
+        pass
+
+    def close(self) -> None:
+        pass
+
+
+class KVSlot:
+    """A llama.cpp context serving one task. Its KV cache holds that task's last prompt and
+    answer (``tokens``, position by position), so the next request evaluates only what follows
+    the common prefix: each task's instruction stays cached, and a perception question does not
+    evict the parse instruction. Slots of one engine share the model's weights; each has its
+    own KV cache and compute buffers."""
+
+    def __init__(self, ctx, batch, n_ctx: int, n_vocab: int, owned: bool):
+        self.ctx, self.batch, self.n_ctx, self.n_vocab, self.owned = ctx, batch, n_ctx, n_vocab, owned
+        self.tokens: list[int] = []
+
+    @classmethod
+    def of(cls, llm) -> KVSlot:
+        """The ``Llama``'s own context. From now on only the slot may evaluate with it."""
+        llm.reset()
+        return cls(llm._ctx, llm._batch, llm.context_params.n_ctx, llm.n_vocab(), owned=False)
+
+    @classmethod
+    def new(cls, llm, n_ctx: int) -> KVSlot:
+        """Another context on the ``Llama``'s model."""
+        from llama_cpp import _internals
+
+        params = type(llm.context_params).from_buffer_copy(llm.context_params)
+        params.n_ctx = params.n_batch = params.n_ubatch = n_ctx
+        ctx = _internals.LlamaContext(model=llm._model, params=params, verbose=False)
+        return cls(ctx, _internals.LlamaBatch(n_tokens=n_ctx, embd=0, n_seq_max=1, verbose=False), n_ctx,
+                   llm.n_vocab(), owned=True)
+
+    def keep(self, n: int) -> None:
+        """Drop everything after the first ``n`` tokens from the KV cache."""
+        if n < len(self.tokens):
+            self.ctx.kv_cache_seq_rm(0, n, -1)
+            del self.tokens[n:]
+
+    def eval(self, tokens: list[int], n_logits: int = 1) -> list[np.ndarray]:
+        """Append ``tokens``; the logits after each of the last ``n_logits`` of them."""
+        self.batch.set_batch(tokens, len(self.tokens), logits_all=False)
+        for i in range(len(tokens) - n_logits, len(tokens)):
+            self.batch.batch.logits[i] = True
+        self.ctx.decode(self.batch)
+        self.tokens.extend(tokens)
+        return [np.ctypeslib.as_array(self.ctx.get_logits_ith(i), shape=(self.n_vocab,)).copy()
+                for i in range(len(tokens) - n_logits, len(tokens))]
+
+    def close(self) -> None:
+        """Frees a context made by ``new`` (``of``'s belongs to its ``Llama``); call before the model's close."""
+        if self.owned:
+            self.batch.close()
+            self.ctx.close()
+
+
+def lookup_draft(sequence: list[int], n_draft: int, min_ngram: int = 1, max_ngram: int = 3) -> list[int]:
+    """Prompt lookup: the ``n_draft`` tokens that followed the latest earlier occurrence of the
+    sequence's last ``max_ngram`` (down to ``min_ngram``) tokens."""
+    n = len(sequence)
+    for size in range(min(max_ngram, n - 1), min_ngram - 1, -1):
+        tail = sequence[n - size:]
+        for start in range(n - size - 1, -1, -1):
+            if sequence[start:start + size] == tail:
+                return sequence[start + size:start + size + n_draft]
+    return []
+
+
+class Drafter:
+    """Draft tokens for speculative decoding, from two sources (llama.cpp's lookup decoding
+    uses the same pair): the sequence itself (prompt lookup: a pattern copies the question's
+    words), and a table of which token followed which one or two tokens in the answers this
+    drafter has learned (a pattern's " > V3" and " > A" steps repeat across requests, not
+    within a question). A wrong guess costs little: on this CPU one pass over 2-4 tokens costs
+    about as much as a pass over one, and verification keeps the output exactly greedy."""
+
+    def __init__(self, n_draft: int, max_keys: int = 1 << 16):
+        self.n_draft, self.max_keys = n_draft, max_keys
+        self.next: dict[tuple[int, ...], dict[int, int]] = {}
+
+    def learn(self, answer: list[int], context: list[int] = ()) -> None:
+        """Count what followed what in ``answer``; ``context`` (the prompt's last tokens, the same
+        for every request of a task) lets the table guess an answer's first tokens too."""
+        if len(self.next) > self.max_keys:  # a bound on memory for a server that runs for weeks
+            self.next.clear()
+        seq = [*context[-2:], *answer]
+        for i in range(max(1, len(seq) - len(answer)), len(seq)):
+            for key in (tuple(seq[max(0, i - 2):i]), (seq[i - 1],), ()):
+                counts = self.next.setdefault(key, {})
+                counts[seq[i]] = counts.get(seq[i], 0) + 1
+
+    def _table(self, sequence: list[int], n: int) -> list[int]:
+        out, seq = [], list(sequence[-2:])
+        while len(out) < n:
+            counts = self.next.get(tuple(seq[-2:])) or self.next.get((seq[-1],))
+            if not counts:
+                if out or not self.next.get(()):
+                    break
+                counts = self.next[()]  # an unseen token (a new name, mostly): what follows most tokens
+            token = max(counts, key=counts.get)
+            out.append(token)
+            seq.append(token)
+        return out
+
+    def draft(self, sequence: list[int], n: int) -> list[int]:
+        n = min(n, self.n_draft)
+        if n <= 0:
+            return []
+        return lookup_draft(sequence, n, min_ngram=2) or self._table(sequence, n)
+
+
+def greedy_decode(slot: KVSlot, prompt: list[int], chooser, is_stop, max_tokens: int, deadline: float,
+                  drafter: Drafter | None = None, done=None) -> tuple[list[int], str]:
+    """Greedy decoding of ``prompt`` in ``slot``: the tokens written and the finish reason
+    ("stop": an end-of-generation token, not included; "length"; "deadline").
+
+    Only the prompt after the slot's common prefix is evaluated (its last token at least, for
+    the logits). With a ``drafter``, each pass (the prompt's included) also evaluates the tokens
+    it guesses come next, and keeps those the model would have written itself, checked one by
+    one with ``chooser`` (greedy, under the grammar or not): the output is the plain greedy
+    output, in fewer passes when the guesses are right (up to float rounding: a batch runs other
+    kernels than one token, so a near tie can fall the other way; 1 of 60 regression questions
+    differed on SmolLM2). ``done(tokens)``: true when the answer cannot go on (a perception
+    class under its grammar), which saves the pass that would only write the end-of-turn token.
+    """
+    n_common = 0
+    for a, b in zip(slot.tokens, prompt):
+        if a != b:
+            break
+        n_common += 1
+    n_common = min(n_common, len(prompt) - 1)
+    slot.keep(n_common)
+    pending, out = prompt[n_common:], []  # what the next pass evaluates before its draft
+
+    def finish(reason: str, n_cached: int) -> tuple[list[int], str]:
+        slot.keep(n_cached)
+        if drafter and reason == "stop":
+            drafter.learn(out, prompt)
+        return out, reason
+
+    while True:
+        room = min(max_tokens - len(out) - 1, slot.n_ctx - len(slot.tokens) - len(pending))
+        draft = drafter.draft(prompt + out, room) if drafter and room > 0 else []
+        rows = slot.eval(pending + draft, n_logits=1 + len(draft))
+        # slot.tokens: prompt, out, then the draft; rows[i] follows the i-th token before the draft's end
+        for i, row in enumerate(rows):
+            t = chooser.choose(row)
+            if is_stop(t):
+                return finish("stop", len(prompt) + len(out))
+            chooser.accept(t)
+            out.append(t)
+            if done is not None and done(out):
+                return finish("stop", len(prompt) + len(out) - 1)
+            if len(out) >= max_tokens:
+                return finish("length", len(prompt) + len(out) - 1)
+            if i < len(draft) and t != draft[i]:
+                break  # the model disagrees with the draft here: the rest of the draft is void
+        if time.monotonic() > deadline:
+            return finish("deadline", len(prompt) + len(out) - 1)
+        slot.keep(len(prompt) + len(out) - 1)  # the cache: the prompt and out[:-1]
+        pending = [out[-1]]

@@ -1,0 +1,83 @@
+"""ecqa.decoding: the llama.cpp decoding loop that the evaluation and the server share."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from ecqa.decoding import Drafter, Greedy, KVSlot, greedy_decode, lookup_draft
+from ecqa.prompts import parse_messages
+
+QUESTIONS = ["What color is the sofa in the living room?", "Where are my scissors?", "How many cups are on the table?",
+             "Is the laptop on the desk closed?", "what's the title of the red book"]
+
+
+def test_lookup_draft_continues_the_latest_match_of_the_longest_tail():
+    seq = [7, 1, 2, 3, 9, 1, 2, 4, 5, 1, 2]
+    assert lookup_draft(seq, 2) == [4, 5]  # "1 2" last followed by "4 5"
+    assert lookup_draft([1, 2, 3, 4, 2, 3], 3) == [4, 2, 3]  # a 2-token match beats the later 1-token one
+    assert lookup_draft([1, 2, 3], 2) == [] and lookup_draft([1, 2, 3], 2, min_ngram=2) == []
+    assert lookup_draft([5, 6, 5], 4) == [6, 5]  # as much as there is
+
+
+def test_drafter_learns_continuations_and_stays_bounded():
+    d = Drafter(3, max_keys=50)
+    assert d.draft([1, 2], 3) == []
+    d.learn([10, 11, 12, 13])
+    d.learn([20, 11, 12, 14])
+    d.learn([30, 11, 12, 14])
+    assert d.draft([99, 11], 3) == [12, 14]  # "11" -> "12", then "11 12" -> "14" (2 of 3), then nothing follows
+    assert d.draft([99, 11], 1) == [12]
+    assert d.draft([4, 5, 6, 4, 5], 3) == [6, 4, 5]  # a 2-token match in the sequence comes first
+    for i in range(200):
+        d.learn([1000 + i, 2000 + i])
+    assert len(d.next) <= 51 + 2
+
+
+class Guesser(Drafter):
+    """Drafts a fixed guess: the true answer (an oracle) or something the model never writes."""
+
+    def __init__(self, answer: list[int] | None, n: int = 3):
+        super().__init__(n)
+        self.answer, self.calls = answer, 0
+
+    def draft(self, sequence, n):
+        self.calls += 1
+        if self.answer is None:
+            return [0] * min(n, self.n_draft)  # "!" in Qwen2's vocabulary: never right
+        done = len(sequence) - self.n_prompt
+        return self.answer[done:done + min(n, self.n_draft)]
+
+
+@pytest.mark.llama
+def test_verification_keeps_the_greedy_output_whatever_the_drafts(tiny_chat_gguf):
+    from llama_cpp import Llama, llama_vocab_is_eog
+
+    from ecqa.eval.gguf import LlamaCppGenerator
+
+    gen = LlamaCppGenerator(tiny_chat_gguf, n_threads=1, max_tokens=24, n_draft=0)
+    llm: Llama = gen.llm
+    slot: KVSlot = gen.slot
+    evals = []
+    real_eval = slot.eval
+    slot.eval = lambda tokens, n_logits=1: evals.append(len(tokens)) or real_eval(tokens, n_logits)
+    stop = lambda t: llama_vocab_is_eog(llm._model.vocab, t)  # noqa: E731
+    try:
+        for q in QUESTIONS:
+            prompt = gen.prompt_tokens(parse_messages(q))
+            evals.clear()
+            plain, reason = greedy_decode(slot, prompt, Greedy(), stop, 24, math.inf)
+            plain_passes = len(evals)
+            for answer in (None, plain):
+                guesser = Guesser(answer)
+                guesser.n_prompt = len(prompt)
+                slot.keep(0)  # a cold cache as well as a warm one
+                evals.clear()
+                got = greedy_decode(slot, prompt, Greedy(), stop, 24, math.inf, guesser)
+                assert got == (plain, reason), (q, answer is None)
+                if answer is not None and len(plain) > 4:  # the oracle: every guess kept, fewer passes
+                    assert len(evals) < plain_passes
+            assert slot.tokens[:len(prompt)] == prompt  # the prompt stays cached for the next request
+    finally:
+        gen.close()
