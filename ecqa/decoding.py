@@ -49,7 +49,7 @@ class GreedyGrammar:
     def choose(self, logits: np.ndarray) -> int:
         k = min(self.top, len(logits) - 1)
         best = np.argpartition(-logits, k)[:k]
-        for t in best[np.argsort(-logits[best], kind="stable")]:
+        for t in best[np.lexsort((best, -logits[best]))]:  # ties: the lowest id first, as llama.cpp's greedy
             self.one[0].id, self.one[0].logit, self.one[0].p = int(t), float(logits[t]), 0.0
             self._legal(self.one, 1)
             if self.one[0].logit != -math.inf:
@@ -64,6 +64,8 @@ class GreedyGrammar:
         view = self.buffers["view"]
         view["logit"], view["p"] = logits, 0.0
         self._legal(self.buffers["buf"], n)
+        if view["logit"].max() == -math.inf:  # accepting anything now would abort inside llama.cpp
+            raise RuntimeError("the grammar allows no token here")
         return int(np.argmax(view["logit"]))
 
     def accept(self, token: int) -> None:
@@ -96,15 +98,15 @@ class KVSlot:
     evict the parse instruction. Slots of one engine share the model's weights; each has its
     own KV cache and compute buffers."""
 
-    def __init__(self, ctx, batch, n_ctx: int, n_vocab: int, owned: bool):
-        self.ctx, self.batch, self.n_ctx, self.n_vocab, self.owned = ctx, batch, n_ctx, n_vocab, owned
+    def __init__(self, ctx, batch, n_ctx: int, n_batch: int, n_vocab: int, owned: bool):
+        self.ctx, self.batch, self.n_ctx, self.n_batch, self.n_vocab, self.owned = ctx, batch, n_ctx, n_batch, n_vocab, owned
         self.tokens: list[int] = []
 
     @classmethod
     def of(cls, llm) -> KVSlot:
         """The ``Llama``'s own context. From now on only the slot may evaluate with it."""
         llm.reset()
-        return cls(llm._ctx, llm._batch, llm.context_params.n_ctx, llm.n_vocab(), owned=False)
+        return cls(llm._ctx, llm._batch, llm.context_params.n_ctx, llm.n_batch, llm.n_vocab(), owned=False)
 
     @classmethod
     def new(cls, llm, n_ctx: int) -> KVSlot:
@@ -112,19 +114,26 @@ class KVSlot:
         from llama_cpp import _internals
 
         params = type(llm.context_params).from_buffer_copy(llm.context_params)
-        params.n_ctx = params.n_batch = params.n_ubatch = n_ctx
+        params.n_ctx = params.n_batch = n_ctx
+        params.n_ubatch = min(n_ctx, params.n_ubatch)
         ctx = _internals.LlamaContext(model=llm._model, params=params, verbose=False)
-        return cls(ctx, _internals.LlamaBatch(n_tokens=n_ctx, embd=0, n_seq_max=1, verbose=False), n_ctx,
+        return cls(ctx, _internals.LlamaBatch(n_tokens=n_ctx, embd=0, n_seq_max=1, verbose=False), n_ctx, n_ctx,
                    llm.n_vocab(), owned=True)
 
     def keep(self, n: int) -> None:
         """Drop everything after the first ``n`` tokens from the KV cache."""
         if n < len(self.tokens):
-            self.ctx.kv_cache_seq_rm(0, n, -1)
-            del self.tokens[n:]
+            if self.ctx.kv_cache_seq_rm(0, n, -1):
+                del self.tokens[n:]
+            else:  # a cache that cannot drop a tail (sliding-window, recurrent): start over
+                self.ctx.kv_cache_clear()
+                self.tokens.clear()
 
     def eval(self, tokens: list[int], n_logits: int = 1) -> list[np.ndarray]:
         """Append ``tokens``; the logits after each of the last ``n_logits`` of them."""
+        if not 0 < n_logits <= len(tokens) <= self.n_batch or len(self.tokens) + len(tokens) > self.n_ctx:
+            raise ValueError(f"cannot evaluate {len(tokens)} tokens ({n_logits} with logits) after {len(self.tokens)}: "
+                             f"the batch holds {self.n_batch}, the context {self.n_ctx}")
         self.batch.set_batch(tokens, len(self.tokens), logits_all=False)
         for i in range(len(tokens) - n_logits, len(tokens)):
             self.batch.batch.logits[i] = True
@@ -209,6 +218,9 @@ def greedy_decode(slot: KVSlot, prompt: list[int], chooser, is_stop, max_tokens:
     differed on SmolLM2). ``done(tokens)``: true when the answer cannot go on (a perception
     class under its grammar), which saves the pass that would only write the end-of-turn token.
     """
+    if not prompt or len(prompt) >= slot.n_ctx:
+        raise ValueError(f"the prompt is {len(prompt)} tokens; the context holds {slot.n_ctx}")
+    max_tokens = min(max_tokens, slot.n_ctx - len(prompt))
     n_common = 0
     for a, b in zip(slot.tokens, prompt):
         if a != b:
@@ -217,6 +229,9 @@ def greedy_decode(slot: KVSlot, prompt: list[int], chooser, is_stop, max_tokens:
     n_common = min(n_common, len(prompt) - 1)
     slot.keep(n_common)
     pending, out = prompt[n_common:], []  # what the next pass evaluates before its draft
+    while len(pending) > slot.n_batch:  # a prompt longer than a batch: the head in batch-sized passes
+        slot.eval(pending[:slot.n_batch])
+        pending = pending[slot.n_batch:]
 
     def finish(reason: str, n_cached: int) -> tuple[list[int], str]:
         slot.keep(n_cached)
@@ -225,7 +240,7 @@ def greedy_decode(slot: KVSlot, prompt: list[int], chooser, is_stop, max_tokens:
         return out, reason
 
     while True:
-        room = min(max_tokens - len(out) - 1, slot.n_ctx - len(slot.tokens) - len(pending))
+        room = min(max_tokens - len(out) - 1, slot.n_ctx - len(slot.tokens) - len(pending), slot.n_batch - len(pending))
         draft = drafter.draft(prompt + out, room) if drafter and room > 0 else []
         rows = slot.eval(pending + draft, n_logits=1 + len(draft))
         # slot.tokens: prompt, out, then the draft; rows[i] follows the i-th token before the draft's end

@@ -81,3 +81,27 @@ def test_verification_keeps_the_greedy_output_whatever_the_drafts(tiny_chat_gguf
             assert slot.tokens[:len(prompt)] == prompt  # the prompt stays cached for the next request
     finally:
         gen.close()
+
+
+@pytest.mark.llama
+def test_prompts_longer_than_a_batch_and_the_context_guard(tiny_chat_gguf):
+    from llama_cpp import Llama, llama_vocab_is_eog
+
+    from ecqa.eval.gguf import LlamaCppGenerator
+
+    gen = LlamaCppGenerator(tiny_chat_gguf, n_threads=1, max_tokens=12, n_draft=0)
+    small = Llama(model_path=str(tiny_chat_gguf), n_ctx=64, n_batch=8, n_threads=1, n_threads_batch=1, verbose=False)
+    try:
+        slot = KVSlot.of(small)
+        stop = lambda t: llama_vocab_is_eog(small._model.vocab, t)  # noqa: E731
+        prompt = gen.prompt_tokens(parse_messages(QUESTIONS[0]))
+        assert 8 < len(prompt) < 64 - 12
+        want = greedy_decode(gen.slot, prompt, Greedy(), gen.is_stop, 12, math.inf)
+        assert greedy_decode(slot, prompt, Greedy(), stop, 12, math.inf, Drafter(3)) == want
+        with pytest.raises(ValueError, match="the context holds 64"):
+            greedy_decode(slot, prompt * 3, Greedy(), stop, 12, math.inf)
+        with pytest.raises(ValueError, match="the batch holds 8"):
+            slot.eval(prompt[:9])
+    finally:
+        small.close()
+        gen.close()

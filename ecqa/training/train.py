@@ -57,6 +57,11 @@ class LoraSection:
     alpha: int = 32
     dropout: float = 0.0
     target_modules: str | list[str] = "all-linear"  # every linear projection but the output layer
+    top_layers: int | None = None    # adapt only the last N decoder layers: backward stops below them (null: all)
+
+    def validate(self):
+        if self.top_layers is not None and self.top_layers < 1:
+            raise ValueError("top_layers: at least 1 (null: every layer)")
 
 
 @dataclass
@@ -397,8 +402,20 @@ def train(cfg: TrainConfig, force: bool = False, progress: bool = True) -> Path:
         dataloader_num_workers=0, dataset_num_proc=None,
         ddp_find_unused_parameters=False,
     )
+    n_layers = model.config.num_hidden_layers
+    if cfg.lora.top_layers is not None and cfg.lora.top_layers > n_layers:
+        raise ValueError(f"lora.top_layers: {cfg.lora.top_layers}, but the model has {n_layers} layers")
+    layers, targets = None, cfg.lora.target_modules
+    if cfg.lora.top_layers is not None:
+        layers = list(range(n_layers - cfg.lora.top_layers, n_layers))
+        if targets == "all-linear":  # peft takes a layer subset only with the module names spelled out
+            import torch
+
+            targets = sorted({name.rsplit(".", 1)[-1] for name, mod in model.named_modules()
+                              if isinstance(mod, torch.nn.Linear) and ".layers." in name})
     peft_config = LoraConfig(r=cfg.lora.r, lora_alpha=cfg.lora.alpha, lora_dropout=cfg.lora.dropout,
-                             target_modules=cfg.lora.target_modules, task_type="CAUSAL_LM", bias="none")
+                             target_modules=targets, layers_to_transform=layers,
+                             task_type="CAUSAL_LM", bias="none")
     log = _trainer_callback()(run)
     trainer = _answer_loss_trainer()(model=model, args=args, train_dataset=train_ds, eval_dataset=val_ds,
                          processing_class=tokenizer, peft_config=peft_config, callbacks=[log])

@@ -34,6 +34,12 @@ def test_one_entry_per_linear_weight_one_value_per_input_column(imatrix, tiny_qw
         assert v.dtype == np.float32 and np.isfinite(v).all() and (v >= 0).all() and v.max() > 0
 
 
+def test_padding_is_left_out(imatrix, tiny_qwen2_dir):
+    one_by_one = compute_imatrix(tiny_qwen2_dir, [parse_example(r) for r in ROWS], batch_size=1)
+    for name, v in imatrix.items():
+        np.testing.assert_allclose(one_by_one[name], v, rtol=1e-4, err_msg=name)
+
+
 def test_save_load_and_bad_files(imatrix, tmp_path):
     save_imatrix(tmp_path / "im.npz", imatrix)
     back = load_imatrix(tmp_path / "im.npz")

@@ -97,11 +97,26 @@ def test_the_prefix_stays_in_the_kv_cache(engine):
     after = engine.prompt_tokens(parse_messages("Where is the red table?"))
     n_common = next(i for i, (a, b) in enumerate(zip(shared, after)) if a != b)
     assert n_common >= 15  # the system turn and "<|im_start|>user\n"
+    import llama_cpp
+
+    def cached(slot) -> int:  # what llama.cpp itself holds, not the slot's list
+        return llama_cpp.llama_memory_seq_pos_max(slot.ctx.memory, 0) + 1
+
     engine.complete("perceive", perceive_messages("color", "table"), time.monotonic() + 30)
-    assert engine.slots["parse"].tokens[:n_common] == after[:n_common]
-    assert engine.slots["perceive"].tokens[:3] == engine.prompt_tokens(perceive_messages("color", "table"))[:3]
-    engine.complete("parse", parse_messages("Where is the red table?"), time.monotonic() + 30)
-    assert engine.slots["parse"].tokens[:n_common] == after[:n_common]
+    parse_slot = engine.slots["parse"]
+    for slot in engine.slots.values():
+        assert cached(slot) == len(slot.tokens) > 0
+    assert parse_slot.tokens[:n_common] == after[:n_common]
+    passes = []
+    real_eval = parse_slot.eval
+    parse_slot.eval = lambda tokens, n_logits=1: passes.append(len(tokens)) or real_eval(tokens, n_logits)
+    try:
+        engine.complete("parse", parse_messages("Where is the red table?"), time.monotonic() + 30)
+    finally:
+        del parse_slot.eval
+    # the first pass: only what follows the cached prefix, plus at most a draft
+    assert len(after) - n_common <= passes[0] <= len(after) - n_common + engine.settings.prompt_lookup_tokens
+    assert cached(parse_slot) == len(parse_slot.tokens) and parse_slot.tokens[:len(after)] == after
 
 
 def test_deadline_stops_generation(engine):

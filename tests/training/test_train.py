@@ -198,3 +198,24 @@ def test_length_batches_are_homogeneous_shuffled_and_reproducible():
     assert list(sampler) == order  # the same epoch gives the same order: resuming relies on it
     sampler.set_epoch(1)
     assert list(sampler) != order
+
+
+def test_top_layers_adapts_only_the_last_layers(tiny_qwen2_dir, dataset_dir, tmp_path):
+    """lora.top_layers=1 on the 2-layer tiny model: the adapter holds layer 1's matrices only, and
+    the trained layer still learns (the loss falls)."""
+    from safetensors import safe_open
+
+    cfg = load_train_config(REPO / "configs/train/tiny-qwen2-cpu.yaml",
+                            [*tiny_overrides(dataset_dir, tmp_path / "top", 10), "lora.top_layers=1"])
+    run = train(cfg, progress=False)
+    with safe_open(run / "adapter" / "adapter_model.safetensors", "pt") as f:
+        layers = {k.split(".layers.")[1].split(".")[0] for k in f.keys()}
+    assert layers == {"1"}
+    losses = [r["loss"] for r in read_log(run) if "loss" in r]
+    assert losses[-1] < losses[0]
+    with pytest.raises(ConfigError, match="top_layers: at least 1"):
+        load_train_config(REPO / "configs/train/tiny-qwen2-cpu.yaml", ["lora.top_layers=0"])
+    with pytest.raises(ValueError, match="the model has 2 layers"):
+        train(load_train_config(REPO / "configs/train/tiny-qwen2-cpu.yaml",
+                                [*tiny_overrides(dataset_dir, tmp_path / "too-many", 2), "lora.top_layers=3"]),
+              progress=False)
