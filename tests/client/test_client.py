@@ -123,7 +123,7 @@ def test_503_is_retried_honouring_retry_after(tiny_chat_gguf):
 
 
 def test_timeouts(tiny_chat_gguf):
-    with Server(tiny_chat_gguf, "deadline_s=0.02") as s:
+    with Server(tiny_chat_gguf, "deadline_s=0.005") as s:  # 5 ms a question: the tiny model takes 12-20
         with pytest.raises(Timeout) as e:
             ECQAClient(s.url).parse_many([f"Where is the cup number {i}?" for i in range(64)])
         assert e.value.status == 504

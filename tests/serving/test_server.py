@@ -129,13 +129,13 @@ def test_overload_gives_503_with_retry_after(tiny_chat_gguf):
 
 
 def test_deadline(tiny_chat_gguf):
-    """A batch longer than its deadline (20 ms a question) is cut off with a 504, and so is a
-    request that waits for the busy instance longer than its own 20 ms."""
-    with Server(tiny_chat_gguf, "deadline_s=0.02") as s:
+    """A batch longer than its deadline (5 ms a question: the tiny model takes 12-20 here) is cut
+    off with a 504, and so is a request that waits for the busy instance longer than its own 5 ms."""
+    with Server(tiny_chat_gguf, "deadline_s=0.005") as s:
         body = {"questions": [f"Where is the cup number {i}?" for i in range(64)]}
         with ThreadPoolExecutor(2) as pool:
             batch = pool.submit(_post, s.url, "/v1/parse/batch", body)
-            time.sleep(0.3)
+            time.sleep(0.1)  # the batch holds the instance for its 320 ms
             single = _post(s.url, "/v1/parse", {"question": "What color is the vase?"})
             batch = batch.result()
         for r in (batch, single):
