@@ -226,12 +226,8 @@ def greedy_decode(slot: KVSlot, prompt: list[int], chooser, is_stop, max_tokens:
         if a != b:
             break
         n_common += 1
-    n_common = min(n_common, len(prompt) - 1)
-    slot.keep(n_common)
-    pending, out = prompt[n_common:], []  # what the next pass evaluates before its draft
-    while len(pending) > slot.n_batch:  # a prompt longer than a batch: the head in batch-sized passes
-        slot.eval(pending[:slot.n_batch])
-        pending = pending[slot.n_batch:]
+    slot.keep(min(n_common, len(prompt) - 1))
+    out: list[int] = []
 
     def finish(reason: str, n_cached: int) -> tuple[list[int], str]:
         slot.keep(n_cached)
@@ -240,6 +236,12 @@ def greedy_decode(slot: KVSlot, prompt: list[int], chooser, is_stop, max_tokens:
         return out, reason
 
     while True:
+        # what the cache lacks: the prompt after the common prefix, then the last token written
+        # (all of prompt + out if a cache that cannot drop a tail had to start over)
+        pending = (prompt + out)[len(slot.tokens):]
+        while len(pending) > slot.n_batch:  # longer than a batch: the head in batch-sized passes
+            slot.eval(pending[:slot.n_batch])
+            pending = pending[slot.n_batch:]
         room = min(max_tokens - len(out) - 1, slot.n_ctx - len(slot.tokens) - len(pending), slot.n_batch - len(pending))
         draft = drafter.draft(prompt + out, room) if drafter and room > 0 else []
         rows = slot.eval(pending + draft, n_logits=1 + len(draft))
@@ -259,4 +261,3 @@ def greedy_decode(slot: KVSlot, prompt: list[int], chooser, is_stop, max_tokens:
         if time.monotonic() > deadline:
             return finish("deadline", len(prompt) + len(out) - 1)
         slot.keep(len(prompt) + len(out) - 1)  # the cache: the prompt and out[:-1]
-        pending = [out[-1]]

@@ -79,7 +79,16 @@ def test_verification_keeps_the_greedy_output_whatever_the_drafts(tiny_chat_gguf
                 if answer is not None and len(plain) > 4:  # the oracle: every guess kept, fewer passes
                     assert len(evals) < plain_passes
             assert slot.tokens[:len(prompt)] == prompt  # the prompt stays cached for the next request
+        # a cache that cannot drop a tail (as a sliding-window one may refuse): it starts over,
+        # re-evaluates what it lost, and writes the same
+        slot.ctx.kv_cache_seq_rm = lambda *args: False
+        for q in QUESTIONS[:2]:
+            prompt = gen.prompt_tokens(parse_messages(q))
+            slot.keep(0)
+            want = greedy_decode(slot, prompt, Greedy(), stop, 24, math.inf)
+            assert greedy_decode(slot, prompt, Greedy(), stop, 24, math.inf, Guesser(None)) == want, q
     finally:
+        slot.ctx.__dict__.pop("kv_cache_seq_rm", None)
         gen.close()
 
 
