@@ -91,6 +91,14 @@ class Greedy:
         pass
 
 
+def end_of_generation(llm):
+    """``is_stop(token)`` for the model of ``llm``: its end-of-generation tokens (eos, eot, ...)."""
+    from llama_cpp import llama_vocab_is_eog
+
+    vocab = llm._model.vocab
+    return lambda token: llama_vocab_is_eog(vocab, token)
+
+
 class KVSlot:
     """A llama.cpp context serving one task. Its KV cache holds that task's last prompt and
     answer (``tokens``, position by position), so the next request evaluates only what follows

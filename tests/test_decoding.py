@@ -6,7 +6,7 @@ import math
 
 import pytest
 
-from ecqa.decoding import Drafter, Greedy, KVSlot, greedy_decode, lookup_draft
+from ecqa.decoding import Drafter, Greedy, KVSlot, end_of_generation, greedy_decode, lookup_draft
 from ecqa.prompts import parse_messages
 
 QUESTIONS = ["What color is the sofa in the living room?", "Where are my scissors?", "How many cups are on the table?",
@@ -52,7 +52,7 @@ class Guesser(Drafter):
 
 @pytest.mark.llama
 def test_verification_keeps_the_greedy_output_whatever_the_drafts(tiny_chat_gguf):
-    from llama_cpp import Llama, llama_vocab_is_eog
+    from llama_cpp import Llama
 
     from ecqa.eval.gguf import LlamaCppGenerator
 
@@ -62,7 +62,7 @@ def test_verification_keeps_the_greedy_output_whatever_the_drafts(tiny_chat_gguf
     evals = []
     real_eval = slot.eval
     slot.eval = lambda tokens, n_logits=1: evals.append(len(tokens)) or real_eval(tokens, n_logits)
-    stop = lambda t: llama_vocab_is_eog(llm._model.vocab, t)  # noqa: E731
+    stop = end_of_generation(llm)
     try:
         for q in QUESTIONS:
             prompt = gen.prompt_tokens(parse_messages(q))
@@ -94,7 +94,7 @@ def test_verification_keeps_the_greedy_output_whatever_the_drafts(tiny_chat_gguf
 
 @pytest.mark.llama
 def test_prompts_longer_than_a_batch_and_the_context_guard(tiny_chat_gguf):
-    from llama_cpp import Llama, llama_vocab_is_eog
+    from llama_cpp import Llama
 
     from ecqa.eval.gguf import LlamaCppGenerator
 
@@ -102,7 +102,7 @@ def test_prompts_longer_than_a_batch_and_the_context_guard(tiny_chat_gguf):
     small = Llama(model_path=str(tiny_chat_gguf), n_ctx=64, n_batch=8, n_threads=1, n_threads_batch=1, verbose=False)
     try:
         slot = KVSlot.of(small)
-        stop = lambda t: llama_vocab_is_eog(small._model.vocab, t)  # noqa: E731
+        stop = end_of_generation(small)
         prompt = gen.prompt_tokens(parse_messages(QUESTIONS[0]))
         assert 8 < len(prompt) < 64 - 12
         want = greedy_decode(gen.slot, prompt, Greedy(), gen.is_stop, 12, math.inf)

@@ -19,13 +19,13 @@ import math
 import os
 from pathlib import Path
 
-from ecqa.decoding import DEFAULT_DRAFT, Drafter, Greedy, KVSlot, greedy_decode
+from ecqa.decoding import DEFAULT_DRAFT, Drafter, Greedy, KVSlot, end_of_generation, greedy_decode
 
 
 class LlamaCppGenerator:
     def __init__(self, path: str | Path, n_ctx: int = 512, n_threads: int | None = None,
                  lora_path: str | Path | None = None, max_tokens: int = 64, n_draft: int = DEFAULT_DRAFT):
-        from llama_cpp import Llama, llama_vocab_is_eog
+        from llama_cpp import Llama
 
         path = Path(path)
         if not path.is_file():
@@ -42,8 +42,7 @@ class LlamaCppGenerator:
         self.llm = Llama(model_path=str(path), n_ctx=n_ctx, n_threads=n_threads, n_threads_batch=n_threads, n_batch=n_ctx,
                          lora_path=str(lora_path) if lora_path else None, verbose=False)
         self.template, self.special = self.chat_of(self.llm, path)
-        vocab = self.llm._model.vocab
-        self.is_stop = lambda t: llama_vocab_is_eog(vocab, t)
+        self.is_stop = end_of_generation(self.llm)
         self.slot = KVSlot.of(self.llm)
         self.finish_reasons: list[str] = []  # "stop" or "length", one per conversation of the last call
 

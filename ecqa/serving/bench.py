@@ -8,7 +8,7 @@ What it measures, each through the real HTTP server on loopback (a subprocess):
 - p50/p95 latency and requests/s at concurrency 1, 4 and 16 (llama.cpp, the default settings);
 - prompt lookup (speculative decoding) off, the grammar off, the perception question off, at concurrency 1;
 - the transformers engine on the same model (``--hf-model``, its HF directory), at concurrency 1;
-- the floor: one forward pass (``llm.eval``) over the prompt and the pattern tokens together, on a
+- the floor: one forward pass (``KVSlot.eval``) over the prompt and the pattern tokens together, on a
   fresh KV cache: what the answer costs if generating it were free. The server has to run the
   prompt plus one forward pass per generated token (plus the perception question's prompt for
   an attribute target), so it cannot reach the floor; the target is within 2x of it.
@@ -111,7 +111,7 @@ def _measure(model: str, config: str, overrides: list[str], questions: list[str]
 
 
 def floor_ms(model: str, questions: list[str], threads: int) -> dict:
-    """Median time of one llm.eval over prompt + pattern tokens, on a fresh KV cache."""
+    """Median time of one pass over prompt + pattern tokens, on an emptied KV cache."""
     from ecqa.prompts import parse_messages
     from ecqa.serving.engine import LlamaCppEngine
     from ecqa.serving.settings import load_settings

@@ -22,7 +22,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Literal
 
-from ecqa.decoding import Drafter, Greedy, GreedyGrammar, KVSlot, greedy_decode
+from ecqa.decoding import Drafter, Greedy, GreedyGrammar, KVSlot, end_of_generation, greedy_decode
 from ecqa.eval.gguf import LlamaCppGenerator, _compile
 from ecqa.pattern import Attribute, Pattern, PatternError, gbnf, parse, regex
 from ecqa.prompts import PERCEPTION_CLASSES, parse_messages, perceive_messages
@@ -70,7 +70,7 @@ class LlamaCppEngine:
     render = LlamaCppGenerator.render  # reads self.template and self.special
 
     def __init__(self, settings: ServeSettings):
-        from llama_cpp import Llama, llama_vocab_is_eog
+        from llama_cpp import Llama
 
         path = Path(settings.model)
         if not path.is_file():
@@ -83,8 +83,7 @@ class LlamaCppEngine:
                          n_threads=settings.threads, n_threads_batch=settings.threads_batch,
                          n_gpu_layers=settings.n_gpu_layers, seed=0, verbose=False)
         self.template, self.special = LlamaCppGenerator.chat_of(self.llm, path)
-        vocab = self.llm._model.vocab
-        self.is_stop = lambda t: llama_vocab_is_eog(vocab, t)
+        self.is_stop = end_of_generation(self.llm)
         self.grammar_text = {"parse": gbnf(), "perceive": PERCEIVE_GBNF}
         self.slots = {"parse": KVSlot.of(self.llm), "perceive": KVSlot.new(self.llm, settings.n_ctx)}
         self.drafters = {task: Drafter(settings.prompt_lookup_tokens) if settings.prompt_lookup else None
@@ -110,7 +109,6 @@ class LlamaCppEngine:
         if len(tokens) >= self.settings.n_ctx - 8:
             raise ModelOutputError(f"the prompt is {len(tokens)} tokens; the context holds {self.settings.n_ctx}", "")
         limit = max_tokens or (self.settings.max_tokens if task == "parse" else PERCEIVE_MAX_TOKENS)
-        limit = min(limit, self.settings.n_ctx - len(tokens))
         s = self.settings
         chooser = GreedyGrammar(self.llm._model.vocab, self.grammar_text[task], self._buffers) if s.grammar else Greedy()
         # under its grammar a perception answer ends with its class: no pass for the end of turn
