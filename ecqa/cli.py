@@ -100,7 +100,7 @@ def _eval(args) -> int:
     from ecqa.eval.run import headline, run_eval
 
     result = run_eval(args.model, args.data, out=args.out, batch_size=args.batch_size, limit=args.limit,
-                      progress=not args.quiet, dtype=args.dtype, threads=args.threads)
+                      progress=not args.quiet, dtype=args.dtype, threads=args.threads, lora=args.lora)
     print(headline(result))
     print(f"report: {result['paths']['markdown']}")
     return 0
@@ -179,6 +179,7 @@ def make_parser() -> argparse.ArgumentParser:
     p.add_argument("--limit", type=int, help="only the first N questions (and N perception pairs)")
     p.add_argument("--dtype", choices=["float32", "bfloat16", "float16"], default="float32")
     p.add_argument("--threads", type=int, help="llama.cpp threads for a GGUF (default: half the cores)")
+    p.add_argument("--lora", help="a GGUF LoRA adapter to apply on top of a GGUF --model")
     p.add_argument("--quiet", action="store_true")
     p.set_defaults(func=_eval)
 

@@ -118,13 +118,22 @@ class KVSlot:
 
     @classmethod
     def new(cls, llm, n_ctx: int) -> KVSlot:
-        """Another context on the ``Llama``'s model."""
+        """Another context on the ``Llama``'s model, with its LoRA adapter if it has one."""
         from llama_cpp import _internals
 
         params = type(llm.context_params).from_buffer_copy(llm.context_params)
         params.n_ctx = params.n_batch = n_ctx
         params.n_ubatch = min(n_ctx, params.n_ubatch)
         ctx = _internals.LlamaContext(model=llm._model, params=params, verbose=False)
+        adapter = getattr(llm, "_lora_adapter", None)
+        if adapter is not None:  # llama.cpp applies an adapter per context: this one needs it too
+            import llama_cpp as lc
+
+            adapters = (lc.llama_adapter_lora_p_ctypes * 1)(adapter)
+            scales = (ctypes.c_float * 1)(llm.lora_scale)
+            if lc.llama_set_adapters_lora(ctx.ctx, adapters, 1, scales):
+                ctx.close()
+                raise RuntimeError(f"llama.cpp could not apply the LoRA adapter {llm.lora_path} to a new context")
         return cls(ctx, _internals.LlamaBatch(n_tokens=n_ctx, embd=0, n_seq_max=1, verbose=False), n_ctx, n_ctx,
                    llm.n_vocab(), owned=True)
 

@@ -130,19 +130,24 @@ def evaluate(generator, parse_rows: list[dict], perc_rows: list[dict], progress:
 
 def run_eval(model: str | Path, data: str | Path, out: str | Path | None = None, batch_size: int = 32,
              limit: int | None = None, progress: bool = True, dtype: str = "float32",
-             threads: int | None = None) -> dict:
+             threads: int | None = None, lora: str | Path | None = None) -> dict:
     """Evaluate a HF model (run, adapter, merged or base directory) or a GGUF file on ``data``
-    and write the report. ``threads`` is llama.cpp's (default half the cores); HF uses torch's."""
+    and write the report. ``threads`` is llama.cpp's (default half the cores); HF uses torch's.
+    ``lora``: a GGUF LoRA adapter applied on top of a GGUF ``model`` (``ecqa export`` of a run)."""
     from ecqa.eval.report import write_report
 
     parse_rows, perc_rows, source = load_rows(data, limit)
     model = Path(model)
+    if lora is not None and model.suffix != ".gguf":
+        raise ValueError(f"--lora applies a GGUF adapter to a GGUF model, not to {model}: "
+                         "evaluate the run directory for base + adapter under transformers")
     if model.suffix == ".gguf":
         # the edge engine: llama.cpp over the exported file, reports beside it (MODEL.eval/DATA)
         from ecqa.eval.gguf import LlamaCppGenerator
 
-        generator, engine = LlamaCppGenerator(model, n_threads=threads), "llama.cpp"
-        out = out if out is not None else model.with_suffix(".eval") / Path(data).stem
+        generator, engine = LlamaCppGenerator(model, n_threads=threads, lora_path=lora), "llama.cpp"
+        name = model.stem + (f"+{Path(lora).stem}" if lora else "")
+        out = out if out is not None else model.with_name(name + ".eval") / Path(data).stem
     else:
         if out is None:
             if adapter_dir_of(model) is None and not (model / "config.json").exists():

@@ -34,6 +34,7 @@ DEFAULT_CONFIG = Path("configs/serve/demo.yaml")
 def add_bench_serve_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentParser:
     parser.add_argument("--model", help="a GGUF (default: the model of --config)")
     parser.add_argument("--config", default=str(DEFAULT_CONFIG), help="the serve config whose settings are used")
+    parser.add_argument("--lora", help="a GGUF LoRA adapter on top of --model (the llama.cpp runs and the floor)")
     parser.add_argument("--hf-model", help="the same model as a HF directory, for the transformers engine")
     parser.add_argument("--data", default="data/eval/regression.jsonl", help="questions JSONL")
     parser.add_argument("--requests", type=int, default=32, help="requests per measurement")
@@ -110,13 +111,14 @@ def _measure(model: str, config: str, overrides: list[str], questions: list[str]
         proc.wait(60)
 
 
-def floor_ms(model: str, questions: list[str], threads: int) -> dict:
+def floor_ms(model: str, questions: list[str], threads: int, lora: str | None = None) -> dict:
     """Median time of one pass over prompt + pattern tokens, on an emptied KV cache."""
     from ecqa.prompts import parse_messages
     from ecqa.serving.engine import LlamaCppEngine
     from ecqa.serving.settings import load_settings
 
-    engine = LlamaCppEngine(load_settings(None, [f"n_threads={threads}"], environ={}, model=model))
+    overrides = [f"n_threads={threads}", *([f"lora={lora}"] if lora else [])]
+    engine = LlamaCppEngine(load_settings(None, overrides, environ={}, model=model))
     slot = engine.slots["parse"]
     times, n_tokens = [], []
     for q in questions:
@@ -142,18 +144,19 @@ def bench_serve(args: argparse.Namespace) -> dict:
     levels = [int(c) for c in args.concurrency.split(",")]
     questions = _questions(args.data, args.requests)
     t = [f"n_threads={args.threads}", f"n_threads_batch={args.threads}"]
-    result = {"model": model, "hf_model": args.hf_model, "requests": args.requests, "threads": args.threads,
+    lc = [*t, *([f"lora={args.lora}"] if args.lora else [])]  # the llama.cpp runs
+    result = {"model": model, "lora": args.lora, "hf_model": args.hf_model, "requests": args.requests, "threads": args.threads,
               "machine": {"cpus": os.cpu_count(), "platform": platform.platform(), "load": os.getloadavg()},
               "runs": {}}
     runs = result["runs"]
-    runs["llama-cpp"] = _measure(model, args.config, t, questions, levels)
-    runs["llama-cpp no prompt lookup"] = _measure(model, args.config, [*t, "prompt_lookup=false"], questions, [1])
-    runs["llama-cpp no grammar"] = _measure(model, args.config, [*t, "grammar=false"], questions, [1])
-    runs["llama-cpp no perception"] = _measure(model, args.config, [*t, "perception=false"], questions, [1])
+    runs["llama-cpp"] = _measure(model, args.config, lc, questions, levels)
+    runs["llama-cpp no prompt lookup"] = _measure(model, args.config, [*lc, "prompt_lookup=false"], questions, [1])
+    runs["llama-cpp no grammar"] = _measure(model, args.config, [*lc, "grammar=false"], questions, [1])
+    runs["llama-cpp no perception"] = _measure(model, args.config, [*lc, "perception=false"], questions, [1])
     if args.hf_model:
         runs["transformers"] = _measure(args.hf_model, args.config, [*t, "engine=transformers"],
                                         questions[: max(8, args.requests // 4)], [1])
-    result["floor"] = floor_ms(model, questions[:16], args.threads)
+    result["floor"] = floor_ms(model, questions[:16], args.threads, args.lora)
     c1 = runs["llama-cpp"][0]["p50_ms"]
     result["ratios"] = {"p50_c1_over_floor": round(c1 / result["floor"]["p50_ms"], 2)}
     if args.hf_model:
@@ -165,7 +168,8 @@ def bench_serve(args: argparse.Namespace) -> dict:
 
 
 def format_table(result: dict) -> str:
-    lines = [f"model {result['model']} ({result['threads']} thread(s), load {result['machine']['load'][0]:.1f})",
+    lora = f" + {result['lora']}" if result.get("lora") else ""
+    lines = [f"model {result['model']}{lora} ({result['threads']} thread(s), load {result['machine']['load'][0]:.1f})",
              f"{'run':<28} {'conc':>4} {'p50 ms':>8} {'p95 ms':>8} {'req/s':>7} {'ok':>5}"]
     for name, rows in result["runs"].items():
         for r in rows:

@@ -75,13 +75,15 @@ class LlamaCppEngine:
         path = Path(settings.model)
         if not path.is_file():
             raise FileNotFoundError(f"{path}: no such GGUF file")
+        if settings.lora is not None and not Path(settings.lora).is_file():
+            raise FileNotFoundError(f"{settings.lora}: no such GGUF LoRA file")
         self.name = settings.name
         self.perception_cache = PerceptionCache(settings.perception_cache) if settings.perception_cache else None
         self.settings = settings
         # n_threads_batch too: llama-cpp-python's default for the prompt is every core.
         self.llm = Llama(model_path=str(path), n_ctx=settings.n_ctx, n_batch=settings.n_ctx,
                          n_threads=settings.threads, n_threads_batch=settings.threads_batch,
-                         n_gpu_layers=settings.n_gpu_layers, seed=0, verbose=False)
+                         n_gpu_layers=settings.n_gpu_layers, lora_path=settings.lora, seed=0, verbose=False)
         self.template, self.special = LlamaCppGenerator.chat_of(self.llm, path)
         self.is_stop = end_of_generation(self.llm)
         self.grammar_text = {"parse": gbnf(), "perceive": PERCEIVE_GBNF}

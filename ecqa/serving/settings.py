@@ -29,6 +29,7 @@ class ServeSettings:
     engine: Literal["llama-cpp", "transformers", "openai"] = "llama-cpp"
     model: str = ""                  # llama-cpp: a GGUF file; transformers: a HF model directory; openai: the remote model's name
     model_name: str | None = None    # the name /v1/models and every response report; default the file's stem
+    lora: str | None = None          # llama-cpp: a GGUF LoRA adapter (`ecqa export` of a run) applied on top of model
     # -- where it listens ---------------------------------------------------------------------
     host: str = "127.0.0.1"          # loopback: exposing the server is a decision, not a default
     port: int = 8000
@@ -76,6 +77,9 @@ class ServeSettings:
             raise ValueError("deadline_s must be positive and shutdown_timeout_s not negative")
         if self.engine == "openai" and not (self.base_url and self.chat_template):
             raise ValueError("engine openai: base_url and chat_template (a GGUF with the model's template) are required")
+        if self.lora is not None and self.engine != "llama-cpp":
+            raise ValueError(f"lora: a GGUF adapter for the llama-cpp engine, not {self.engine} "
+                             "(serve the merged model, or the adapter through the remote server)")
         if self.api_key is not None and not self.api_key:
             raise ValueError("api_key: empty; leave it unset for no authentication")
 
@@ -90,7 +94,10 @@ class ServeSettings:
 
     @property
     def name(self) -> str:
-        return self.model_name or Path(self.model).stem or self.model
+        if self.model_name:
+            return self.model_name
+        stem = Path(self.model).stem or self.model
+        return f"{stem}+{Path(self.lora).stem}" if self.lora else stem
 
 
 def _env_overrides(environ: Mapping[str, str]) -> list[str]:

@@ -84,6 +84,7 @@ class TrainSection:
     eval_steps: int = 0              # 0: no validation loss during training
     seed: int = 0
     threads: int = 0                 # torch CPU threads (0: leave torch's default)
+    keep_freed_memory: bool = True   # CPU: glibc keeps freed blocks for reuse, not re-faulted pages
     report_to: str = "none"          # "wandb", "tensorboard", ...
 
     def validate(self):
@@ -284,6 +285,29 @@ def _length_batches_class():
     return LengthBatches
 
 
+def keep_freed_memory() -> bool:
+    """Tell glibc's malloc to keep freed memory for the next allocation instead of giving it
+    back to the kernel. By default a block of more than a few MB (a matmul's output: 768 x 1536
+    floats is 4.7 MB) is its own mmap, unmapped when freed, so every training step faults the
+    same pages in again; on this 2-core VM that made a rank-16 LoRA matmul 3.5 ms instead of
+    1.3 ms, and training about 6% slower (docs/training.md). The price: the process keeps its
+    peak memory. True when applied (glibc only)."""
+    import ctypes
+    import sys
+
+    if not sys.platform.startswith("linux"):
+        return False
+    try:
+        libc = ctypes.CDLL("libc.so.6")
+        mallopt = libc.mallopt
+    except (OSError, AttributeError):  # not glibc (musl, ...)
+        return False
+    M_TRIM_THRESHOLD, M_TOP_PAD, M_MMAP_THRESHOLD = -1, -2, -3
+    return all([mallopt(M_MMAP_THRESHOLD, 32 << 20),   # glibc's largest: blocks under 32 MB from the heap
+                mallopt(M_TRIM_THRESHOLD, 2**31 - 1),  # shrink the heap only past 2 GB free (a C int)
+                mallopt(M_TOP_PAD, 64 << 20)])        # grow it in 64 MB steps
+
+
 def _answer_loss_trainer():
     """SFTTrainer whose loss projects only the answer positions through the output layer.
 
@@ -374,11 +398,13 @@ def train(cfg: TrainConfig, force: bool = False, progress: bool = True) -> Path:
         return run
     if t.threads:
         torch.set_num_threads(t.threads)
+    on_cpu = not torch.cuda.is_available()
+    if on_cpu and t.keep_freed_memory:
+        keep_freed_memory()
 
     tokenizer = AutoTokenizer.from_pretrained(cfg.model.base)
     train_ds, val_ds = _datasets(cfg)
     model = load_model(cfg.model)
-    on_cpu = not torch.cuda.is_available()
     args = SFTConfig(
         output_dir=str(run),
         num_train_epochs=t.epochs, max_steps=t.max_steps,

@@ -6,6 +6,7 @@ import json
 import shutil
 
 import pytest
+from conftest import REPO
 from export_helpers import (
     chat_ids,
     exported,
@@ -71,6 +72,35 @@ def test_a_qwen2_adapter_in_llama_cpp_matches_peft(tmp_path_factory, tmp_path, t
     # and the adapter does change the model: the base alone is ten times further from PeftModel
     with llama(gguf_of(base_out, base_manifest, "f32"), n_ctx=256, logits_all=True) as llm:
         assert rel_l2(llama_last_logits(llm, prompts[0]), want[0]) > 10 * max(errors)
+
+
+@pytest.mark.llama
+def test_ecqa_eval_applies_an_adapter_to_a_gguf(tmp_path_factory, tmp_path, tiny_qwen2_dir):
+    from ecqa.eval.run import run_eval
+
+    adapter = random_adapter(tmp_path_factory, tiny_qwen2_dir, "tiny-qwen2-lora")
+    base_out, base_manifest = tiny_export(tmp_path_factory, tiny_qwen2_dir)
+    base = gguf_of(base_out, base_manifest, "f32")
+    (name,) = export_lora(adapter, tmp_path / "lora", "f32", progress=False)["files"]
+    data = REPO / "data/eval/regression.jsonl"
+    plain = run_eval(base, data, out=tmp_path / "plain", limit=3, progress=False, threads=1)
+    both = run_eval(base, data, out=tmp_path / "both", limit=3, progress=False, threads=1, lora=tmp_path / "lora" / name)
+    assert both["model"] == f"{base}+{tmp_path / 'lora' / name}" and plain["model"] == str(base)
+    assert json.loads((tmp_path / "both" / "eval.json").read_text())["model"] == both["model"]
+    # and the generator it names computes with the adapter (the random model answers "" either way)
+    from ecqa.eval.gguf import LlamaCppGenerator
+    from ecqa.prompts import parse_messages
+
+    logits = []
+    for lora in (None, tmp_path / "lora" / name):
+        gen = LlamaCppGenerator(base, n_threads=1, lora_path=lora)
+        try:
+            logits.append(gen.slot.eval(gen.prompt_tokens(parse_messages("What color is the cup?")))[0])
+        finally:
+            gen.close()
+    assert rel_l2(logits[1], logits[0]) > 1e-2
+    with pytest.raises(ValueError, match="GGUF adapter to a GGUF model"):
+        run_eval(tiny_qwen2_dir, data, limit=1, progress=False, lora=tmp_path / "lora" / name)
 
 
 @pytest.mark.llama

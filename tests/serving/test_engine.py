@@ -42,6 +42,48 @@ def test_prompt_is_the_evaluations_prompt(engine, tiny_chat_gguf):
         gen.close()
 
 
+def _tiny_adapter(model, path):
+    """A GGUF LoRA adapter for ``model`` on one projection, large enough to change its logits."""
+    import gguf
+    import numpy as np
+
+    (q,) = [t for t in gguf.GGUFReader(model).tensors if t.name == "blk.0.attn_q.weight"]
+    n_in, n_out = (int(n) for n in q.shape[:2])  # ggml order: the input width first
+    w = gguf.GGUFWriter(path, "qwen2")
+    w.add_string("general.type", "adapter")
+    w.add_string("adapter.type", "lora")
+    w.add_float32("adapter.lora.alpha", 8.0)
+    rng = np.random.default_rng(0)
+    w.add_tensor("blk.0.attn_q.weight.lora_a", rng.standard_normal((8, n_in)).astype(np.float32))
+    w.add_tensor("blk.0.attn_q.weight.lora_b", 10 * rng.standard_normal((n_out, 8)).astype(np.float32))
+    w.write_header_to_file()
+    w.write_kv_data_to_file()
+    w.write_tensors_to_file()
+    w.close()
+    return path
+
+
+def test_a_lora_adapter_is_applied(engine, tiny_chat_gguf, tmp_path):
+    import numpy as np
+
+    adapter = _tiny_adapter(tiny_chat_gguf, tmp_path / "steer.gguf")
+    adapted = _engine(tiny_chat_gguf, f"lora={adapter}")
+    try:
+        assert adapted.name == f"{tiny_chat_gguf.stem}+steer"
+        tokens = engine.prompt_tokens(parse_messages("What color is the cup?"))
+        engine.slots["parse"].keep(0)
+        plain_logits = engine.slots["parse"].eval(tokens)[0]
+        adapted_logits = adapted.slots["parse"].eval(tokens)[0]
+        assert not np.allclose(plain_logits, adapted_logits, atol=1e-3)
+        # the perception task's own context carries the adapter too
+        np.testing.assert_allclose(adapted.slots["perceive"].eval(tokens)[0], adapted_logits, rtol=1e-4, atol=1e-4)
+        assert parse(parse_question(adapted, "What color is the cup?", time.monotonic() + 30).pattern.to_text())
+    finally:
+        adapted.close()
+    with pytest.raises(FileNotFoundError, match="no such GGUF LoRA file"):
+        _engine(tiny_chat_gguf, f"lora={tmp_path / 'gone.gguf'}")
+
+
 def test_greedy_grammar_matches_llamas_grammar_sampler(tiny_chat_gguf):
     """Our loop with GreedyGrammar (best-first checks) writes exactly what llama-cpp-python's own
     completion writes under llama.cpp's grammar sampler, token for token."""

@@ -16,6 +16,7 @@ def test_precedence(tmp_path):
     assert (s.model, s.port, s.queue_size, s.api_key) == ("a.gguf", 9200, 5, "0123")  # the key stays a string
     assert load_settings(cfg, environ={"ECQA_PORT": "9100"}).port == 9100
     assert s.host == "127.0.0.1" and s.threads >= 1 and s.threads_batch == s.threads
+    assert s.name == "a" and load_settings(cfg, ["lora=x/steer.gguf"], environ={}).name == "a+steer"
 
 
 @pytest.mark.parametrize("environ, overrides, message", [
@@ -24,6 +25,7 @@ def test_precedence(tmp_path):
     ({"ECQA_PORT": "eighty"}, [], "port"),
     ({}, ["instances=0"], "instances"),
     ({}, ["engine=openai"], "base_url"),
+    ({}, ["engine=transformers", "lora=a.gguf"], "lora"),
 ])
 def test_errors_name_the_key(tmp_path, environ, overrides, message):
     with pytest.raises(ConfigError, match=message):
