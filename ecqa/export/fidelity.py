@@ -7,6 +7,11 @@ exports the model (f16, Q8_0, Q4_K_M) into a temporary directory (or ``--gguf-di
 already holds an export), runs both engines over every question, prints a table and writes
 ``benchmarks/results/export_fidelity.json``. The gates: Q8_0 within 0.5 points of HF's exact
 match, Q4_K_M within 2; the exit status is 1 when one fails.
+
+``--run RUN_DIR`` (the run the merged model came from) adds the other way to ship it: the run's
+base model quantized (``--adapter-types``, default Q4_K_M) with the run's LoRA adapter as an f16
+GGUF on top, which llama.cpp applies at run time. The adapter's weights then keep 16 bits; only
+the base is rounded. Those rows take the gate of their base's type.
 """
 
 from __future__ import annotations
@@ -24,9 +29,10 @@ GATES = {"Q8_0": 0.5, "Q4_K_M": 2.0}
 DEFAULT_OUT = Path("benchmarks/results/export_fidelity.json")
 
 
-def compare(model_dir: str | Path, ggufs: dict[str, Path], rows: list[dict], batch_size: int = 32,
+def compare(model_dir: str | Path, ggufs: dict[str, Path | tuple[Path, Path]], rows: list[dict], batch_size: int = 32,
             n_threads: int | None = None, progress: bool = False) -> dict:
-    """Generate for every row with HF and with each GGUF; score each; count agreement with HF."""
+    """Generate for every row with HF and with each GGUF (a file, or a (base, LoRA adapter) pair);
+    score each; count agreement with HF."""
     from tqdm import tqdm
 
     from ecqa.eval.gguf import LlamaCppGenerator
@@ -42,8 +48,9 @@ def compare(model_dir: str | Path, ggufs: dict[str, Path], rows: list[dict], bat
     result = {"questions": len(rows), "hf": {"exact_match": hf_score["exact_match"], "valid": hf_score["valid"],
                                              "seconds": round(time.perf_counter() - t0, 1)}, "gguf": {}}
     for label, path in ggufs.items():
+        path, lora = path if isinstance(path, tuple) else (path, None)
         t0 = time.perf_counter()
-        gen = LlamaCppGenerator(path, n_threads=n_threads)
+        gen = LlamaCppGenerator(path, n_threads=n_threads, lora_path=lora)
         try:
             with tqdm(total=len(rows), desc=label, unit="q", disable=not progress) as bar:
                 pred = gen.generate(convs, bar)
@@ -53,7 +60,8 @@ def compare(model_dir: str | Path, ggufs: dict[str, Path], rows: list[dict], bat
         score = score_parse(rows, pred)["overall"]
         agree = sum(a == b for a, b in zip(pred, hf_pred))
         result["gguf"][label] = {
-            "file": Path(path).name, "bytes": Path(path).stat().st_size,
+            "file": Path(path).name, "bytes": Path(path).stat().st_size + (Path(lora).stat().st_size if lora else 0),
+            "lora": Path(lora).name if lora else None,
             "exact_match": score["exact_match"], "valid": score["valid"],
             "delta_points": round(100 * (score["exact_match"] - hf_score["exact_match"]), 2),
             "same_text_as_hf": agree / len(rows), "stopped": stopped / len(rows),
@@ -62,9 +70,13 @@ def compare(model_dir: str | Path, ggufs: dict[str, Path], rows: list[dict], bat
     return result
 
 
+def _gate_of(label: str) -> float | None:
+    return GATES.get(label.split(" + ")[0])  # "Q4_K_M + f16 adapter": its base's gate
+
+
 def gates(result: dict) -> dict[str, bool]:
-    return {label: result["gguf"][label]["delta_points"] >= -limit for label, limit in GATES.items()
-            if label in result["gguf"]}
+    return {label: g["delta_points"] >= -_gate_of(label) for label, g in result["gguf"].items()
+            if _gate_of(label) is not None}
 
 
 def format_table(result: dict) -> str:
@@ -74,10 +86,30 @@ def format_table(result: dict) -> str:
              f"| HF fp32 | | {100 * result['hf']['exact_match']:.2f}% | | | | |"]
     ok = gates(result)
     for label, g in result["gguf"].items():
-        gate = "" if label not in ok else (f"pass (>= -{GATES[label]})" if ok[label] else f"FAIL (< -{GATES[label]})")
+        limit = _gate_of(label)
+        gate = "" if label not in ok else (f"pass (>= -{limit})" if ok[label] else f"FAIL (< -{limit})")
         lines.append(f"| {label} | {g['bytes'] / 2**20:.1f} | {100 * g['exact_match']:.2f}% | {g['delta_points']:+.2f} | "
                      f"{100 * g['same_text_as_hf']:.1f}% | {100 * g['stopped']:.1f}% | {gate} |")
     return "\n".join(lines)
+
+
+def _base_and_adapter(run: Path, out: Path, types: list[str], progress: bool) -> dict[str, tuple[Path, Path]]:
+    """Export the run's base model at ``types`` and its adapter (f16 GGUF LoRA) into ``out``."""
+    from ecqa.export.convert import export
+    from ecqa.export.lora import export_lora
+    from ecqa.training.merge import adapter_dir_of
+
+    adapter = adapter_dir_of(run)
+    if adapter is None:
+        raise FileNotFoundError(f"{run}: not a run or adapter directory (no adapter_config.json)")
+    base = json.loads((adapter / "adapter_config.json").read_text())["base_model_name_or_path"]
+    lora = export_lora(adapter, out / "lora", "f16", progress=progress)
+    (lora_file,) = [out / "lora" / n for n, rec in lora["files"].items() if rec["kind"] == "lora"]
+    floats = [t for t in types if t in ("f32", "f16", "bf16")]
+    manifest = export(base, out / "base", floats[0] if floats else "f16", [t for t in types if t not in floats],
+                      progress=progress)
+    by_type = {rec["type"]: out / "base" / n for n, rec in manifest["files"].items() if rec["kind"] == "model"}
+    return {f"{t} + f16 adapter": (by_type[t], lora_file) for t in types}
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -90,6 +122,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--gguf-dir", help="an export of --model to use, made there first when it has no manifest.json "
                    "(default: a temporary directory)")
     p.add_argument("--types", default="f16,Q8_0,Q4_K_M", help="the GGUF types to compare")
+    p.add_argument("--run", help="the run --model was merged from: also its base at --adapter-types with its "
+                   "adapter as an f16 GGUF LoRA on top")
+    p.add_argument("--adapter-types", default="Q4_K_M", help="the base GGUF types under the adapter")
     p.add_argument("--data", default="data/eval/regression.jsonl")
     p.add_argument("--limit", type=int, help="only the first N questions")
     p.add_argument("--threads", type=int, help="llama.cpp threads (default: half the cores)")
@@ -112,10 +147,14 @@ def main(argv: list[str] | None = None) -> int:
         if missing:
             print(f"error: {gguf_dir} has no {', '.join(missing)} GGUF", file=sys.stderr)
             return 2
+        ggufs: dict[str, Path | tuple[Path, Path]] = {t: by_type[t] for t in types}
+        if args.run:
+            ggufs.update(_base_and_adapter(Path(args.run), Path(tmp) / "adapter",
+                                           [t.strip() for t in args.adapter_types.split(",") if t.strip()],
+                                           progress=not args.quiet))
         export_seconds = round(time.perf_counter() - t0, 1)
-        result = compare(args.model, {t: by_type[t] for t in types}, rows, n_threads=args.threads,
-                         progress=not args.quiet)
-    result.update({"model": args.model, "data": args.data, "export_seconds": export_seconds, "gates": gates(result),
+        result = compare(args.model, ggufs, rows, n_threads=args.threads, progress=not args.quiet)
+    result.update({"model": args.model, "run": args.run, "data": args.data, "export_seconds": export_seconds, "gates": gates(result),
                    "machine": {"platform": platform.platform(), "python": platform.python_version()}})
     print(format_table(result))
     atomic_write_text(args.out, json.dumps(result, indent=2) + "\n")

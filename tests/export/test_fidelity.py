@@ -138,3 +138,29 @@ def test_exact_match_hf_vs_gguf_is_computed_and_q8_0_agrees(tiny, tiny_qwen2_dir
     assert result["gguf"]["Q8_0"]["same_text_as_hf"] >= 0.99
     assert set(gates(result)) == {"Q8_0", "Q4_K_M"}
     assert "| Q8_0 |" in format_table(result)
+
+
+def test_adapter_rows_take_their_base_types_gate():
+    from ecqa.export.fidelity import gates
+
+    result = {"gguf": {"Q4_K_M": {"delta_points": -3.0}, "Q4_K_M + f16 adapter": {"delta_points": -1.5},
+                       "Q8_0 + f16 adapter": {"delta_points": -0.6}, "f16": {"delta_points": -9.0}}}
+    assert gates(result) == {"Q4_K_M": False, "Q4_K_M + f16 adapter": True, "Q8_0 + f16 adapter": False}
+
+
+@pytest.mark.llama
+def test_the_benchmark_also_runs_base_plus_adapter(tmp_path_factory, tmp_path, tiny_qwen2_dir):
+    import json
+
+    from export_helpers import random_adapter
+
+    from ecqa.export.fidelity import main
+
+    adapter = random_adapter(tmp_path_factory, tiny_qwen2_dir, "tiny-qwen2-lora")
+    out = tmp_path / "fidelity.json"
+    main(["--model", str(tiny_qwen2_dir), "--run", str(adapter), "--types", "Q8_0", "--limit", "3",
+          "--threads", "1", "--out", str(out), "--quiet"])
+    result = json.loads(out.read_text())
+    row = result["gguf"]["Q4_K_M + f16 adapter"]
+    assert row["file"] == "tiny-qwen2-Q4_K_M.gguf" and row["lora"] == "tiny-qwen2-lora-lora-f16.gguf"
+    assert set(result["gates"]) == {"Q8_0", "Q4_K_M + f16 adapter"} and result["run"] == str(adapter)

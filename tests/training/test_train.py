@@ -219,3 +219,34 @@ def test_top_layers_adapts_only_the_last_layers(tiny_qwen2_dir, dataset_dir, tmp
         train(load_train_config(REPO / "configs/train/tiny-qwen2-cpu.yaml",
                                 [*tiny_overrides(dataset_dir, tmp_path / "too-many", 2), "lora.top_layers=3"]),
               progress=False)
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="glibc's mallopt")
+@pytest.mark.parametrize("keep", [False, True])
+def test_keep_freed_memory_stops_refaulting_the_same_pages(keep):
+    """Blocks of a few MB allocated, written and freed over and over (a training step's matmul
+    outputs): by default glibc gives them back and every round faults them in again."""
+    code = f"""
+import ctypes, resource
+from ecqa.training.train import keep_freed_memory
+libc = ctypes.CDLL("libc.so.6")
+libc.malloc.restype, libc.malloc.argtypes, libc.free.argtypes = ctypes.c_void_p, [ctypes.c_size_t], [ctypes.c_void_p]
+assert {keep} is False or keep_freed_memory()
+def one_round():
+    blocks = [(libc.malloc(mb << 20), mb) for mb in (5, 9, 3, 12)]
+    for p, mb in blocks:
+        ctypes.memset(p, 1, mb << 20)
+    for p, _ in blocks:
+        libc.free(p)
+one_round()
+before = resource.getrusage(resource.RUSAGE_SELF).ru_minflt
+for _ in range(10):
+    one_round()
+print(resource.getrusage(resource.RUSAGE_SELF).ru_minflt - before)
+"""
+    faults = int(subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout)
+    pages_per_round = (5 + 9 + 3 + 12) * 2**20 // os.sysconf("SC_PAGE_SIZE")
+    if keep:
+        assert faults < pages_per_round // 10
+    else:
+        assert faults > 5 * pages_per_round  # the default this guards against
