@@ -117,7 +117,7 @@ def last_checkpoint(run: Path) -> Path | None:
 
 
 # How a run is executed, not what it computes: a resumed run may change these.
-RUNTIME_KEYS = ("threads", "report_to")
+RUNTIME_KEYS = ("threads", "keep_freed_memory", "report_to")
 
 
 def _identity(cfg: dict) -> dict:
@@ -287,11 +287,11 @@ def _length_batches_class():
 
 def keep_freed_memory() -> bool:
     """Tell glibc's malloc to keep freed memory for the next allocation instead of giving it
-    back to the kernel. By default a block of more than a few MB (a matmul's output: 768 x 1536
-    floats is 4.7 MB) is its own mmap, unmapped when freed, so every training step faults the
-    same pages in again; on this 2-core VM that made a rank-16 LoRA matmul 3.5 ms instead of
-    1.3 ms, and training about 6% slower (docs/training.md). The price: the process keeps its
-    peak memory. True when applied (glibc only)."""
+    back to the kernel. By default blocks of a few MB (a matmul's output: 768 x 1536 floats is
+    4.7 MB) go back when freed (unmapped, or trimmed off the top of the heap), so every training
+    step faults the same pages in again; on this 2-core VM that made a rank-16 LoRA matmul 3.5 ms
+    instead of 1.3 ms, and training about 6% slower (docs/training.md). The price: the process
+    keeps its peak memory. True when applied (glibc only)."""
     import ctypes
     import sys
 

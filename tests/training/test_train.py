@@ -91,6 +91,11 @@ def test_a_finished_run_is_skipped_and_a_changed_config_refused(tiny_run, datase
     before = (tiny_run / "train.json").stat().st_mtime_ns
     train(cfg, progress=False)
     assert (tiny_run / "train.json").stat().st_mtime_ns == before
+    # how a run executes is not what it computes: these may change, the run is still the same one
+    runtime = {"train.threads": 1, "train.keep_freed_memory": "false", "train.report_to": "tensorboard"}
+    train(load_train_config(REPO / "configs/train/tiny-qwen2-cpu.yaml",
+                            tiny_overrides(dataset_dir, tiny_run, 40, **runtime)), progress=False)
+    assert (tiny_run / "train.json").stat().st_mtime_ns == before
     other = load_train_config(REPO / "configs/train/tiny-qwen2-cpu.yaml", tiny_overrides(dataset_dir, tiny_run, 41))
     with pytest.raises(ConfigError, match="holds a run with another config"):
         train(other, progress=False)
