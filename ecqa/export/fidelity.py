@@ -93,9 +93,24 @@ def format_table(result: dict) -> str:
     return "\n".join(lines)
 
 
+def _types(text: str) -> list[str]:
+    return [t.strip() for t in text.split(",") if t.strip()]
+
+
+def _exported(model: str | Path, out: Path, types: list[str], progress: bool) -> dict[str, Path]:
+    """The model GGUFs in ``out`` by type, exporting ``model`` there first (the first float type
+    in ``types``, default f16, then the quantized ones) when ``out`` holds no export yet."""
+    from ecqa.export.convert import export
+
+    if not (out / "manifest.json").exists():
+        floats = [t for t in types if t in ("f32", "f16", "bf16")]
+        export(model, out, floats[0] if floats else "f16", [t for t in types if t not in floats], progress=progress)
+    manifest = json.loads((out / "manifest.json").read_text())
+    return {rec["type"]: out / name for name, rec in manifest["files"].items() if rec["kind"] == "model"}
+
+
 def _base_and_adapter(run: Path, out: Path, types: list[str], progress: bool) -> dict[str, tuple[Path, Path]]:
     """Export the run's base model at ``types`` and its adapter (f16 GGUF LoRA) into ``out``."""
-    from ecqa.export.convert import export
     from ecqa.export.lora import export_lora
     from ecqa.training.merge import adapter_dir_of
 
@@ -105,16 +120,12 @@ def _base_and_adapter(run: Path, out: Path, types: list[str], progress: bool) ->
     base = json.loads((adapter / "adapter_config.json").read_text())["base_model_name_or_path"]
     lora = export_lora(adapter, out / "lora", "f16", progress=progress)
     (lora_file,) = [out / "lora" / n for n, rec in lora["files"].items() if rec["kind"] == "lora"]
-    floats = [t for t in types if t in ("f32", "f16", "bf16")]
-    manifest = export(base, out / "base", floats[0] if floats else "f16", [t for t in types if t not in floats],
-                      progress=progress)
-    by_type = {rec["type"]: out / "base" / n for n, rec in manifest["files"].items() if rec["kind"] == "model"}
+    by_type = _exported(base, out / "base", types, progress)
     return {f"{t} + f16 adapter": (by_type[t], lora_file) for t in types}
 
 
 def main(argv: list[str] | None = None) -> int:
     from ecqa.eval.run import load_rows
-    from ecqa.export.convert import export
     from ecqa.io import atomic_write_text
 
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
@@ -133,24 +144,18 @@ def main(argv: list[str] | None = None) -> int:
     args = p.parse_args(argv)
 
     rows, _, _ = load_rows(args.data, args.limit)
-    types = [t.strip() for t in args.types.split(",") if t.strip()]
+    types = _types(args.types)
     with tempfile.TemporaryDirectory(prefix="ecqa-fidelity-") as tmp:
         gguf_dir = Path(args.gguf_dir or tmp)
         t0 = time.perf_counter()
-        if not (gguf_dir / "manifest.json").exists():
-            floats = [t for t in types if t in ("f32", "f16", "bf16")]
-            export(args.model, gguf_dir, floats[0] if floats else "f16", [t for t in types if t not in floats],
-                   progress=not args.quiet)
-        manifest = json.loads((gguf_dir / "manifest.json").read_text())
-        by_type = {rec["type"]: gguf_dir / name for name, rec in manifest["files"].items() if rec["kind"] == "model"}
+        by_type = _exported(args.model, gguf_dir, types, not args.quiet)
         missing = [t for t in types if t not in by_type]
         if missing:
             print(f"error: {gguf_dir} has no {', '.join(missing)} GGUF", file=sys.stderr)
             return 2
         ggufs: dict[str, Path | tuple[Path, Path]] = {t: by_type[t] for t in types}
         if args.run:
-            ggufs.update(_base_and_adapter(Path(args.run), Path(tmp) / "adapter",
-                                           [t.strip() for t in args.adapter_types.split(",") if t.strip()],
+            ggufs.update(_base_and_adapter(Path(args.run), Path(tmp) / "adapter", _types(args.adapter_types),
                                            progress=not args.quiet))
         export_seconds = round(time.perf_counter() - t0, 1)
         result = compare(args.model, ggufs, rows, n_threads=args.threads, progress=not args.quiet)
