@@ -100,7 +100,8 @@ def _eval(args) -> int:
     from ecqa.eval.run import headline, run_eval
 
     result = run_eval(args.model, args.data, out=args.out, batch_size=args.batch_size, limit=args.limit,
-                      progress=not args.quiet, dtype=args.dtype, threads=args.threads, lora=args.lora)
+                      progress=not args.quiet, dtype=args.dtype, threads=args.threads, lora=args.lora,
+                      grammar=args.grammar)
     print(headline(result))
     print(f"report: {result['paths']['markdown']}")
     return 0
@@ -180,6 +181,9 @@ def make_parser() -> argparse.ArgumentParser:
     p.add_argument("--dtype", choices=["float32", "bfloat16", "float16"], default="float32")
     p.add_argument("--threads", type=int, help="llama.cpp threads for a GGUF (default: half the cores)")
     p.add_argument("--lora", help="a GGUF LoRA adapter to apply on top of a GGUF --model")
+    p.add_argument("--grammar", choices=["none", "free", "question"], default="none",
+                   help="GGUF only: decode under the pattern grammar (free names, or the question's words as "
+                        "served); default none, the model alone")
     p.add_argument("--quiet", action="store_true")
     p.set_defaults(func=_eval)
 

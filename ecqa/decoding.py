@@ -77,6 +77,36 @@ class GreedyGrammar:
             self.smpl = None
 
 
+def perceive_gbnf() -> str:
+    """The perception answer's grammar: one of the classes."""
+    from ecqa.prompts import PERCEPTION_CLASSES
+
+    return "root ::= " + " | ".join(f'"{c}"' for c in PERCEPTION_CLASSES) + "\n"
+
+
+def tokenizer_words(llm) -> frozenset[str]:
+    """The words the ``Llama``'s tokenizer holds whole (``ecqa.words.whole_words``): what
+    ``ecqa.words.question_words`` takes for real words."""
+    from ecqa.words import whole_words
+
+    model = llm._model
+    return whole_words(model.token_get_text(i) for i in range(llm.n_vocab()))
+
+
+def parse_grammar(question: str, names: str, known: frozenset[str] = frozenset()) -> str:
+    """The GBNF that constrains the answer to ``question``. ``names``: "question" (names and
+    qualifiers from the question's words, ``ecqa.words.question_words``; the served default)
+    or "free" (any words: the grammar of PATTERNS.md alone)."""
+    from ecqa.pattern import gbnf
+    from ecqa.words import question_words
+
+    if names == "free":
+        return gbnf()
+    if names != "question":
+        raise ValueError(f"names: {names!r}; one of question, free")
+    return gbnf(question_words(question, is_known=known.__contains__ if known else None))
+
+
 class Greedy:
     """Plain greedy choice (the grammar off): the same interface as GreedyGrammar."""
 

@@ -4,8 +4,9 @@
 
 Stages, each a call to the function behind its own ``ecqa`` command, in this order: prepare the
 base model, generate the dataset, LoRA-train, merge, evaluate the merged model on the
-regression set, export GGUF and quantize, evaluate each GGUF on the regression set, serve the
-Q4_K_M file on loopback, plan answers for a few questions of a sample home through the server,
+regression set, export GGUF and quantize, evaluate each GGUF on the regression set (the served
+one as it is served: under the grammar over each question's words), serve the Q4_K_M file on
+loopback, plan answers for a few questions of a sample home through the server,
 then print one summary table and stop the server. A stage whose output is already there is
 skipped, so a second run takes seconds; ``--force`` redoes every stage. What each stage took
 goes to ``OUT/demo.json`` next to its outputs.
@@ -72,6 +73,11 @@ class Paths:
     def eval(self, name: str) -> Path:
         return self.out / "eval" / name
 
+    @staticmethod
+    def report(cfg: DemoConfig, quant: str) -> str:
+        """The report's name: the type, and "+grammar" for the served file (evaluated as served)."""
+        return f"{quant}+grammar" if quant == cfg.serve_quant else quant
+
     def gguf(self, type_: str) -> Path:
         return self.export / f"ecqa-{type_}.gguf"
 
@@ -120,10 +126,10 @@ def _merge(cfg: DemoConfig, p: Paths, force: bool) -> dict:
     return {"path": str(merge(p.run, out=p.merged, force=force))}
 
 
-def _eval(model: Path, out: Path, cfg: DemoConfig) -> dict:
+def _eval(model: Path, out: Path, cfg: DemoConfig, grammar: str = "none") -> dict:
     from ecqa.eval.run import run_eval
 
-    result = run_eval(model, cfg.regression, out=out, limit=cfg.eval_limit, threads=cfg.threads)
+    result = run_eval(model, cfg.regression, out=out, limit=cfg.eval_limit, threads=cfg.threads, grammar=grammar)
     return _scores(result)
 
 
@@ -273,7 +279,11 @@ def run_demo(cfg: DemoConfig, force: bool = False, log: Callable[[str], None] = 
         ("merge", lambda: (p.merged / "merge.json").exists(), lambda f: _merge(cfg, p, f)),
         ("eval hf", lambda: _evaluated(p.eval("hf")), lambda f: _eval(p.merged, p.eval("hf"), cfg)),
         ("export", lambda: _exported(cfg, p), lambda f: _export(cfg, p, f)),
-        *[(f"eval {q}", (lambda q=q: _evaluated(p.eval(q))), (lambda f, q=q: _eval(p.gguf(q), p.eval(q), cfg)))
+        # each GGUF alone (how much the quantization costs), but the served one as it is served:
+        # under the grammar over each question's own words (one evaluation each keeps the demo short)
+        *[(f"eval {p.report(cfg, q)}", (lambda q=q: _evaluated(p.eval(p.report(cfg, q)))),
+           (lambda f, q=q: _eval(p.gguf(q), p.eval(p.report(cfg, q)), cfg,
+                                 grammar="question" if q == cfg.serve_quant else "none")))
           for q in cfg.quants],
     ]
     record_path = cfg.out / "demo.json"
@@ -308,7 +318,7 @@ def run_demo(cfg: DemoConfig, force: bool = False, log: Callable[[str], None] = 
 def summary(cfg: DemoConfig, p: Paths, record: dict) -> dict:
     """Accuracy per stage (from the reports on disk, so skipped stages count too) and sizes."""
     rows = {}
-    for name in ["hf", *cfg.quants]:
+    for name in ["hf", *(p.report(cfg, q) for q in cfg.quants)]:
         path = p.eval(name) / "eval.json"
         if path.exists():
             rows[name] = _scores(json.loads(path.read_text()))
@@ -328,7 +338,7 @@ def format_summary(record: dict) -> str:
     lines = ["", "| model | exact match | valid | target | perception | size (MiB) | eval (s) |",
              "|---|---|---|---|---|---|---|"]
     for name, r in s["accuracy"].items():
-        size = s["size_mib"].get(name, "") if name != "hf" else ""
+        size = s["size_mib"].get(name.removesuffix("+grammar"), "")
         perc = f"{r['perception']:.1%}" if r["perception"] is not None else "-"
         lines.append(f"| {name} | {r['exact_match']:.1%} | {r['valid']:.1%} | {r['target_accuracy']:.1%} | {perc} "
                      f"| {size} | {r['seconds']} |")

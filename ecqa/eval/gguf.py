@@ -8,8 +8,9 @@ device runs, behind the same ``.name`` / ``.generate(conversations)`` as ``HFGen
 The prompt is the chat template stored in the GGUF, rendered the way transformers renders it
 (jinja2 sandbox, trim_blocks and lstrip_blocks, loop controls), then tokenized with special
 tokens parsed and nothing added: exactly the ids ``apply_chat_template`` gives. Generation is
-``ecqa.decoding.greedy_decode``, the server's loop, without the grammar; it stops at an
-end-of-generation token.
+``ecqa.decoding.greedy_decode``, the server's loop; it stops at an end-of-generation token.
+``grammar``: "none" (the default: the model alone), "free" (the pattern grammar) or "question"
+(the pattern grammar over the question's words: what the server runs by default).
 """
 
 from __future__ import annotations
@@ -19,13 +20,30 @@ import math
 import os
 from pathlib import Path
 
-from ecqa.decoding import DEFAULT_DRAFT, Drafter, Greedy, KVSlot, end_of_generation, greedy_decode
+from ecqa.decoding import (
+    DEFAULT_DRAFT,
+    Drafter,
+    Greedy,
+    GreedyGrammar,
+    KVSlot,
+    end_of_generation,
+    greedy_decode,
+    parse_grammar,
+    perceive_gbnf,
+    tokenizer_words,
+)
+
+GRAMMARS = ("none", "free", "question")
 
 
 class LlamaCppGenerator:
     def __init__(self, path: str | Path, n_ctx: int = 512, n_threads: int | None = None,
-                 lora_path: str | Path | None = None, max_tokens: int = 64, n_draft: int = DEFAULT_DRAFT):
+                 lora_path: str | Path | None = None, max_tokens: int = 64, n_draft: int = DEFAULT_DRAFT,
+                 grammar: str = "none"):
         from llama_cpp import Llama
+
+        if grammar not in GRAMMARS:
+            raise ValueError(f"grammar: {grammar!r}; one of {', '.join(GRAMMARS)}")
 
         path = Path(path)
         if not path.is_file():
@@ -44,6 +62,9 @@ class LlamaCppGenerator:
         self.template, self.special = self.chat_of(self.llm, path)
         self.is_stop = end_of_generation(self.llm)
         self.slot = KVSlot.of(self.llm)
+        self.grammar = grammar
+        self.known_words = tokenizer_words(self.llm) if grammar == "question" else frozenset()
+        self._buffers: dict = {}
         self.finish_reasons: list[str] = []  # "stop" or "length", one per conversation of the last call
 
     @staticmethod
@@ -66,13 +87,24 @@ class LlamaCppGenerator:
     def prompt_tokens(self, messages: list[dict]) -> list[int]:
         return self.llm.tokenize(self.render(messages).encode("utf-8"), add_bos=False, special=True)
 
-    def generate(self, conversations: list[list[dict]], progress=None) -> list[str]:
-        """Greedy, unconstrained (the evaluation measures the model, not the grammar), stopping at
-        an end-of-generation token: what HF's ``generate(do_sample=False)`` writes."""
+    def chooser(self, task: str, messages: list[dict]):
+        if self.grammar == "none":
+            return Greedy()
+        text = parse_grammar(messages[-1]["content"], self.grammar, self.known_words) if task == "parse" \
+            else perceive_gbnf()
+        return GreedyGrammar(self.llm._model.vocab, text, self._buffers)
+
+    def generate(self, conversations: list[list[dict]], progress=None, task: str = "parse") -> list[str]:
+        """Greedy, stopping at an end-of-generation token: with grammar "none" what HF's
+        ``generate(do_sample=False)`` writes. ``task``: "parse" or "perceive" (which grammar)."""
         out, self.finish_reasons = [], []
         for messages in conversations:
-            ids, reason = greedy_decode(self.slot, self.prompt_tokens(messages), Greedy(), self.is_stop,
-                                        self.max_tokens, math.inf, self.drafter)
+            chooser = self.chooser(task, messages)
+            try:
+                ids, reason = greedy_decode(self.slot, self.prompt_tokens(messages), chooser, self.is_stop,
+                                            self.max_tokens, math.inf, self.drafter)
+            finally:
+                chooser.close()
             out.append(self.llm.detokenize(ids).decode("utf-8", errors="replace").strip())
             self.finish_reasons.append(reason)
             if progress is not None:

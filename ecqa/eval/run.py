@@ -75,7 +75,7 @@ class HFGenerator:
         self.model = model.to(self.device).eval()
         self.batch_size, self.max_new_tokens = batch_size, max_new_tokens
 
-    def generate(self, conversations: list[list[dict]], progress=None) -> list[str]:
+    def generate(self, conversations: list[list[dict]], progress=None, task: str = "parse") -> list[str]:
         import torch
 
         tok = self.tokenizer
@@ -113,8 +113,8 @@ def evaluate(generator, parse_rows: list[dict], perc_rows: list[dict], progress:
     t0 = time.perf_counter()
     parse_pred = generator.generate([parse_messages(r["question"]) for r in parse_rows], bar) if parse_rows else []
     t_parse = time.perf_counter() - t0
-    perc_pred = generator.generate([perceive_messages(r["attribute"], r.get("object")) for r in perc_rows], bar) \
-        if perc_rows else []
+    perc_pred = generator.generate([perceive_messages(r["attribute"], r.get("object")) for r in perc_rows], bar,
+                                   task="perceive") if perc_rows else []
     bar.close()
     seconds = time.perf_counter() - t0
     return {
@@ -130,24 +130,32 @@ def evaluate(generator, parse_rows: list[dict], perc_rows: list[dict], progress:
 
 def run_eval(model: str | Path, data: str | Path, out: str | Path | None = None, batch_size: int = 32,
              limit: int | None = None, progress: bool = True, dtype: str = "float32",
-             threads: int | None = None, lora: str | Path | None = None) -> dict:
+             threads: int | None = None, lora: str | Path | None = None, grammar: str = "none") -> dict:
     """Evaluate a HF model (run, adapter, merged or base directory) or a GGUF file on ``data``
     and write the report. ``threads`` is llama.cpp's (default half the cores); HF uses torch's.
-    ``lora``: a GGUF LoRA adapter applied on top of a GGUF ``model`` (``ecqa export`` of a run)."""
+    ``lora``: a GGUF LoRA adapter applied on top of a GGUF ``model`` (``ecqa export`` of a run).
+    ``grammar`` (GGUF only): "none" measures the model alone; "question" the served decoding
+    (``ecqa.eval.gguf``); its report goes to ``DATA.GRAMMAR`` beside the plain one."""
     from ecqa.eval.report import write_report
 
     parse_rows, perc_rows, source = load_rows(data, limit)
     model = Path(model)
+    from ecqa.config import ConfigError  # a wrong combination of arguments: the CLI prints it, no traceback
+
     if lora is not None and model.suffix != ".gguf":
-        raise ValueError(f"--lora applies a GGUF adapter to a GGUF model, not to {model}: "
+        raise ConfigError(f"--lora applies a GGUF adapter to a GGUF model, not to {model}: "
                          "evaluate the run directory for base + adapter under transformers")
+    if grammar != "none" and model.suffix != ".gguf":
+        raise ConfigError(f"--grammar {grammar} constrains llama.cpp decoding: evaluate a GGUF (ecqa export), not {model}")
     if model.suffix == ".gguf":
         # the edge engine: llama.cpp over the exported file, reports beside it (MODEL.eval/DATA)
         from ecqa.eval.gguf import LlamaCppGenerator
 
-        generator, engine = LlamaCppGenerator(model, n_threads=threads, lora_path=lora), "llama.cpp"
+        generator = LlamaCppGenerator(model, n_threads=threads, lora_path=lora, grammar=grammar)
+        engine = "llama.cpp" if grammar == "none" else f"llama.cpp, grammar {grammar}"
         name = model.stem + (f"+{Path(lora).stem}" if lora else "")
-        out = out if out is not None else model.with_name(name + ".eval") / Path(data).stem
+        report = Path(data).stem + ("" if grammar == "none" else f".{grammar}")
+        out = out if out is not None else model.with_name(name + ".eval") / report
     else:
         if out is None:
             if adapter_dir_of(model) is None and not (model / "config.json").exists():

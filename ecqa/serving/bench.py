@@ -6,7 +6,8 @@
 
 What it measures, each through the real HTTP server on loopback (a subprocess):
 - p50/p95 latency and requests/s at concurrency 1, 4 and 16 (llama.cpp, the default settings);
-- prompt lookup (speculative decoding) off, the grammar off, the perception question off, at concurrency 1;
+- prompt lookup (speculative decoding) off, the grammar's names free (not the question's words), the
+  grammar off, the perception question off, at concurrency 1;
 - the transformers engine on the same model (``--hf-model``, its HF directory), at concurrency 1;
 - the floor: one forward pass (``KVSlot.eval``) over the prompt and the pattern tokens together, on a
   fresh KV cache: what the answer costs if generating it were free. The server has to run the
@@ -151,6 +152,7 @@ def bench_serve(args: argparse.Namespace) -> dict:
     runs = result["runs"]
     runs["llama-cpp"] = _measure(model, args.config, lc, questions, levels)
     runs["llama-cpp no prompt lookup"] = _measure(model, args.config, [*lc, "prompt_lookup=false"], questions, [1])
+    runs["llama-cpp free names"] = _measure(model, args.config, [*lc, "names=free"], questions, [1])
     runs["llama-cpp no grammar"] = _measure(model, args.config, [*lc, "grammar=false"], questions, [1])
     runs["llama-cpp no perception"] = _measure(model, args.config, [*lc, "perception=false"], questions, [1])
     if args.hf_model:

@@ -1,7 +1,8 @@
 """What answers a request: three engines behind one ``complete(task, messages, deadline)``,
 and the two tasks built on it (:func:`parse_question`, :func:`perceive`).
 
-- ``llama-cpp``: llama-cpp-python over a GGUF, greedy, constrained by ``ecqa.pattern.gbnf()``.
+- ``llama-cpp``: llama-cpp-python over a GGUF, greedy, constrained by ``ecqa.pattern.gbnf()``
+  over the question's own words (``names: question``, ``ecqa.decoding.parse_grammar``).
   One ``Llama`` per instance; consecutive prompts share the fixed instruction prefix, which
   llama-cpp-python keeps in the KV cache (it evaluates only the tokens after the longest
   common prefix of the previous prompt).
@@ -22,14 +23,25 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Literal
 
-from ecqa.decoding import Drafter, Greedy, GreedyGrammar, KVSlot, end_of_generation, greedy_decode
+from ecqa.decoding import (
+    Drafter,
+    Greedy,
+    GreedyGrammar,
+    KVSlot,
+    end_of_generation,
+    greedy_decode,
+    parse_grammar,
+    perceive_gbnf,
+    tokenizer_words,
+)
 from ecqa.eval.gguf import LlamaCppGenerator, _compile
-from ecqa.pattern import Attribute, Pattern, PatternError, gbnf, parse, regex
+from ecqa.pattern import Attribute, Pattern, PatternError, parse, regex
 from ecqa.prompts import PERCEPTION_CLASSES, parse_messages, perceive_messages
 from ecqa.serving.settings import ServeSettings
+from ecqa.words import question_words, whole_words
 
 Task = Literal["parse", "perceive"]
-PERCEIVE_GBNF = "root ::= " + " | ".join(f'"{c}"' for c in PERCEPTION_CLASSES) + "\n"
+PERCEIVE_GBNF = perceive_gbnf()
 PERCEIVE_MAX_TOKENS = 4  # "remote" and "close" are one or two tokens in every tokenizer we ship
 _USER_SLOT = "\x00ecqa-user-text\x00"  # stands for the user's text while the template renders
 
@@ -86,12 +98,13 @@ class LlamaCppEngine:
                          n_gpu_layers=settings.n_gpu_layers, lora_path=settings.lora, seed=0, verbose=False)
         self.template, self.special = LlamaCppGenerator.chat_of(self.llm, path)
         self.is_stop = end_of_generation(self.llm)
-        self.grammar_text = {"parse": gbnf(), "perceive": PERCEIVE_GBNF}
+        self.known_words = tokenizer_words(self.llm)  # real words, for telling a misspelling (ecqa.words)
         self.slots = {"parse": KVSlot.of(self.llm), "perceive": KVSlot.new(self.llm, settings.n_ctx)}
         self.drafters = {task: Drafter(settings.prompt_lookup_tokens) if settings.prompt_lookup else None
                          for task in self.slots}
         self._buffers: dict = {}
         self.prompt_tokens(parse_messages("What color is the vase?"))  # fails now if the template hides the user text
+        parse_grammar("What color is the vase?", settings.names, self.known_words)  # loads the lexicon now, not in a request
 
     def prompt_tokens(self, messages: list[dict]) -> list[int]:
         *head_msgs, user = messages
@@ -112,7 +125,12 @@ class LlamaCppEngine:
             raise ModelOutputError(f"the prompt is {len(tokens)} tokens; the context holds {self.settings.n_ctx}", "")
         limit = max_tokens or (self.settings.max_tokens if task == "parse" else PERCEIVE_MAX_TOKENS)
         s = self.settings
-        chooser = GreedyGrammar(self.llm._model.vocab, self.grammar_text[task], self._buffers) if s.grammar else Greedy()
+        if not s.grammar:
+            chooser = Greedy()
+        else:  # the parse grammar is the question's own: its words are the names a pattern may use
+            grammar = (parse_grammar(messages[-1]["content"], s.names, self.known_words) if task == "parse"
+                       else PERCEIVE_GBNF)
+            chooser = GreedyGrammar(self.llm._model.vocab, grammar, self._buffers)
         # under its grammar a perception answer ends with its class: no pass for the end of turn
         done = self._is_class if task == "perceive" and s.grammar else None
         try:
@@ -186,7 +204,8 @@ class OpenAIEngine:
         self.settings = settings
         self.name = settings.name
         self.perception_cache = PerceptionCache(settings.perception_cache) if settings.perception_cache else None
-        self.template, self.special, self.stop = _template_from_gguf(Path(settings.chat_template))
+        self.template, self.special, self.stop, self.known_words = _template_from_gguf(Path(settings.chat_template))
+        parse_grammar("What color is the vase?", settings.names, self.known_words)  # loads the lexicon now
         headers = {"Authorization": f"Bearer {settings.upstream_api_key}"} if settings.upstream_api_key else {}
         self.http = httpx.Client(base_url=settings.base_url.rstrip("/"), headers=headers,
                                  timeout=settings.deadline_s)
@@ -201,11 +220,14 @@ class OpenAIEngine:
                 "max_tokens": max_tokens or (self.settings.max_tokens if task == "parse" else PERCEIVE_MAX_TOKENS),
                 "temperature": 0.0, "top_k": 1, "top_p": 1.0, "min_p": 0.0, "repeat_penalty": 1.0,
                 "frequency_penalty": 0.0, "presence_penalty": 0.0, "stop": self.stop}
-        constraint = self.settings.constraint
+        constraint, names = self.settings.constraint, self.settings.names
         if constraint == "grammar":
-            body["grammar"] = gbnf() if task == "parse" else PERCEIVE_GBNF
+            body["grammar"] = parse_grammar(messages[-1]["content"], names, self.known_words) \
+                if task == "parse" else PERCEIVE_GBNF
         elif constraint == "guided_regex":
-            body["guided_regex"] = regex() if task == "parse" else "|".join(PERCEPTION_CLASSES)
+            words = question_words(messages[-1]["content"], is_known=self.known_words.__contains__) \
+                if names == "question" else None
+            body["guided_regex"] = regex(words) if task == "parse" else "|".join(PERCEPTION_CLASSES)
         remaining = deadline - time.monotonic()
         if remaining <= 0:
             raise DeadlineExceeded("the deadline passed before the upstream call")
@@ -252,7 +274,7 @@ def _template_from_gguf(path: Path):
 
     special = {"bos": text("tokenizer.ggml.bos_token_id"), "eos": text("tokenizer.ggml.eos_token_id")}
     stop = [t for t in {text("tokenizer.ggml.eot_token_id"), special["eos"]} if t]
-    return _compile(source), special, stop
+    return _compile(source), special, stop, whole_words(tokens or ())
 
 
 ENGINES = {"llama-cpp": LlamaCppEngine, "transformers": TransformersEngine, "openai": OpenAIEngine}

@@ -59,6 +59,9 @@ def test_limit_takes_the_first_rows():
 def test_a_gguf_file_is_evaluated_with_llama_cpp(tiny_qwen2_dir, tmp_path):
     from ecqa.cli import main
     from ecqa.export.convert import export
+    from ecqa.io import read_jsonl
+    from ecqa.pattern import PatternError, parse
+    from ecqa.words import question_words
 
     export(tiny_qwen2_dir, tmp_path / "export", "f32", ["Q8_0"], progress=False)
     gguf = next((tmp_path / "export").glob("*-Q8_0.gguf"))
@@ -67,4 +70,34 @@ def test_a_gguf_file_is_evaluated_with_llama_cpp(tiny_qwen2_dir, tmp_path):
     result = json.loads(report.read_text())
     assert result["meta"]["engine"] == "llama.cpp" and result["meta"]["questions"] == 6
     assert len(result["predictions"]["parse"]) == 6
+    # under the served grammar: every answer valid, names from the question, a report beside the plain one
+    assert main(["eval", "--model", str(gguf), "--limit", "6", "--threads", "1", "--quiet", "--grammar", "question"]) == 0
+    constrained = json.loads((gguf.with_suffix(".eval") / "regression.question" / "eval.json").read_text())
+    assert constrained["meta"]["engine"] == "llama.cpp, grammar question"
+    rows = {r["id"]: r for r in read_jsonl(REGRESSION)}
+    for qid, text in constrained["predictions"]["parse"].items():
+        try:  # a random model rambles: a pattern the token limit cut off is a valid beginning
+            p = parse(text)
+        except PatternError as e:
+            assert e.incomplete, (text, e.message)
+            continue
+        used = {w for s in p.steps for phrase in (s.name, *s.qualifiers) for w in phrase.split()}
+        assert used <= question_words(rows[qid]["question"], is_known=lambda w: True), (rows[qid]["question"], text)
+    assert set(constrained["predictions"]["perception"].values()) <= {"remote", "close"}
     assert main(["eval", "--model", str(tmp_path / "missing.gguf"), "--limit", "1"]) == 2
+    assert main(["eval", "--model", str(tiny_qwen2_dir), "--limit", "1", "--grammar", "question"]) == 2
+
+
+@pytest.mark.slow
+@pytest.mark.llama
+def test_the_grammar_benchmark_compares_three_decodings(tiny_chat_gguf, tmp_path):
+    from ecqa.eval.grammars import format_table, main
+
+    out = tmp_path / "grammar.json"
+    assert main(["--model", str(tiny_chat_gguf), "--limit", "4", "--threads", "1", "--out", str(out)]) == 0
+    result = json.loads(out.read_text())
+    assert list(result["rows"]) == ["none", "free", "question"] and result["questions"] == 4
+    none = result["rows"]["none"]
+    assert none["fixed"] == none["broken"] == 0  # the baseline against itself
+    assert all(set(r["by_split"]) == {"test"} for r in result["rows"].values())
+    assert "| question |" in format_table(result)

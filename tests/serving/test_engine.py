@@ -86,24 +86,52 @@ def test_a_lora_adapter_is_applied(engine, tiny_chat_gguf, tmp_path):
 
 def test_greedy_grammar_matches_llamas_grammar_sampler(tiny_chat_gguf):
     """Our loop with GreedyGrammar (best-first checks) writes exactly what llama-cpp-python's own
-    completion writes under llama.cpp's grammar sampler, token for token."""
-    from llama_cpp import Llama, LlamaGrammar
+    completion writes under llama.cpp's grammar sampler, token for token, with the question's
+    own grammar (the default) and with the free one."""
+    from llama_cpp import Llama
 
-    from ecqa.pattern import gbnf
-
-    ours = _engine(tiny_chat_gguf, "max_tokens=24", "prompt_lookup=false")
     reference = Llama(model_path=str(tiny_chat_gguf), n_ctx=512, n_threads=1, n_threads_batch=1, verbose=False)
-    grammar = LlamaGrammar.from_string(gbnf(), verbose=False)
+    for names in ("question", "free"):
+        ours = _engine(tiny_chat_gguf, "max_tokens=24", "prompt_lookup=false", f"names={names}")
+        try:
+            _same_as_the_grammar_sampler(ours, reference, names)
+        finally:
+            ours.close()
+    reference.close()
+
+
+def _same_as_the_grammar_sampler(ours, reference, names):
+    from llama_cpp import LlamaGrammar
+
+    from ecqa.decoding import parse_grammar
+
+    for q in QUESTIONS:
+        grammar = LlamaGrammar.from_string(parse_grammar(q, names, ours.known_words), verbose=False)
+        got = ours.complete("parse", parse_messages(q), time.monotonic() + 30)
+        want = reference.create_completion(ours.prompt_tokens(parse_messages(q)), max_tokens=24, temperature=0.0,
+                                           top_k=1, top_p=1.0, min_p=0.0, repeat_penalty=1.0, grammar=grammar,
+                                           stop=["<|im_end|>"])["choices"][0]
+        assert (got.text, got.finish_reason) == (want["text"].strip(), want["finish_reason"]), (names, q)
+
+
+def test_names_come_from_the_question(engine):
+    """Under the default grammar a pattern's names and qualifiers are words of its question
+    (ecqa.words), even from a random model; with names=free they need not be."""
+    from ecqa.words import question_words
+
+    free = _engine(engine.settings.model, "max_tokens=24", "names=free")
     try:
+        foreign = 0
         for q in QUESTIONS:
-            got = ours.complete("parse", parse_messages(q), time.monotonic() + 30)
-            want = reference.create_completion(ours.prompt_tokens(parse_messages(q)), max_tokens=24, temperature=0.0,
-                                               top_k=1, top_p=1.0, min_p=0.0, repeat_penalty=1.0, grammar=grammar,
-                                               stop=["<|im_end|>"])["choices"][0]
-            assert (got.text, got.finish_reason) == (want["text"].strip(), want["finish_reason"]), q
+            allowed = question_words(q, is_known=engine.known_words.__contains__)
+            p = parse_question(engine, q, time.monotonic() + 30).pattern
+            used = {w for s in p.steps for phrase in (s.name, *s.qualifiers) for w in phrase.split()}
+            assert used <= allowed or not allowed, (q, p.to_text())
+            pf = parse_question(free, q, time.monotonic() + 30).pattern
+            foreign += not {w for s in pf.steps for w in s.name.split()} <= allowed
+        assert foreign, "the random model never strays: the test cannot tell the grammars apart"
     finally:
-        ours.close()
-        reference.close()
+        free.close()
 
 
 def test_speculative_decoding_writes_the_plain_greedy_output(engine, tiny_chat_gguf):

@@ -1,0 +1,159 @@
+"""The words a pattern may use for a given question (PATTERNS.md rules 3-5).
+
+A pattern names only what the question mentions, in the question's own words: its names and
+qualifiers are words of the question, plurals made singular, obvious misspellings corrected
+(rule 4). :func:`question_words` computes that set, and ``ecqa.pattern.gbnf(words)`` turns it
+into a per-request grammar, so the served model cannot write a word the question does not
+support ("plant" for "houseplant", "stove" for "stovetop", "blanket" for "basket"). Attribute
+names stay free: "Is the door open?" asks for ``A state``, a word the question does not say.
+
+    question_words("How many sinnks do we have in the kitchen?")
+    # {'how', 'many', 'sink', 'sinks', 'do', 'we', 'have', 'in', 'the', 'kitchen'} with is_known
+
+Our reading of "obvious misspelling" (also in docs/patterns.md): a word of four or more letters
+that is not in the lexicon (its nouns, poses and attribute values, ``ecqa/datagen/lexicon.yaml``),
+nor the plural of a word that is, and that is one edit (a dropped, added, changed or swapped
+letter) from a lexicon word. Its corrections join the allowed words. The word itself stays
+allowed too when it is a real word (``is_known``: the engine's tokenizer holds it whole; a BPE
+vocabulary keeps frequent words as one token: "lamb", "selves" and "many" are, "sinnks" and
+"claendars" are not), so a real word the lexicon lacks is never forced into one it has; a
+non-word is replaced. Without ``is_known`` every such word is replaced. Words that are not
+one edit from the lexicon stay as said, and questions about things the lexicon has never heard
+of still parse.
+"""
+
+from __future__ import annotations
+
+import functools
+import re
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass
+
+_WORD = re.compile(r"[a-z0-9][a-z0-9'-]*")  # a pattern word (ecqa.pattern's WORD_FIRST / WORD_REST)
+MIN_CORRECTED = 4  # shorter words have too many one-edit neighbours to call any of them obvious
+
+
+@dataclass(frozen=True)
+class Vocabulary:
+    """Known words: what a misspelling is corrected to, and the irregular plurals."""
+
+    words: frozenset[str]
+    singular: dict[str, str]  # plural word -> singular word, where the lexicon says so
+
+    @classmethod
+    def from_lexicon(cls, lexicon) -> Vocabulary:
+        words, singular = set(), {}
+        for group in (lexicon.floors, lexicon.rooms, lexicon.parts, lexicon.big, lexicon.items, lexicon.beings):
+            for kind in group.values():
+                for noun in kind.nouns:
+                    words.update(noun.singular.split())
+                    words.update(noun.plural.split())
+                    for one, many in zip(noun.singular.split(), noun.plural.split()):
+                        if one != many:
+                            singular[many] = one
+                for values in getattr(kind, "attributes", {}).values():
+                    for value in values:
+                        words.update(value.split())
+                for pose in getattr(kind, "poses", {}):  # people and pets: sitting, lying, ...
+                    words.update(pose.split())
+        for pool in lexicon.values.values():
+            for value in pool:
+                words.update(value.split())
+        return cls(frozenset(words), singular)
+
+    @functools.cached_property
+    def _by_deletion(self) -> dict[str, frozenset[str]]:
+        """Every known word under itself and under each of its one-letter deletions."""
+        index: dict[str, set[str]] = {}
+        for w in self.words:
+            for key in {w, *_deletions(w)}:
+                index.setdefault(key, set()).add(w)
+        return {k: frozenset(v) for k, v in index.items()}
+
+    def known(self, word: str) -> bool:
+        """In the lexicon, itself or as the plural of a lexicon word."""
+        return word in self.words or any(s in self.words for s in self.singular_forms(word))
+
+    def corrections(self, word: str) -> frozenset[str]:
+        """Lexicon words one edit from ``word``; none if ``word`` is short or :meth:`known`."""
+        if len(word) < MIN_CORRECTED or self.known(word):
+            return frozenset()
+        near = set()
+        for key in {word, *_deletions(word)}:  # one deletion from either side covers all four edits
+            near.update(self._by_deletion.get(key, ()))
+        return frozenset(w for w in near if _one_edit(w, word))
+
+    def singular_forms(self, word: str) -> set[str]:
+        """What ``word`` may be the plural (or possessive) of: the lexicon's irregular plurals
+        and the regular English endings. Over-generation is harmless: the set only allows."""
+        out = set()
+        if word.endswith("'s") and len(word) > 2:  # a possessive: the owner, and its singular ("people's")
+            owner = word[:-2]
+            return {owner} | self.singular_forms(owner)
+        if word in self.singular:
+            out.add(self.singular[word])
+        if word.endswith("s") and len(word) > 2:
+            out.add(word[:-1])
+            if word.endswith("es"):
+                out.add(word[:-2])
+            if word.endswith("ies"):
+                out.add(word[:-3] + "y")
+            if word.endswith("ves"):
+                out.update((word[:-3] + "f", word[:-3] + "fe"))
+        return out
+
+
+@functools.lru_cache(maxsize=1)
+def default_vocabulary() -> Vocabulary:
+    from ecqa.datagen.lexicon import load_lexicon
+
+    return Vocabulary.from_lexicon(load_lexicon())
+
+
+def question_words(question: str, vocabulary: Vocabulary | None = None,
+                   is_known: Callable[[str], bool] | None = None) -> frozenset[str]:
+    """The words a pattern for ``question`` may use in its names and qualifiers: the question's
+    words and their singular forms, with each obvious misspelling replaced by its corrections
+    (and their singular forms). Empty when the question has no word a pattern can hold.
+    ``is_known(word)``: true for real words beyond the lexicon (see the module docstring)."""
+    vocab = vocabulary or default_vocabulary()
+    said = set(_WORD.findall(question.lower()))
+    said |= {w.strip("'-") for w in said} - {""}
+    out: set[str] = set()
+    for word in said:
+        fixes = vocab.corrections(word)
+        # a real word the lexicon lacks ("selves", "lamb") may be meant as said: keep it beside
+        # the corrections; a non-word ("sinnks") is replaced by them
+        if fixes and is_known is not None and any(map(is_known, (word, *vocab.singular_forms(word)))):
+            fixes |= {word}
+        for w in fixes or (word,):
+            out.add(w)
+            out |= vocab.singular_forms(w)
+    return frozenset(w for w in out if _WORD.fullmatch(w))
+
+
+def whole_words(tokens: Iterable[str]) -> frozenset[str]:
+    """The lowercase words a tokenizer holds as one token after a space: its pieces that start
+    with GPT-2's byte-level space ("Ġ") or SentencePiece's ("▁")."""
+    out = set()
+    for piece in tokens:
+        if piece[:1] in ("\u0120", "\u2581") and _WORD.fullmatch(piece[1:]):
+            out.add(piece[1:])
+    return frozenset(out)
+
+
+def _deletions(word: str) -> set[str]:
+    return {word[:i] + word[i + 1:] for i in range(len(word))}
+
+
+def _one_edit(a: str, b: str) -> bool:
+    """Damerau-Levenshtein distance exactly 1: one letter dropped, added, changed, or two
+    neighbours swapped."""
+    if a == b or abs(len(a) - len(b)) > 1:
+        return False
+    if len(a) == len(b):
+        diff = [i for i in range(len(a)) if a[i] != b[i]]
+        return len(diff) == 1 or (len(diff) == 2 and diff[1] == diff[0] + 1
+                                  and a[diff[0]] == b[diff[1]] and a[diff[1]] == b[diff[0]])
+    short, long_ = (a, b) if len(a) < len(b) else (b, a)
+    return any(long_[:i] + long_[i + 1:] == short for i in range(len(long_)))

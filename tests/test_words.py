@@ -1,0 +1,153 @@
+"""The words a pattern may use for its question (ecqa.words) and the grammars built on them."""
+
+from __future__ import annotations
+
+import json
+import re
+from pathlib import Path
+
+import pytest
+
+from ecqa.io import read_jsonl
+from ecqa.pattern import gbnf, is_valid, parse, regex
+from ecqa.words import Vocabulary, default_vocabulary, question_words, whole_words
+
+REGRESSION = Path("data/eval/regression.jsonl")
+
+
+def _pattern_words(text: str) -> set[str]:
+    p = parse(text)
+    return {w for s in p.steps for phrase in (s.name, *s.qualifiers) for w in phrase.split()}
+
+
+def test_every_gold_pattern_of_the_regression_set_is_allowed():
+    """The constraint must never rule out the right answer: every name and qualifier word of
+    every gold pattern is in its question's set, with and without a tokenizer's real words."""
+    known = {"many", "have", "selves", "gren"}.__contains__  # "gren" a tokenizer piece, "green" meant
+    for row in read_jsonl(REGRESSION):
+        for is_known in (None, known):
+            missing = _pattern_words(row["pattern"]) - question_words(row["question"], is_known=is_known)
+            assert not missing, (row["question"], row["pattern"], missing)
+
+
+@pytest.mark.slow
+def test_every_gold_pattern_of_the_dataset_is_allowed(dataset_dir):
+    """Over the whole default dataset, only a typo that lands on another lexicon word ("back"
+    for "black": not a misspelling by our reading) can leave a gold word out."""
+    n = bad = 0
+    for split in ("train", "test", "test_unseen_phrasing", "test_unseen_vocab"):
+        for row in read_jsonl(dataset_dir / f"{split}.jsonl"):
+            n += 1
+            missing = _pattern_words(row["pattern"]) - question_words(row["question"])
+            if missing:
+                bad += 1
+                assert all(w in default_vocabulary().words for w in missing), (row["question"], missing)
+    assert n > 20000 and bad <= 5, (n, bad)
+
+
+def test_misspellings_are_replaced_and_real_words_kept():
+    q = "How many sinnks do we have in the kitchen?"
+    words = question_words(q)
+    assert {"sink", "kitchen", "in", "the"} <= words and not {"sinnks", "sinnk"} & words
+    # plural of a typo: the correction's singular joins ("claendars" -> "calendars" -> "calendar")
+    assert {"calendar", "calendars"} <= question_words("How many claendars are on the wall?")
+    # a real word the lexicon lacks stays beside its correction when the tokenizer knows it
+    assert {"lamb", "lamp"} <= question_words("What color is the lamb?", is_known={"lamb"}.__contains__)
+    assert "lamb" not in question_words("What color is the lamb?")  # no tokenizer: replaced
+    # words far from the lexicon stay as said: a new kind of thing still parses
+    assert {"theremin", "xylophone"} <= question_words("Is the theremin next to the xylophone?")
+
+
+def test_plurals_possessives_and_casing():
+    words = question_words("WHERE ARE THE PEOPLE'S SHELVES? Are the stairs, scissors and sofas clean",
+                           is_known={"where"}.__contains__)
+    assert {"people", "person", "shelves", "shelf", "stairs", "scissors", "sofa", "where"} <= words
+    assert "people's" in words and all(re.fullmatch(r"[a-z0-9][a-z0-9'-]*", w) for w in words)
+    assert question_words("¿¡ 🙂 \x01 ???") == frozenset()
+
+
+def test_whole_words_reads_both_space_markers():
+    assert whole_words(["\u0120many", "\u2581sofa", "many", "\u0120Many", "\u0120", "\u0120t-shirt", "\u0120a b"]) \
+        == {"many", "sofa", "t-shirt"}
+
+
+def test_vocabulary_comes_from_the_lexicon():
+    v = default_vocabulary()
+    assert {"sofa", "couch", "shelves", "green", "sitting", "basement"} <= v.words
+    assert v.singular["shelves"] == "shelf" and v.singular["people"] == "person"
+    assert v.corrections("sofa") == frozenset() and v.corrections("sfoa") == {"sofa"}
+    assert v.corrections("cat") == frozenset()  # too short to call anything an obvious misspelling
+    tiny = Vocabulary(frozenset({"vase"}), {})
+    assert tiny.corrections("vasse") == {"vase"} and tiny.corrections("vases") == frozenset()
+
+
+def test_the_regex_allows_only_the_questions_words():
+    for row in list(read_jsonl(REGRESSION))[:200]:
+        words = question_words(row["question"])
+        rx = re.compile(regex(words))
+        assert rx.fullmatch(row["pattern"]), row
+        foreign = "zzyzx"
+        assert foreign not in words
+        p = parse(row["pattern"])
+        bad = row["pattern"].replace(f"V{p.steps[0].level} {p.steps[0].name}", f"V{p.steps[0].level} {foreign}", 1)
+        assert is_valid(bad) and not rx.fullmatch(bad), bad
+        assert re.compile(regex()).fullmatch(bad)  # the free grammar takes any word
+
+
+def test_gbnf_with_words_lists_them_and_falls_back_when_none():
+    g = gbnf({"sofa", "living", "room"})
+    assert 'saidword ::= "living" | "room" | "sofa"' in g and '"A " name' in g
+    assert gbnf(set()) == gbnf() and "saidword" not in gbnf()
+    with pytest.raises(ValueError, match="not a pattern word"):
+        gbnf({"two words"})
+    with pytest.raises(ValueError, match="not a pattern word"):
+        gbnf({"Sofa"})
+
+
+def _accepts(vocab, grammar: str, token_ids: list[int]) -> bool:
+    """Whether llama.cpp's grammar sampler allows ``token_ids`` one after the other."""
+    import math
+
+    import llama_cpp as lc
+
+    smpl = lc.llama_sampler_init_grammar(vocab, grammar.encode(), b"root")
+    one = (lc.llama_token_data * 1)()
+    try:
+        for t in token_ids:
+            one[0].id, one[0].logit, one[0].p = t, 1.0, 0.0
+            arr = lc.llama_token_data_array(data=one, size=1, selected=-1, sorted=False)
+            lc.llama_sampler_apply(smpl, arr)
+            if one[0].logit == -math.inf:
+                return False
+            lc.llama_sampler_accept(smpl, t)
+        return True
+    finally:
+        lc.llama_sampler_free(smpl)
+
+
+@pytest.mark.llama
+def test_llama_cpp_takes_the_gold_and_refuses_a_foreign_name(tiny_random_gguf):
+    """The GBNF under the real llama.cpp grammar engine, on the real Qwen2 tokenizer: each gold
+    pattern is allowed token by token under its question's grammar; the same pattern with the
+    model's favourite wrong name ("plant" for "houseplant", "stove" for "stovetop") is not."""
+    from llama_cpp import Llama
+
+    llm = Llama(str(tiny_random_gguf), vocab_only=True, verbose=False)
+    vocab = llm._model.vocab
+
+    def ids(text):
+        return llm.tokenize(text.encode(), add_bos=False, special=False)
+
+    rows = [json.loads(line) for line in REGRESSION.read_text().splitlines()][::12]
+    for row in rows:
+        assert _accepts(vocab, gbnf(question_words(row["question"])), ids(row["pattern"])), row
+    cases = [("Is the medium houseplant in the living room dry?", "V2 living room > V4 houseplant (medium) > A state",
+              "V2 living room > V4 plant (medium) > A state"),
+             ("Is the knob on the stovetop made of glass?", "V3 stovetop > V3 knob > A material",
+              "V3 stove > V3 knob > A material"),
+             ("How many sinnks do we have in the kitchen?", "V2 kitchen > V3 sink > A count",
+              "V2 kitchen > V3 sinnk > A count")]
+    for question, gold, wrong in cases:
+        g = gbnf(question_words(question))
+        assert _accepts(vocab, g, ids(gold)) and not _accepts(vocab, g, ids(wrong)), question
+        assert _accepts(vocab, gbnf(), ids(wrong))  # the free grammar would have let it through
