@@ -93,18 +93,24 @@ def tokenizer_words(llm) -> frozenset[str]:
     return whole_words(model.token_get_text(i) for i in range(llm.n_vocab()))
 
 
-def parse_grammar(question: str, names: str, known: frozenset[str] = frozenset()) -> str:
-    """The GBNF that constrains the answer to ``question``. ``names``: "question" (names and
-    qualifiers from the question's words, ``ecqa.words.question_words``; the served default)
-    or "free" (any words: the grammar of PATTERNS.md alone)."""
-    from ecqa.pattern import gbnf
+def parse_words(question: str, names: str, known: frozenset[str] = frozenset()) -> frozenset[str] | None:
+    """The words the answer to ``question`` may use in names and qualifiers. ``names``:
+    "question" (``ecqa.words.question_words``, with ``known`` as the real words; the served
+    default) or "free" (None: any words, the grammar of PATTERNS.md alone)."""
     from ecqa.words import question_words
 
     if names == "free":
-        return gbnf()
+        return None
     if names != "question":
         raise ValueError(f"names: {names!r}; one of question, free")
-    return gbnf(question_words(question, is_known=known.__contains__ if known else None))
+    return question_words(question, is_known=known.__contains__ if known else None)
+
+
+def parse_grammar(question: str, names: str, known: frozenset[str] = frozenset()) -> str:
+    """The GBNF that constrains the answer to ``question`` (see :func:`parse_words`)."""
+    from ecqa.pattern import gbnf
+
+    return gbnf(parse_words(question, names, known))
 
 
 class Greedy:

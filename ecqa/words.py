@@ -132,6 +132,12 @@ def question_words(question: str, vocabulary: Vocabulary | None = None,
     return frozenset(w for w in out if _WORD.fullmatch(w))
 
 
+def pattern_words(pattern) -> set[str]:
+    """The words of an ``ecqa.pattern.Pattern``'s node names and qualifiers: what its question's
+    :func:`question_words` must hold."""
+    return {w for step in pattern.steps for phrase in (step.name, *step.qualifiers) for w in phrase.split()}
+
+
 def whole_words(tokens: Iterable[str]) -> frozenset[str]:
     """The lowercase words a tokenizer holds as one token after a space: its pieces that start
     with GPT-2's byte-level space ("Ġ") or SentencePiece's ("▁")."""

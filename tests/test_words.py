@@ -10,14 +10,13 @@ import pytest
 
 from ecqa.io import read_jsonl
 from ecqa.pattern import gbnf, is_valid, parse, regex
-from ecqa.words import Vocabulary, default_vocabulary, question_words, whole_words
+from ecqa.words import Vocabulary, default_vocabulary, pattern_words, question_words, whole_words
 
 REGRESSION = Path("data/eval/regression.jsonl")
 
 
 def _pattern_words(text: str) -> set[str]:
-    p = parse(text)
-    return {w for s in p.steps for phrase in (s.name, *s.qualifiers) for w in phrase.split()}
+    return pattern_words(parse(text))
 
 
 def test_every_gold_pattern_of_the_regression_set_is_allowed():

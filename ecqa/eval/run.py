@@ -136,15 +136,14 @@ def run_eval(model: str | Path, data: str | Path, out: str | Path | None = None,
     ``lora``: a GGUF LoRA adapter applied on top of a GGUF ``model`` (``ecqa export`` of a run).
     ``grammar`` (GGUF only): "none" measures the model alone; "question" the served decoding
     (``ecqa.eval.gguf``); its report goes to ``DATA.GRAMMAR`` beside the plain one."""
+    from ecqa.config import ConfigError  # a wrong combination of arguments: the CLI prints it, no traceback
     from ecqa.eval.report import write_report
 
     parse_rows, perc_rows, source = load_rows(data, limit)
     model = Path(model)
-    from ecqa.config import ConfigError  # a wrong combination of arguments: the CLI prints it, no traceback
-
     if lora is not None and model.suffix != ".gguf":
         raise ConfigError(f"--lora applies a GGUF adapter to a GGUF model, not to {model}: "
-                         "evaluate the run directory for base + adapter under transformers")
+                          "evaluate the run directory for base + adapter under transformers")
     if grammar != "none" and model.suffix != ".gguf":
         raise ConfigError(f"--grammar {grammar} constrains llama.cpp decoding: evaluate a GGUF (ecqa export), not {model}")
     if model.suffix == ".gguf":

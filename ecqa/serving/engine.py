@@ -31,6 +31,7 @@ from ecqa.decoding import (
     end_of_generation,
     greedy_decode,
     parse_grammar,
+    parse_words,
     perceive_gbnf,
     tokenizer_words,
 )
@@ -38,7 +39,7 @@ from ecqa.eval.gguf import LlamaCppGenerator, _compile
 from ecqa.pattern import Attribute, Pattern, PatternError, parse, regex
 from ecqa.prompts import PERCEPTION_CLASSES, parse_messages, perceive_messages
 from ecqa.serving.settings import ServeSettings
-from ecqa.words import question_words, whole_words
+from ecqa.words import whole_words
 
 Task = Literal["parse", "perceive"]
 PERCEIVE_GBNF = perceive_gbnf()
@@ -225,9 +226,8 @@ class OpenAIEngine:
             body["grammar"] = parse_grammar(messages[-1]["content"], names, self.known_words) \
                 if task == "parse" else PERCEIVE_GBNF
         elif constraint == "guided_regex":
-            words = question_words(messages[-1]["content"], is_known=self.known_words.__contains__) \
-                if names == "question" else None
-            body["guided_regex"] = regex(words) if task == "parse" else "|".join(PERCEPTION_CLASSES)
+            body["guided_regex"] = regex(parse_words(messages[-1]["content"], names, self.known_words)) \
+                if task == "parse" else "|".join(PERCEPTION_CLASSES)
         remaining = deadline - time.monotonic()
         if remaining <= 0:
             raise DeadlineExceeded("the deadline passed before the upstream call")
