@@ -7,8 +7,10 @@ Both runs train the same LoRA adapter (same rank, targets, learning rate, batch 
 the same examples, and both count only non-padding tokens. What differs is what ecqa does:
   baseline  every example padded to the longest one in the data, random batches, the model's
             own loss (logits for every position, prompt positions masked);
-  ecqa      batches of similar length padded to their own longest (group_by_length), and only
-            the answer positions go through the output layer (AnswerLossTrainer).
+  ecqa      batches of similar length padded to their own longest (group_by_length), only the
+            answer positions go through the output layer (AnswerLossTrainer), and the prompt's
+            shared opening (template + instruction) runs once per batch (train.share_prefix);
+            a third row turns that last one off, to show what it adds.
 Prints a table and writes benchmarks/results/train_throughput.json.
 """
 
@@ -70,7 +72,7 @@ def run_baseline(model_dir: Path, examples: list[dict], args) -> dict:
             "padded_width": width, "train_loss": round(result.training_loss, 4)}
 
 
-def run_ecqa(model_dir: Path, data_dir: Path, n: int, args) -> dict:
+def run_ecqa(model_dir: Path, data_dir: Path, n: int, args, share_prefix: bool = True) -> dict:
     from ecqa.config import from_dict
     from ecqa.training.train import TrainConfig, train
 
@@ -80,10 +82,12 @@ def run_ecqa(model_dir: Path, data_dir: Path, n: int, args) -> dict:
             "data": {"dir": str(data_dir), "parse_examples": n, "perceive_examples": n // 8},
             "lora": {"r": args.r, "alpha": 2 * args.r},
             "train": {"output_dir": f"{out}/run", "max_steps": args.steps, "batch_size": args.batch_size,
-                      "lr": 1e-3, "save_steps": 10_000, "logging_steps": 10, "threads": args.threads}})
+                      "lr": 1e-3, "save_steps": 10_000, "logging_steps": 10, "threads": args.threads,
+                      "share_prefix": share_prefix}})
         run = train(cfg, progress=False)
         summary = json.loads((run / "train.json").read_text())
-    return {"name": "ecqa: length-grouped batches, answer-only output layer",
+    name = "ecqa: grouped, answer-only head, shared prefix" if share_prefix else "ecqa without the shared prefix"
+    return {"name": name,
             "seconds": summary["seconds_this_session"], "tokens_non_padding": summary["tokens_non_padding"],
             "tokens_per_second": summary["tokens_per_second"], "train_loss": round(summary["train_loss"], 4)}
 
@@ -108,14 +112,16 @@ def main(argv=None) -> int:
     examples = _examples(data_dir, args.examples, 0)
     base = run_baseline(model_dir, examples, args)
     ours = run_ecqa(model_dir, data_dir, args.examples, args)
+    unshared = run_ecqa(model_dir, data_dir, args.examples, args, share_prefix=False)
     ratio = ours["tokens_per_second"] / base["tokens_per_second"]
     result = {"model": str(model_dir), "steps": args.steps, "batch_size": args.batch_size, "lora_r": args.r,
               "machine": f"{platform.processor() or platform.machine()}, {torch.get_num_threads()} threads",
-              "torch": torch.__version__, "runs": [base, ours], "speedup": round(ratio, 2)}
+              "torch": torch.__version__, "runs": [base, ours, unshared], "speedup": round(ratio, 2),
+              "shared_prefix_gain": round(ours["tokens_per_second"] / unshared["tokens_per_second"], 2)}
     print(f"\n{'run':<58} {'tokens/s':>9} {'tokens':>8} {'seconds':>8}")
-    for r in (base, ours):
+    for r in (base, ours, unshared):
         print(f"{r['name']:<58} {r['tokens_per_second']:>9.1f} {r['tokens_non_padding']:>8} {r['seconds']:>8.1f}")
-    print(f"speedup (non-padding tokens/s): {ratio:.2f}x")
+    print(f"speedup (non-padding tokens/s): {ratio:.2f}x; the shared prefix alone: {result['shared_prefix_gain']:.2f}x")
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     from ecqa.io import atomic_write_text

@@ -77,6 +77,7 @@ class TrainSection:
     weight_decay: float = 0.0
     max_length: int = 256            # no question comes near it; guards against bad data
     group_by_length: bool = True     # batches of similar length: little padding, no wasted work
+    share_prefix: bool = True        # the prompt's shared opening runs once per batch (single process or DDP, no checkpointing)
     gradient_checkpointing: bool = False
     logging_steps: int = 10
     save_steps: int = 100
@@ -117,7 +118,7 @@ def last_checkpoint(run: Path) -> Path | None:
 
 
 # How a run is executed, not what it computes: a resumed run may change these.
-RUNTIME_KEYS = ("threads", "keep_freed_memory", "report_to")
+RUNTIME_KEYS = ("threads", "keep_freed_memory", "share_prefix", "report_to")
 
 
 def _identity(cfg: dict) -> dict:
@@ -308,6 +309,25 @@ def keep_freed_memory() -> bool:
                 mallopt(M_TOP_PAD, 64 << 20)])        # grow it in 64 MB steps
 
 
+def shared_prefix_length(input_ids, attention_mask, labels, position_ids=None, minimum: int = 4) -> int:
+    """How many leading positions of a batch can run once for all its rows: the tokens (and
+    their positions) are the same in every row and attended, and neither they nor the token
+    after them is a label (the last prefix position predicts that token, and its hidden state
+    stays in the prefix pass). 0 when the batch has one row (packed data) or the prefix is
+    under ``minimum`` tokens (left padding, mixed prompts)."""
+    if input_ids.shape[0] < 2 or input_ids.shape[1] < 2:
+        return 0
+    same = (input_ids == input_ids[:1]).all(0)
+    if attention_mask is not None:
+        same &= attention_mask.bool().all(0)
+    if position_ids is not None:
+        same &= (position_ids == position_ids[:1]).all(0)
+    n_same = int(same.long().cumprod(0).sum())
+    n_unlabelled = int((labels == -100).all(0).long().cumprod(0).sum())
+    n = min(n_same, n_unlabelled - 1, input_ids.shape[1] - 1)
+    return n if n >= minimum else 0
+
+
 def _answer_loss_trainer():
     """SFTTrainer whose loss projects only the answer positions through the output layer.
 
@@ -316,6 +336,12 @@ def _answer_loss_trainer():
     models (measured: about 4 s of a 4.4 s step on tiny-qwen2). Here the backbone runs through
     the (possibly DDP-wrapped) model as usual, a forward hook keeps its last hidden state, and
     only the positions whose next token is a label go through the output layer.
+
+    The prompt opens the same way in every example of a task (template + fixed instruction: 16
+    of a parse example's ~45 tokens, 24 of a perception pair's ~36), so that shared prefix runs
+    once per batch, not once per row: one row's pass fills a KV cache, repeated over the batch,
+    and the rows go on from it. Gradients flow back through the cache into the prefix's one pass,
+    so the loss and its gradient are those of the full batch (a test checks it).
     """
     import torch
     import torch.nn.functional as F
@@ -324,6 +350,8 @@ def _answer_loss_trainer():
     LengthBatches = _length_batches_class()
 
     class AnswerLossTrainer(SFTTrainer):
+        share_prefix = True  # train() turns it off where it cannot work (checkpointing, FSDP, DeepSpeed)
+
         def _get_train_sampler(self, train_dataset=None):
             if self.args.train_sampling_strategy != "group_by_length":
                 return super()._get_train_sampler(train_dataset)
@@ -334,15 +362,27 @@ def _answer_loss_trainer():
         def compute_loss(self, model, inputs, return_outputs=False, num_items_in_batch=None):
             inner = self.accelerator.unwrap_model(model)
             inner = inner.get_base_model() if hasattr(inner, "get_base_model") else inner
+            ids, attention, positions = inputs["input_ids"], inputs.get("attention_mask"), inputs.get("position_ids")
+            cut, cache = 0, None
+            if self.share_prefix:
+                cut = shared_prefix_length(ids, attention, inputs["labels"], positions)
+            if cut:
+                # Through the unwrapped model: a DDP forward broadcasts buffers, a collective that
+                # every process must call equally often, and another process's batch may share
+                # nothing. Its gradients still reach DDP, summed with the rows' before each
+                # parameter's gradient hook fires. logits_to_keep=1: the head runs on one position.
+                cache = inner(input_ids=ids[:1, :cut], position_ids=None if positions is None else positions[:1, :cut],
+                              use_cache=True, logits_to_keep=1).cache
+                cache.batch_repeat_interleave(ids.shape[0])
             captured = []
             hook = inner.get_decoder().register_forward_hook(lambda mod, args, out: captured.append(out[0]))
             try:
-                # logits_to_keep=1: the model's own head runs on one position only
-                model(input_ids=inputs["input_ids"], attention_mask=inputs.get("attention_mask"),
-                      position_ids=inputs.get("position_ids"), use_cache=False, logits_to_keep=1)
+                model(input_ids=ids[:, cut:], attention_mask=attention,
+                      position_ids=None if positions is None else positions[:, cut:],
+                      cache=cache, use_cache=cache is not None, logits_to_keep=1)
             finally:
                 hook.remove()
-            labels = inputs["labels"][:, 1:]
+            labels = inputs["labels"][:, cut + 1:]
             mask = labels != -100
             hidden = captured[0][:, :-1][mask]
             logits = inner.get_output_embeddings()(hidden).float()
@@ -445,6 +485,10 @@ def train(cfg: TrainConfig, force: bool = False, progress: bool = True) -> Path:
     log = _trainer_callback()(run)
     trainer = _answer_loss_trainer()(model=model, args=args, train_dataset=train_ds, eval_dataset=val_ds,
                          processing_class=tokenizer, peft_config=peft_config, callbacks=[log])
+    # Checkpointed layers drop the KV cache, and FSDP and DeepSpeed gather sharded weights in
+    # their own forward, which the prefix pass goes around.
+    trainer.share_prefix = (t.share_prefix and not t.gradient_checkpointing
+                            and not (trainer.is_fsdp_enabled or trainer.is_deepspeed_enabled))
     resume = last_checkpoint(run)
     if resume is not None and trainer.is_world_process_zero():
         print(f"resuming from {resume}")

@@ -255,3 +255,58 @@ print(resource.getrusage(resource.RUSAGE_SELF).ru_minflt - before)
         assert faults < pages_per_round // 10
     else:
         assert faults > 5 * pages_per_round  # the default this guards against
+
+
+def test_shared_prefix_length_stops_before_rows_differ_and_before_the_answer():
+    import torch
+
+    from ecqa.training.train import shared_prefix_length
+
+    ids = torch.tensor([[1, 2, 3, 4, 5, 6, 7, 8], [1, 2, 3, 4, 5, 9, 9, 0]])
+    attention = torch.tensor([[1] * 8, [1] * 7 + [0]])
+    labels = torch.tensor([[-100] * 6 + [7, 8], [-100] * 6 + [9, -100]])
+    assert shared_prefix_length(ids, attention, labels) == 5  # rows differ at position 5
+    early = labels.clone()
+    early[1, 5] = 9  # position 5 is a label: position 4 must predict it, so it stays with the rows
+    assert shared_prefix_length(ids, attention, early) == 4
+    assert shared_prefix_length(ids, attention, early, minimum=5) == 0
+    assert shared_prefix_length(ids[:1], attention[:1], labels[:1]) == 0  # one row: nothing to share
+    left = torch.tensor([[0, 1, 2, 3, 4, 5, 6, 7], [1, 2, 3, 4, 5, 6, 7, 8]])
+    assert shared_prefix_length(left, torch.tensor([[0] + [1] * 7, [1] * 8]), labels) == 0
+
+
+@pytest.mark.parametrize("task", ["parse", "perceive"])
+def test_shared_prefix_gives_the_loss_and_gradients_of_the_full_batch(tiny_qwen2_dir, dataset_dir, tmp_path, task):
+    """The prompt's common opening runs once per batch; the loss and every LoRA gradient must be
+    those of running each row in full."""
+    import torch
+    from datasets import Dataset
+    from peft import LoraConfig
+    from transformers import AutoTokenizer
+    from trl import SFTConfig
+
+    from ecqa.training.data import load_examples
+    from ecqa.training.train import ModelSection, _answer_loss_trainer, load_model, shared_prefix_length
+
+    examples = [e for e in load_examples(dataset_dir, "train", 40, 40, 0) if e["task"] == task][:6]
+    args = SFTConfig(output_dir=str(tmp_path), report_to="none", use_cpu=True, bf16=False, completion_only_loss=True)
+    trainer = _answer_loss_trainer()(
+        model=load_model(ModelSection(base=tiny_qwen2_dir)), args=args, processing_class=AutoTokenizer.from_pretrained(tiny_qwen2_dir),
+        train_dataset=Dataset.from_list([{k: e[k] for k in ("prompt", "completion")} for e in examples]),
+        peft_config=LoraConfig(r=8, lora_alpha=16, target_modules="all-linear", task_type="CAUSAL_LM", init_lora_weights=False))
+    batch = trainer.data_collator([trainer.train_dataset[i] for i in range(len(examples))])
+    cut = shared_prefix_length(batch["input_ids"], batch["attention_mask"], batch["labels"], batch.get("position_ids"))
+    assert cut >= 12  # the template and the task's instruction
+    results = []
+    for share in (False, True):
+        trainer.model.zero_grad()
+        trainer.share_prefix = share
+        loss = trainer.compute_loss(trainer.model, batch)
+        loss.backward()
+        grads = {n: p.grad.clone() for n, p in trainer.model.named_parameters() if p.requires_grad}
+        results.append((loss.item(), grads))
+    (full, g_full), (shared, g_shared) = results
+    assert shared == pytest.approx(full, rel=1e-5)
+    assert g_full.keys() == g_shared.keys() and len(g_full) > 0
+    for name in g_full:
+        torch.testing.assert_close(g_shared[name], g_full[name], rtol=1e-4, atol=1e-6, msg=name)
