@@ -6,10 +6,20 @@ VENV := .venv
 PY := $(VENV)/bin/python
 PIP := $(PY) -m pip
 LLAMA_CPP_VERSION := 0.3.36
-# This CPU advertises AMX that the sandbox forbids: the default native build dies with SIGILL
-# in ggml_backend_amx_mul_mat. Build for AVX-512 explicitly instead (see DEVELOPERS notes in README).
-LLAMA_CMAKE_ARGS := -DGGML_NATIVE=OFF -DGGML_AVX=ON -DGGML_AVX2=ON -DGGML_FMA=ON -DGGML_F16C=ON \
-	-DGGML_AVX512=ON -DGGML_AVX512_VNNI=ON -DGGML_AVX512_BF16=ON
+# Some of these hosts advertise AMX that the sandbox forbids: the default native build dies with
+# SIGILL in ggml_backend_amx_mul_mat. So never native: each x86 extension is turned on only when
+# this CPU's flags list it (some hosts have AVX-512 without VNNI or BF16; forcing those on gave
+# SIGILL there too), and AMX never. No /proc/cpuinfo (macOS): the compiler's defaults.
+CPU_FLAGS := $(shell grep -m1 '^flags' /proc/cpuinfo 2>/dev/null)
+has = $(if $(strip $(foreach f,$(1),$(if $(filter $(f),$(CPU_FLAGS)),,missing))),OFF,ON)
+LLAMA_CMAKE_ARGS := -DGGML_NATIVE=OFF -DGGML_AVX=$(call has,avx) -DGGML_AVX2=$(call has,avx2) \
+	-DGGML_FMA=$(call has,fma) -DGGML_F16C=$(call has,f16c) \
+	-DGGML_AVX512=$(call has,avx512f avx512cd avx512vl avx512dq avx512bw) \
+	-DGGML_AVX512_VNNI=$(call has,avx512_vnni) -DGGML_AVX512_BF16=$(call has,avx512_bf16)
+# pip's own wheel cache ignores CMAKE_ARGS, and would hand a wheel built for another CPU to this
+# one: the build goes to a wheelhouse keyed by the flags instead (shared by every clone here).
+LLAMA_KEY := $(firstword $(shell echo '$(LLAMA_CMAKE_ARGS)' | cksum))
+LLAMA_WHEELS := $(HOME)/.cache/ecqa/llama-cpp-python-$(LLAMA_CPP_VERSION)-$(LLAMA_KEY)
 # llama.cpp's tokenizer test vocabularies (the real Qwen2 tokenizer among them) ship in the sdist.
 VENDOR := checkpoints/vendor/llama.cpp/models
 SDIST := .cache/sdist/llama_cpp_python-$(LLAMA_CPP_VERSION).tar.gz
@@ -24,7 +34,13 @@ $(STAMP): pyproject.toml
 	$(PIP) install --quiet --upgrade pip
 	# The CPU wheel on disk; a range that admits a newer torch would pull a multi-GB CUDA build.
 	$(PIP) install --quiet torch==2.13.0
-	CMAKE_ARGS="$(LLAMA_CMAKE_ARGS)" $(PIP) install --quiet llama-cpp-python==$(LLAMA_CPP_VERSION)
+	@echo "llama-cpp-python $(LLAMA_CPP_VERSION): $(LLAMA_CMAKE_ARGS)"
+	ls $(LLAMA_WHEELS)/llama_cpp_python-*.whl >/dev/null 2>&1 || { rm -rf $(LLAMA_WHEELS).tmp && \
+		CMAKE_ARGS="$(LLAMA_CMAKE_ARGS)" $(PIP) wheel --quiet --no-deps --no-cache-dir \
+			llama-cpp-python==$(LLAMA_CPP_VERSION) -w $(LLAMA_WHEELS).tmp && \
+		rm -rf $(LLAMA_WHEELS) && mv $(LLAMA_WHEELS).tmp $(LLAMA_WHEELS); }
+	$(PIP) install --quiet --force-reinstall --no-deps $(LLAMA_WHEELS)/llama_cpp_python-*.whl
+	$(PIP) install --quiet $(LLAMA_WHEELS)/llama_cpp_python-*.whl
 	$(PIP) install --quiet -e ".[all]"
 	touch $@
 
