@@ -259,19 +259,10 @@ def _length_batches_class():
         a loss spike every 50 steps, perception at 75% on its own training pairs). Here the
         batches are cut the same way and then shuffled, so padding stays low and both tasks are
         spread over the whole run. Deterministic per (seed, epoch), which resuming relies on.
-
-        ``openings`` (one key per example) keeps examples that open alike together: within a
-        mega-batch they sort by opening first, then by length. With the task's instruction as the
-        opening, a batch holds one task and shares its whole prompt opening, which
-        ``train.share_prefix`` then runs once; sorted by length alone, parse questions and
-        perception pairs of the same length (35-41 tokens) met in 80 of the shipped config's 294
-        batches, and those shared only the template's first 3 tokens.
         """
 
-        def __init__(self, lengths: list[int], batch_size: int, seed: int, mega_batches: int = 50,
-                     openings: list | None = None):
+        def __init__(self, lengths: list[int], batch_size: int, seed: int, mega_batches: int = 50):
             self.lengths, self.batch_size, self.seed, self.mega = lengths, batch_size, seed, mega_batches
-            self.openings = openings if openings is not None else [()] * len(lengths)
             self.epoch = 0
 
         def set_epoch(self, epoch: int):
@@ -286,7 +277,7 @@ def _length_batches_class():
             size = self.mega * self.batch_size  # a multiple of the batch size: only the last batch is short
             batches = []
             for start in range(0, len(order), size):
-                chunk = sorted(order[start:start + size], key=lambda i: (self.openings[i], -self.lengths[i]))
+                chunk = sorted(order[start:start + size], key=lambda i: -self.lengths[i])
                 batches += [chunk[i:i + self.batch_size] for i in range(0, len(chunk), self.batch_size)]
             tail = [batches.pop()] if len(batches[-1]) < self.batch_size else []
             for b in torch.randperm(len(batches), generator=g).tolist() + [len(batches)] * len(tail):
@@ -365,12 +356,8 @@ def _answer_loss_trainer():
             if self.args.train_sampling_strategy != "group_by_length":
                 return super()._get_train_sampler(train_dataset)
             ds = train_dataset if train_dataset is not None else self.train_dataset
-            ids = list(ds["input_ids"])
-            # An example's opening: its tokens up to the first one where the dataset's examples
-            # differ (the template's start, then the instruction's first word), i.e. its task.
-            common = len(os.path.commonprefix(ids)) if len(ids) else 0
-            return LengthBatches([len(x) for x in ids], self.args.per_device_train_batch_size, self.args.seed,
-                                 openings=[tuple(x[:common + 1]) for x in ids])
+            return LengthBatches([len(ids) for ids in ds["input_ids"]], self.args.per_device_train_batch_size,
+                                 self.args.seed)
 
         def compute_loss(self, model, inputs, return_outputs=False, num_items_in_batch=None):
             inner = self.accelerator.unwrap_model(model)

@@ -205,27 +205,6 @@ def test_length_batches_are_homogeneous_shuffled_and_reproducible():
     assert list(sampler) != order
 
 
-def test_length_batches_keep_examples_that_open_alike_together():
-    """Two tasks whose lengths overlap: grouped by opening, a batch holds one task except where a
-    mega-batch's sorted run passes from one task to the other (at most once per mega-batch)."""
-    import random
-
-    from ecqa.training.train import _length_batches_class
-
-    LengthBatches = _length_batches_class()
-    rng = random.Random(0)
-    openings = [("parse",) if rng.random() < 0.75 else ("perceive",) for _ in range(1600)]
-    lengths = [rng.randint(35, 74) if o == ("parse",) else rng.randint(36, 41) for o in openings]
-
-    def mixed(sampler):
-        order = list(sampler)
-        assert sorted(order) == list(range(1600))
-        return sum(len({openings[j] for j in order[i:i + 16]}) > 1 for i in range(0, 1600, 16))
-
-    assert mixed(LengthBatches(lengths, batch_size=16, seed=0)) > 10  # by length alone they meet
-    assert mixed(LengthBatches(lengths, batch_size=16, seed=0, mega_batches=50, openings=openings)) <= 2
-
-
 def test_top_layers_adapts_only_the_last_layers(tiny_qwen2_dir, dataset_dir, tmp_path):
     """lora.top_layers=1 on the 2-layer tiny model: the adapter holds layer 1's matrices only, and
     the trained layer still learns (the loss falls)."""
