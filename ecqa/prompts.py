@@ -29,8 +29,9 @@ def normalize_question(question: str) -> str:
     None of this can change a pattern: its names and qualifiers are lowercase ASCII words
     (PATTERNS.md rule 4). So the model need not learn that "HOW MANY CUPS..." (which SmolLM2's
     tokenizer cuts into pieces it rarely saw) asks what "how many cups..." asks. Measured on the
-    demo model trained without it: 8 of the regression set's 10 all-caps questions were wrong,
-    and reading every question lowercased took exact match from 86.5% to 87.4% (docs/training.md).
+    shipped SmolLM2 config trained without it: 8 of the regression set's 10 all-caps questions
+    were wrong, and reading every question lowercased took exact match from 86.5% to 87.4%
+    (docs/training.md).
     """
     return _SPACE.sub(" ", unicodedata.normalize("NFKC", question).translate(_QUOTES)).strip().lower()
 
