@@ -7,13 +7,38 @@ prompt prefix, which the server keeps in the KV cache, and short prompts keep tr
 
 from __future__ import annotations
 
+import re
+import unicodedata
+
 PARSE_INSTRUCTION = "Parse the question into a standard pattern."
 PERCEIVE_INSTRUCTION = "Is the attribute seen from afar (remote) or only up close (close)?"
 PERCEPTION_CLASSES = ("remote", "close")
 
 
+# Curly quotes and primes that phones and word processors type for ' and " (NFKC keeps them).
+_QUOTES = str.maketrans({"\u2018": "'", "\u2019": "'", "\u201a": "'", "\u201b": "'", "\u2032": "'",
+                         "\u201c": '"', "\u201d": '"', "\u201e": '"', "\u201f": '"', "\u2033": '"'})
+_SPACE = re.compile(r"\s+")
+
+
+def normalize_question(question: str) -> str:
+    """The question as the model reads it: Unicode compatibility forms folded (NFKC: full-width
+    letters, ligatures, non-breaking spaces), curly quotes made straight, each run of whitespace
+    one space, and lowercase.
+
+    None of this can change a pattern: its names and qualifiers are lowercase ASCII words
+    (PATTERNS.md rule 4). So the model need not learn that "HOW MANY CUPS..." (which SmolLM2's
+    tokenizer cuts into pieces it rarely saw) asks what "how many cups..." asks. Measured on the
+    shipped SmolLM2 config: without it 8 of the regression set's 10 all-caps questions were
+    wrong; trained with it, 1, and exact match went from 86.5% to 88.8% (docs/training.md).
+    """
+    return _SPACE.sub(" ", unicodedata.normalize("NFKC", question).translate(_QUOTES)).strip().lower()
+
+
 def parse_messages(question: str) -> list[dict]:
-    return [{"role": "system", "content": PARSE_INSTRUCTION}, {"role": "user", "content": question}]
+    """The parse prompt. The question is normalized here (:func:`normalize_question`), so
+    training, evaluation and serving read it the same way."""
+    return [{"role": "system", "content": PARSE_INSTRUCTION}, {"role": "user", "content": normalize_question(question)}]
 
 
 def perceive_text(attribute: str, obj: str | None) -> str:

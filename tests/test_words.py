@@ -10,6 +10,7 @@ import pytest
 
 from ecqa.io import read_jsonl
 from ecqa.pattern import gbnf, is_valid, parse, regex
+from ecqa.prompts import normalize_question
 from ecqa.words import Vocabulary, default_vocabulary, pattern_words, question_words, whole_words
 
 REGRESSION = Path("data/eval/regression.jsonl")
@@ -21,12 +22,14 @@ def _pattern_words(text: str) -> set[str]:
 
 def test_every_gold_pattern_of_the_regression_set_is_allowed():
     """The constraint must never rule out the right answer: every name and qualifier word of
-    every gold pattern is in its question's set, with and without a tokenizer's real words."""
+    every gold pattern is in its question's set, with and without a tokenizer's real words, for
+    the question as asked and as the model reads it (normalized: what the server passes)."""
     known = {"many", "have", "selves", "gren"}.__contains__  # "gren" a tokenizer piece, "green" meant
     for row in read_jsonl(REGRESSION):
-        for is_known in (None, known):
-            missing = _pattern_words(row["pattern"]) - question_words(row["question"], is_known=is_known)
-            assert not missing, (row["question"], row["pattern"], missing)
+        for question in (row["question"], normalize_question(row["question"])):
+            for is_known in (None, known):
+                missing = _pattern_words(row["pattern"]) - question_words(question, is_known=is_known)
+                assert not missing, (question, row["pattern"], missing)
 
 
 @pytest.mark.slow

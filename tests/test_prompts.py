@@ -1,0 +1,37 @@
+"""The prompts every stage builds (ecqa.prompts): the question is read normalized."""
+
+from __future__ import annotations
+
+from ecqa.io import read_jsonl
+from ecqa.pattern import parse
+from ecqa.prompts import PARSE_INSTRUCTION, normalize_question, parse_messages
+from ecqa.training.data import parse_example
+from ecqa.words import pattern_words, question_words
+
+
+def test_normalize_folds_case_quotes_widths_and_whitespace():
+    assert normalize_question("HOW MANY CUPS ARE ON THE TABLE?") == "how many cups are on the table?"
+    assert normalize_question("What\u2019s on the \u201ccoffee\u201d table?") == "what's on the \"coffee\" table?"
+    assert normalize_question("\uff37hat color is the \ufb01ling cabinet?") == "what color is the filing cabinet?"
+    assert normalize_question("  where is\u00a0the\t\tmug ?\n") == "where is the mug ?"
+    assert normalize_question("Is the TV on?") == "is the tv on?"
+    assert normalize_question(" \t\n ") == ""
+
+
+def test_normalize_is_idempotent_and_keeps_the_words_of_every_gold_pattern():
+    """Normalizing twice changes nothing, and every name and qualifier word of a gold pattern is
+    still a word of the normalized question (the served grammar's set)."""
+    for row in read_jsonl("data/eval/regression.jsonl"):
+        once = normalize_question(row["question"])
+        assert normalize_question(once) == once
+        assert pattern_words(parse(row["pattern"])) <= question_words(once), row["question"]
+
+
+def test_training_evaluation_and_serving_read_the_same_prompt():
+    """parse_messages is the one place the prompt is built: a training example holds exactly the
+    messages the server sends for the same question."""
+    row = {"question": "WHERE is the  Red Mug?", "pattern": "V4 mug (red) > V3 ?", "family": "small_location"}
+    messages = parse_messages(row["question"])
+    assert messages == [{"role": "system", "content": PARSE_INSTRUCTION},
+                        {"role": "user", "content": "where is the red mug?"}]
+    assert parse_example(row)["prompt"] == messages
