@@ -24,15 +24,22 @@ _SPACE = re.compile(r"\s+")
 def normalize_question(question: str) -> str:
     """The question as the model reads it: Unicode compatibility forms folded (NFKC: full-width
     letters, ligatures, non-breaking spaces), curly quotes made straight, each run of whitespace
-    one space, and lowercase.
+    one space, lowercase, and obvious misspellings corrected (``ecqa.words.Speller``: "sinnks"
+    becomes "sinks" when no other real word is one edit away).
 
     None of this can change a pattern: its names and qualifiers are lowercase ASCII words
     (PATTERNS.md rule 4). So the model need not learn that "HOW MANY CUPS..." (which SmolLM2's
     tokenizer cuts into pieces it rarely saw) asks what "how many cups..." asks. Measured on the
     shipped SmolLM2 config: without it 8 of the regression set's 10 all-caps questions were
     wrong; trained with it, 1, and exact match went from 86.5% to 88.8% (docs/training.md).
+    Pattern names correct misspellings too (rule 4); a model that reads "sinnks" must first guess
+    the word, and the 135M model often guessed wrong: correcting the typos of the regression set
+    raised the same model's exact match on test from 91.7% to 93.5% (docs/training.md).
     """
-    return _SPACE.sub(" ", unicodedata.normalize("NFKC", question).translate(_QUOTES)).strip().lower()
+    from ecqa.words import default_speller
+
+    text = _SPACE.sub(" ", unicodedata.normalize("NFKC", question).translate(_QUOTES)).strip().lower()
+    return default_speller()(text)
 
 
 def parse_messages(question: str) -> list[dict]:

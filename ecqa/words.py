@@ -25,12 +25,20 @@ of still parse.
 from __future__ import annotations
 
 import functools
+import json
 import re
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
+from pathlib import Path
 
 _WORD = re.compile(r"[a-z0-9][a-z0-9'-]*")  # a pattern word (ecqa.pattern's WORD_FIRST / WORD_REST)
+_TOKEN = re.compile(r"[a-z0-9'-]+")  # a word of a lowercase text, for the speller
+_LETTERS = re.compile(r"[a-z]+")
 MIN_CORRECTED = 4  # shorter words have too many one-edit neighbours to call any of them obvious
+MAX_CORRECTED = 32  # longer than any real word: not worth the deletions of a 500-letter "word"
+# English words for telling a typo from a word: the lowercase words that the Qwen2 and SmolLM2
+# tokenizers hold whole (:func:`build_real_words`; a test checks the file against them).
+REAL_WORDS_FILE = Path(__file__).with_name("real_words.txt")
 
 
 @dataclass(frozen=True)
@@ -130,6 +138,67 @@ def question_words(question: str, vocabulary: Vocabulary | None = None,
             out.add(w)
             out |= vocab.singular_forms(w)
     return frozenset(w for w in out if _WORD.fullmatch(w))
+
+
+def build_real_words(tokenizer_files: Iterable[str | Path]) -> list[str]:
+    """The lines of ``REAL_WORDS_FILE``: the all-letter words (two or more letters) that the
+    tokenizers of the ``tokenizer.json`` files hold whole, sorted. A BPE vocabulary keeps
+    frequent words as one token ("lamb", "selves", "where"), not typos ("sinnks", "wherre");
+    it also keeps some pieces of words ("larg", "gren"), which only makes the speller correct less."""
+    words: set[str] = set()
+    for path in tokenizer_files:
+        vocab = json.loads(Path(path).read_text(encoding="utf-8"))["model"]["vocab"]
+        words |= {w for w in whole_words(vocab) if _LETTERS.fullmatch(w) and len(w) > 1}
+    return sorted(words)
+
+
+@functools.lru_cache(maxsize=1)
+def real_words() -> frozenset[str]:
+    """``REAL_WORDS_FILE`` and the lexicon's words."""
+    lines = REAL_WORDS_FILE.read_text(encoding="ascii").split()
+    return frozenset(lines) | default_vocabulary().words
+
+
+class Speller:
+    """Corrects the obvious misspellings of a text before the model reads it (``normalize_question``).
+
+    Our reading of "obvious" here, stricter than :func:`question_words`' (which only widens what
+    a pattern may say): a word of four or more letters that is not a real word (``real``: the
+    lexicon and ``REAL_WORDS_FILE``), nor the plural of one, and that has exactly one real word
+    one edit away, is replaced by that word. So "sinnks" becomes "sinks" and "wherre" "where";
+    "nmber" (amber? number?) and "cloor" (color? floor?) stay as typed, for the model to read;
+    "lamb" stays "lamb". Words with digits, apostrophes or hyphens are left alone.
+    """
+
+    def __init__(self, vocabulary: Vocabulary, real: frozenset[str]):
+        self.vocabulary, self.real = vocabulary, real
+        index: dict[str, set[str]] = {}
+        for w in real:
+            for key in {w, *_deletions(w)}:
+                index.setdefault(key, set()).add(w)
+        self._index = index
+        # bounded: a server that runs for weeks sees endless new words (hostile input among them)
+        self.word = functools.lru_cache(maxsize=1 << 14)(self._word)
+
+    def _word(self, word: str) -> str:
+        """``word`` corrected, or ``word`` itself (``self.word``: the same, cached)."""
+        if (not MIN_CORRECTED <= len(word) <= MAX_CORRECTED or not _LETTERS.fullmatch(word) or word in self.real
+                or self.vocabulary.known(word) or not self.real.isdisjoint(self.vocabulary.singular_forms(word))):
+            return word
+        near = set()
+        for key in {word, *_deletions(word)}:
+            near.update(self._index.get(key, ()))
+        near = [w for w in near if _one_edit(w, word)]
+        return near[0] if len(near) == 1 else word
+
+    def __call__(self, text: str) -> str:
+        """``text`` (lowercase) with each word corrected."""
+        return _TOKEN.sub(lambda m: self.word(m.group()), text)
+
+
+@functools.lru_cache(maxsize=1)
+def default_speller() -> Speller:
+    return Speller(default_vocabulary(), real_words())
 
 
 def pattern_words(pattern) -> set[str]:

@@ -18,6 +18,14 @@ def test_normalize_folds_case_quotes_widths_and_whitespace():
     assert normalize_question(" \t\n ") == ""
 
 
+def test_normalize_corrects_obvious_misspellings_only():
+    assert normalize_question("How many SINNKS do we have in the kitchen?") == "how many sinks do we have in the kitchen?"
+    assert normalize_question("Wherre is the cusihon?") == "where is the cushion?"
+    # two real words one edit away (amber, number): left for the model; real words and short ones stay
+    assert normalize_question("What is the nmber of lambs on the mat?") == "what is the nmber of lambs on the mat?"
+    assert normalize_question("don't count the non-stikc pots") == "don't count the non-stikc pots"
+
+
 def test_normalize_is_idempotent_and_keeps_the_words_of_every_gold_pattern():
     """Normalizing twice changes nothing, and every name and qualifier word of a gold pattern is
     still a word of the normalized question (the served grammar's set)."""

@@ -11,7 +11,17 @@ import pytest
 from ecqa.io import read_jsonl
 from ecqa.pattern import gbnf, is_valid, parse, regex
 from ecqa.prompts import normalize_question
-from ecqa.words import Vocabulary, default_vocabulary, pattern_words, question_words, whole_words
+from ecqa.words import (
+    REAL_WORDS_FILE,
+    Speller,
+    Vocabulary,
+    build_real_words,
+    default_speller,
+    default_vocabulary,
+    pattern_words,
+    question_words,
+    whole_words,
+)
 
 REGRESSION = Path("data/eval/regression.jsonl")
 
@@ -153,3 +163,35 @@ def test_llama_cpp_takes_the_gold_and_refuses_a_foreign_name(tiny_random_gguf):
         g = gbnf(question_words(question))
         assert _accepts(vocab, g, ids(gold)) and not _accepts(vocab, g, ids(wrong)), question
         assert _accepts(vocab, gbnf(), ids(wrong))  # the free grammar would have let it through
+
+
+def test_the_speller_replaces_a_typo_only_when_one_real_word_is_that_near():
+    lexicon = Vocabulary(frozenset({"sink", "sinks", "cushion", "amber", "floor", "color"}), {})
+    speller = Speller(lexicon, frozenset({"number", "lamb", "the", "where", "there", "many"}) | lexicon.words)
+    assert speller("how many sinnks are there? wherre is the cusihon?") == "how many sinks are there? where is the cushion?"
+    # ambiguous (amber / number, color / floor), real ("lamb"), short, or not all letters: as typed
+    assert speller("the nmber of the cloor lamb teh 4sinks sinnk's") == "the nmber of the cloor lamb teh 4sinks sinnk's"
+    assert speller(speller("wherre")) == "where" and speller.word("sinnks") == "sinks"
+    assert speller("sinnks" * 100) == "sinnks" * 100  # no real word is that long: not even looked up
+
+
+@pytest.mark.slow
+def test_every_gold_pattern_survives_the_speller(dataset_dir):
+    """Over the whole default dataset, correcting the question before the model reads it keeps
+    every gold word but the lexicon-word typos of the test above ("back" for "black"), and it
+    changes a few percent of the questions, not most of them."""
+    n = changed = 0
+    for split in ("train", "test", "test_unseen_phrasing", "test_unseen_vocab"):
+        for row in read_jsonl(dataset_dir / f"{split}.jsonl"):
+            n += 1
+            read = normalize_question(row["question"])
+            changed += read != " ".join(row["question"].lower().split())
+            missing = _pattern_words(row["pattern"]) - question_words(read)
+            assert missing <= {"black"}, (row["question"], read, missing)
+    assert 0.01 < changed / n < 0.06, (changed, n)
+
+
+def test_the_real_words_file_is_what_the_shipped_tokenizers_hold_whole(qwen2_tokenizer_dir, smollm2_dir):
+    assert REAL_WORDS_FILE.read_text(encoding="ascii").split() == build_real_words(
+        [qwen2_tokenizer_dir / "tokenizer.json", smollm2_dir / "tokenizer.json"])
+    assert default_speller().real >= {"lamb", "where", "selves"} and not {"sinnks", "wherre"} & default_speller().real

@@ -281,6 +281,9 @@ ENGINES = {"llama-cpp": LlamaCppEngine, "transformers": TransformersEngine, "ope
 
 
 def load_engine(settings: ServeSettings):
+    from ecqa.words import default_speller
+
+    default_speller()  # the speller's index (under a second to build) at start-up, not in the first request
     return ENGINES[settings.engine](settings)
 
 
