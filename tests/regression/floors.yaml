@@ -6,28 +6,30 @@ smollm2-135m-lora-cpu-short:
   config: configs/train/smollm2-135m-lora-cpu.yaml
   # one thread: half the speed of two on an idle 2-core machine, but when anything else competes
   # for the cores two OpenMP threads spin-wait on each other (measured: 25 s a step instead of 2.3)
-  overrides: [train.max_steps=100, data.parse_examples=1300, data.perceive_examples=150, data.perceive_from_questions=150,
+  overrides: [train.max_steps=106, data.parse_examples=1200, data.perceive_examples=100, data.perceive_from_questions=400,
               train.save_steps=1000,
               train.threads=1]
-  # measured 2026-12-16 (Xeon @ 2.0 GHz, 2 cores, torch 2.13.0 CPU, another 1-thread run beside
-  # it): 100 steps in 721 s, then exact 55.2% (test 57.7, unseen phrasing 53.0, unseen vocab 52.4),
-  # valid 94.9%, target 89.1%, step F1 75.5%, perception 88.3%. Floors: about 4 points under each.
-  # The run is deterministic (the previous config gave the same numbers to the last digit on two
-  # different CPUs), but after 100 steps its numbers hang on the exact trajectory: this config
-  # with train.seed=1 gave exact 60.4% and perception 41.9% (463 of 504 answers `close`), and
-  # 1200 parse, 200 table and 200 question pairs gave perception 66.5% (seed 0) and 96.0% (seed 1).
-  # A change that fails on perception alone: add train.seed=1 to the overrides and run the gate
-  # again (the floors are for seed 0) to see whether it is the change or the trajectory.
-  # The previous config (1400 parse, 200 table pairs, none from the questions) had perception
-  # 71.4% against 66.3% for answering `remote` every time, so its floor of 66% gated little; the
-  # pairs from the questions are what the regression set asks, and 100 fewer parse examples is
-  # why the parse floors are 1-3 points under that config's.
+  # measured 2026-12-17 (AMD EPYC, AVX2, 2 cores, torch 2.13.0 CPU, another 1-thread run beside
+  # it), questions spell-corrected (ecqa.words.Speller), seed 0 / seed 1: 106 steps in 554 s, then
+  # exact 59.5 / 52.8% (test 62.2 / 56.2, unseen phrasing 59.5 / 51.8, unseen vocab 54.2 / 47.0),
+  # valid 94.8 / 93.0%, target 88.1 / 85.6%, step F1 78.6 / 75.1%, perception 98.2 / 98.6%.
+  # Floors: about 3 points under the lower of the two seeds, so a change of trajectory alone
+  # (a seed, a host that rounds differently) does not fail the gate.
+  # Why this mix: with 300 perception pairs in 100 steps (1300 parse, 150 table, 150 question
+  # pairs, the config until 2026-12-17) perception had not been learned, only a bias: seed 0 /
+  # seed 1 gave 88.3 / 41.9% before the speller and 81.5 / 41.9% after it (the 41.9% runs
+  # answered `close` to 463 of 504 pairs; answering `remote` to every pair scores 66.3%), so its
+  # floor gated a coin. 400 pairs from the questions' attribute targets (attributes as often as
+  # people ask them) and 100 from the table (every attribute) teach it in 106 steps on both seeds;
+  # a perception pair is about a quarter of a parse example's work (its 24-token prefix runs once
+  # per batch), so the run costs what the old one did. The parse floors are 1-4 points under the
+  # old config's: 100 fewer parse examples, and floors under the weaker seed.
   floors:
-    exact_match: 0.51
-    exact_match.test: 0.54
-    exact_match.test_unseen_phrasing: 0.49
-    exact_match.test_unseen_vocab: 0.48
-    valid: 0.91
-    target_accuracy: 0.85
-    step_f1: 0.71
-    perception: 0.84
+    exact_match: 0.50
+    exact_match.test: 0.53
+    exact_match.test_unseen_phrasing: 0.48
+    exact_match.test_unseen_vocab: 0.44
+    valid: 0.90
+    target_accuracy: 0.82
+    step_f1: 0.72
+    perception: 0.95
