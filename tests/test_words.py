@@ -178,8 +178,9 @@ def test_the_speller_replaces_a_typo_only_when_one_real_word_is_that_near():
 @pytest.mark.slow
 def test_every_gold_pattern_survives_the_speller(dataset_dir):
     """Over the whole default dataset, correcting the question before the model reads it keeps
-    every gold word but the lexicon-word typos of the test above ("back" for "black"), and it
-    changes a few percent of the questions, not most of them."""
+    every gold word but those of the typos that land on a real word ("back" for "black", as in
+    test_every_gold_pattern_of_the_dataset_is_allowed), and it changes a few percent of the
+    questions, not most of them."""
     n = changed = 0
     for split in ("train", "test", "test_unseen_phrasing", "test_unseen_vocab"):
         for row in read_jsonl(dataset_dir / f"{split}.jsonl"):
