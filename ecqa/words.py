@@ -20,6 +20,10 @@ vocabulary keeps frequent words as one token: "lamb", "selves" and "many" are, "
 non-word is replaced. Without ``is_known`` every such word is replaced. Words that are not
 one edit from the lexicon stay as said, and questions about things the lexicon has never heard
 of still parse.
+
+:class:`Speller` applies a stricter reading to the question itself, before the model reads it
+(``ecqa.prompts.normalize_question``): a non-word is replaced only when exactly one real word
+is one edit away.
 """
 
 from __future__ import annotations
