@@ -40,7 +40,7 @@ class ServeSettings:
     n_ctx: int = 512                 # prompts are ~40 tokens, patterns ~30: 512 leaves room for 512-char questions
     grammar: bool = True             # constrain decoding to ecqa.pattern.gbnf(); off only to measure it
     names: Literal["question", "free"] = "question"  # under the grammar, names and qualifiers use the question's words
-    prompt_lookup: bool = True       # speculative decoding with lookup drafts (ecqa.decoding.Drafter); ~30% faster here
+    prompt_lookup: bool = True       # speculative decoding with lookup drafts (ecqa.decoding.Drafter); faster on AVX-512 hosts, slower on an AVX2 one (docs/serving.md)
     prompt_lookup_tokens: int = DEFAULT_DRAFT  # draft tokens per pass: 2-4 tokens cost one token's pass on CPU, 5+ do not
     n_gpu_layers: int = 0            # layers offloaded to the GPU (a CUDA build, e.g. on a Jetson): -1 for all
     # -- generation ---------------------------------------------------------------------------
