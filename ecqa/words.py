@@ -74,13 +74,8 @@ class Vocabulary:
         return cls(frozenset(words), singular)
 
     @functools.cached_property
-    def _by_deletion(self) -> dict[str, frozenset[str]]:
-        """Every known word under itself and under each of its one-letter deletions."""
-        index: dict[str, set[str]] = {}
-        for w in self.words:
-            for key in {w, *_deletions(w)}:
-                index.setdefault(key, set()).add(w)
-        return {k: frozenset(v) for k, v in index.items()}
+    def _by_deletion(self) -> dict[str, set[str]]:
+        return _deletion_index(self.words)
 
     def known(self, word: str) -> bool:
         """In the lexicon, itself or as the plural of a lexicon word."""
@@ -90,10 +85,7 @@ class Vocabulary:
         """Lexicon words one edit from ``word``; none if ``word`` is short or :meth:`known`."""
         if len(word) < MIN_CORRECTED or self.known(word):
             return frozenset()
-        near = set()
-        for key in {word, *_deletions(word)}:  # one deletion from either side covers all four edits
-            near.update(self._by_deletion.get(key, ()))
-        return frozenset(w for w in near if _one_edit(w, word))
+        return frozenset(_one_edit_neighbours(self._by_deletion, word))
 
     def singular_forms(self, word: str) -> set[str]:
         """What ``word`` may be the plural (or possessive) of: the lexicon's irregular plurals
@@ -176,11 +168,7 @@ class Speller:
 
     def __init__(self, vocabulary: Vocabulary, real: frozenset[str]):
         self.vocabulary, self.real = vocabulary, real
-        index: dict[str, set[str]] = {}
-        for w in real:
-            for key in {w, *_deletions(w)}:
-                index.setdefault(key, set()).add(w)
-        self._index = index
+        self._index = _deletion_index(real)
         # bounded: a server that runs for weeks sees endless new words (hostile input among them)
         self.word = functools.lru_cache(maxsize=1 << 14)(self._word)
 
@@ -189,11 +177,8 @@ class Speller:
         if (not MIN_CORRECTED <= len(word) <= MAX_CORRECTED or not _LETTERS.fullmatch(word) or word in self.real
                 or self.vocabulary.known(word) or not self.real.isdisjoint(self.vocabulary.singular_forms(word))):
             return word
-        near = set()
-        for key in {word, *_deletions(word)}:
-            near.update(self._index.get(key, ()))
-        near = [w for w in near if _one_edit(w, word)]
-        return near[0] if len(near) == 1 else word
+        near = _one_edit_neighbours(self._index, word)
+        return near.pop() if len(near) == 1 else word
 
     def __call__(self, text: str) -> str:
         """``text`` (lowercase) with each word corrected."""
@@ -219,6 +204,23 @@ def whole_words(tokens: Iterable[str]) -> frozenset[str]:
         if piece[:1] in ("\u0120", "\u2581") and _WORD.fullmatch(piece[1:]):
             out.add(piece[1:])
     return frozenset(out)
+
+
+def _deletion_index(words: Iterable[str]) -> dict[str, set[str]]:
+    """Every word under itself and under each of its one-letter deletions."""
+    index: dict[str, set[str]] = {}
+    for w in words:
+        for key in {w, *_deletions(w)}:
+            index.setdefault(key, set()).add(w)
+    return index
+
+
+def _one_edit_neighbours(index: dict[str, set[str]], word: str) -> set[str]:
+    """The words of a :func:`_deletion_index` one edit from ``word``."""
+    near: set[str] = set()
+    for key in {word, *_deletions(word)}:  # one deletion from either side covers all four edits
+        near.update(index.get(key, ()))
+    return {w for w in near if _one_edit(w, word)}
 
 
 def _deletions(word: str) -> set[str]:
