@@ -16,9 +16,17 @@ import time
 
 import numpy as np
 
-# Draft tokens per pass. Measured on SmolLM2 Q4_K_M, one thread: a pass over 2-4 tokens costs
-# 22-29 ms like a pass over one, over 5 or more it jumps (docs/serving.md).
+# Draft tokens per pass at most. Whether drafting pays depends on the host: on the AVX-512 hosts
+# a pass over 2-4 tokens of SmolLM2 Q4_K_M cost about what a pass over one did (22-29 ms against
+# 22); on an AVX2 host a pass over 2 tokens cost 1.4x a pass over one and over 4 tokens 2-3x, and
+# drafting was slower than plain decoding. Hence :func:`choose_draft`, timed where it runs.
 DEFAULT_DRAFT = 3
+
+# Tokens written per pass with k draft tokens (k=0: one), what the tuned SmolLM2 demo model's
+# answers to the regression questions gave with this Drafter (14.3 passes per pattern without
+# drafts; 10.5, 9.1 and 8.9 with 1, 2 and 3). Patterns copy the question's words and repeat
+# " > V3"-like steps, so a pattern parser of another size should not fall far from these.
+DRAFT_YIELD = {0: 1.0, 1: 1.36, 2: 1.57, 3: 1.61}
 
 
 class GreedyGrammar:
@@ -255,6 +263,39 @@ class Drafter:
         if n <= 0:
             return []
         return lookup_draft(sequence, n, min_ngram=2) or self._table(sequence, n)
+
+
+def pass_costs(slot: KVSlot, context: list[int], sizes, repeats: int = 7) -> dict[int, float]:
+    """Median seconds of one pass over ``n`` tokens for each ``n`` in ``sizes``, appended to
+    ``context`` (a real prompt, so the attention spans what a request's does) in ``slot``,
+    whose cache is empty afterwards."""
+    import statistics
+
+    n_max = max(sizes)
+    if len(context) <= n_max or len(context) >= slot.n_ctx:
+        raise ValueError(f"a context of {len(context)} tokens cannot time passes over {n_max}")
+    head, tail = context[:-n_max], context[-n_max:]
+    slot.keep(0)
+    slot.eval(head)
+    times: dict[int, list[float]] = {n: [] for n in sizes}
+    for _ in range(repeats):  # interleaved, so a burst of load on the host falls on every size
+        for n in sizes:
+            slot.keep(len(head))
+            t = time.perf_counter()
+            slot.eval(tail[:n], n_logits=n)
+            times[n].append(time.perf_counter() - t)
+    slot.keep(0)
+    return {n: statistics.median(ts) for n, ts in times.items()}
+
+
+def choose_draft(costs: dict[int, float], yields: dict[int, float] = DRAFT_YIELD, margin: float = 0.05) -> int:
+    """The number of draft tokens (0: none) that writes the most tokens per second, given the
+    time of a pass over ``n`` tokens (``costs[n]``; k drafts make a pass over k+1) and the
+    tokens written per pass with k drafts (``yields[k]``). Drafting must win by ``margin``:
+    a tie is noise, and plain decoding is the simpler path."""
+    rate = {k: y / costs[k + 1] for k, y in yields.items() if k + 1 in costs}
+    best = max(rate, key=rate.get)
+    return best if best == 0 or rate[best] > rate[0] * (1 + margin) else 0
 
 
 def greedy_decode(slot: KVSlot, prompt: list[int], chooser, is_stop, max_tokens: int, deadline: float,

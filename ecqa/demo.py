@@ -5,7 +5,7 @@
 Stages, each a call to the function behind its own ``ecqa`` command, in this order: prepare the
 base model, generate the dataset, LoRA-train, merge, evaluate the merged model on the
 regression set, export GGUF and quantize, evaluate each GGUF on the regression set (the served
-one as it is served: under the grammar over each question's words), serve the Q4_K_M file on
+one as it is served: under the grammar over each question's words), serve the ``serve_quant`` file on
 loopback, plan answers for a few questions of a sample home through the server,
 then print one summary table and stop the server. A stage whose output is already there is
 skipped, so a second run takes seconds; ``--force`` redoes every stage. What each stage took
@@ -36,7 +36,7 @@ class DemoConfig:
     eval_limit: int | None = None                              # only the first N regression questions (CI)
     outtype: str = "f16"                                       # the converter's type, the quantizer's input
     quants: list[str] = field(default_factory=lambda: ["Q8_0", "Q4_K_M"])
-    serve_quant: str = "Q4_K_M"                                # the file the server and the planner use
+    serve_quant: str = "Q8_0"                                  # the file the server and the planner use
     threads: int = 2                                           # llama.cpp threads (eval, server)
     serve_config: Path = Path("configs/serve/demo.yaml")       # the server's settings; the model is set here
     scene: str = "test-00000"                                  # the sample home, under DATA_DIR/homes

@@ -6,7 +6,16 @@ import math
 
 import pytest
 
-from ecqa.decoding import Drafter, Greedy, KVSlot, end_of_generation, greedy_decode, lookup_draft
+from ecqa.decoding import (
+    DRAFT_YIELD,
+    Drafter,
+    Greedy,
+    KVSlot,
+    choose_draft,
+    end_of_generation,
+    greedy_decode,
+    lookup_draft,
+)
 from ecqa.prompts import parse_messages
 
 QUESTIONS = ["What color is the sofa in the living room?", "Where are my scissors?", "How many cups are on the table?",
@@ -19,6 +28,20 @@ def test_lookup_draft_continues_the_latest_match_of_the_longest_tail():
     assert lookup_draft([1, 2, 3, 4, 2, 3], 3) == [4, 2, 3]  # a 2-token match beats the later 1-token one
     assert lookup_draft([1, 2, 3], 2) == [] and lookup_draft([1, 2, 3], 2, min_ngram=2) == []
     assert lookup_draft([5, 6, 5], 4) == [6, 5]  # as much as there is
+
+
+def test_choose_draft_weighs_the_pass_cost_against_the_tokens_it_writes():
+    assert choose_draft({1: 22.0, 2: 22.0, 3: 22.0, 4: 22.0}) == 3  # free drafts: all of them
+    # ms per pass over n tokens, as measured: the AVX-512 hosts (2-4 tokens cost about what one did),
+    # where a third draft writes 0.04 tokens more per pass for 16% more time ...
+    assert choose_draft({1: 22.0, 2: 23.0, 3: 25.0, 4: 29.0}) == 2
+    # ... and the AVX2 host (Q4_0, one thread), where every draft length loses
+    assert choose_draft({1: 9.9, 2: 14.8, 3: 19.8, 4: 20.1}) == 0
+    # a draft must win by the margin: 1.36 tokens for 1.3x the time is a tie, not a win
+    assert choose_draft({1: 10.0, 2: 13.0}, {0: 1.0, 1: 1.36}) == 0
+    assert choose_draft({1: 10.0, 2: 11.0}, {0: 1.0, 1: 1.36}) == 1
+    assert choose_draft({1: 10.0}) == 0  # nothing else timed: no drafts
+    assert list(DRAFT_YIELD) == sorted(DRAFT_YIELD) and DRAFT_YIELD[0] == 1.0
 
 
 def test_drafter_learns_continuations_and_stays_bounded():

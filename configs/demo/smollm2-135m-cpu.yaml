@@ -1,4 +1,4 @@
-# The main job on the embedded CPU default: SmolLM2-135M, LoRA, GGUF Q8_0 and Q4_K_M, served on loopback.
+# The main job on the embedded CPU default: SmolLM2-135M, LoRA, GGUF Q8_0 (served on loopback) and Q4_K_M.
 #   make demo                  (sets up .venv first; FORCE=1 redoes every stage)
 #   ecqa demo --config configs/demo/smollm2-135m-cpu.yaml [--force]
 # Override any key: ecqa demo --config configs/demo/smollm2-135m-cpu.yaml questions=3
@@ -10,7 +10,9 @@ train_config: configs/train/smollm2-135m-lora-cpu.yaml
 regression: data/eval/regression.jsonl
 outtype: f16              # the quantizer's input; also what the fidelity gate compares against
 quants: [Q8_0, Q4_K_M]    # the Jetson Orin profile (configs/export/orin.yaml)
-serve_quant: Q4_K_M       # configs/serve/demo.yaml serves this file
+# Q8_0 is served: SmolLM2's Q4_K_M loses 5.5 points as served (85.9 vs 91.4%) and on the AVX2 host it
+# was slower too (docs/serving.md); for a 135M model the 37 MiB it saves do not matter on an Orin.
+serve_quant: Q8_0         # configs/serve/demo.yaml serves this file
 serve_config: configs/serve/demo.yaml
 threads: 2
 scene: test-00000

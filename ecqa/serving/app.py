@@ -227,7 +227,9 @@ async def perceive_route(body: PerceiveRequest, request: Request) -> PerceiveRes
 @router.get("/v1/models", response_model=ModelList)
 async def models_route(request: Request) -> ModelList:
     s: ServeSettings = request.app.state.settings
-    return ModelList(data=[ModelInfo(id=s.name, engine=s.engine)])
+    pool = request.app.state.pool
+    draft = getattr(pool.engines[0], "draft_tokens", None) if pool is not None else None
+    return ModelList(data=[ModelInfo(id=s.name, engine=s.engine, draft_tokens=draft)])
 
 
 @router.get("/readyz", summary="200 when the model is loaded and the server is not shutting down")
@@ -270,6 +272,9 @@ async def lifespan(app: FastAPI):
     app.state.pool = InstancePool(engines, s.queue_size)
     app.state.ready = True
     log.info("ecqa: %s loaded (%s, %d instance(s), %d thread(s))", s.name, s.engine, s.instances, s.threads)
+    if getattr(engines[0], "pass_ms", None):
+        log.info("ecqa: prompt_lookup auto: %d draft token(s) per pass (ms per pass over n tokens: %s)",
+                 engines[0].draft_tokens, engines[0].pass_ms)
     try:
         yield
     finally:

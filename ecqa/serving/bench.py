@@ -5,9 +5,10 @@
         --hf-model checkpoints/runs/smollm2-135m-lora-cpu/merged
 
 What it measures, each through the real HTTP server on loopback (a subprocess):
-- p50/p95 latency and requests/s at concurrency 1, 4 and 16 (llama.cpp, the default settings);
-- prompt lookup (speculative decoding) off, the grammar's names free (not the question's words), the
-  grammar off, the perception question off, at concurrency 1;
+- p50/p95 latency and requests/s at concurrency 1, 4 and 16 (llama.cpp, the default settings,
+  with the draft length ``prompt_lookup: auto`` chose at load);
+- prompt lookup (speculative decoding) on with 3 drafts and off, the grammar's names free (not the
+  question's words), the grammar off, the perception question off, at concurrency 1;
 - the transformers engine on the same model (``--hf-model``, its HF directory), at concurrency 1;
 - the floor: one forward pass (``KVSlot.eval``) over the prompt and the pattern tokens together, on a
   fresh KV cache: what the answer costs if generating it were free. The server has to run the
@@ -97,16 +98,22 @@ def _load(url: str, questions: list[str], concurrency: int) -> dict:
     with ThreadPoolExecutor(concurrency) as pool:
         times = list(pool.map(one, questions))
     wall = time.perf_counter() - t0
-    ok = sorted(t for t in times if t > 0)
-    q = statistics.quantiles(ok, n=20) if len(ok) >= 2 else [ok[0]] * 19
-    return {"concurrency": concurrency, "requests": len(times), "ok": len(ok), "p50_ms": round(statistics.median(ok) * 1000, 1),
-            "p95_ms": round(q[18] * 1000, 1), "rps": round(len(times) / wall, 2)}
+    ok = sorted(t for t in times if t > 0)  # latency of the answers only (a 422 is not an answer)
+    row = {"concurrency": concurrency, "requests": len(times), "ok": len(ok), "p50_ms": None, "p95_ms": None,
+           "rps": round(len(times) / wall, 2)}
+    if ok:
+        q = statistics.quantiles(ok, n=20) if len(ok) >= 2 else [ok[0]] * 19
+        row.update(p50_ms=round(statistics.median(ok) * 1000, 1), p95_ms=round(q[18] * 1000, 1))
+    return row
 
 
 def _measure(model: str, config: str, overrides: list[str], questions: list[str], levels: list[int]) -> list[dict]:
+    import httpx
+
     proc, url = _server(model, config, overrides)
     try:
-        return [_load(url, questions, c) for c in levels]
+        draft = httpx.get(url + "/v1/models", timeout=10).json()["data"][0].get("draft_tokens")
+        return [{**_load(url, questions, c), "draft_tokens": draft} for c in levels]
     finally:
         proc.terminate()
         proc.wait(60)
@@ -151,6 +158,7 @@ def bench_serve(args: argparse.Namespace) -> dict:
               "runs": {}}
     runs = result["runs"]
     runs["llama-cpp"] = _measure(model, args.config, lc, questions, levels)
+    runs["llama-cpp prompt lookup on"] = _measure(model, args.config, [*lc, "prompt_lookup=true"], questions, [1])
     runs["llama-cpp no prompt lookup"] = _measure(model, args.config, [*lc, "prompt_lookup=false"], questions, [1])
     runs["llama-cpp free names"] = _measure(model, args.config, [*lc, "names=free"], questions, [1])
     runs["llama-cpp no grammar"] = _measure(model, args.config, [*lc, "grammar=false"], questions, [1])
@@ -159,10 +167,10 @@ def bench_serve(args: argparse.Namespace) -> dict:
         runs["transformers"] = _measure(args.hf_model, args.config, [*t, "engine=transformers"],
                                         questions[: max(8, args.requests // 4)], [1])
     result["floor"] = floor_ms(model, questions[:16], args.threads, args.lora)
-    c1 = runs["llama-cpp"][0]["p50_ms"]
-    result["ratios"] = {"p50_c1_over_floor": round(c1 / result["floor"]["p50_ms"], 2)}
+    c1, hf = runs["llama-cpp"][0]["p50_ms"], runs.get("transformers", [{}])[0].get("p50_ms")
+    result["ratios"] = {"p50_c1_over_floor": round(c1 / result["floor"]["p50_ms"], 2) if c1 else None}
     if args.hf_model:
-        result["ratios"]["transformers_p50_over_llama_cpp"] = round(runs["transformers"][0]["p50_ms"] / c1, 2)
+        result["ratios"]["transformers_p50_over_llama_cpp"] = round(hf / c1, 2) if c1 and hf else None
     atomic_write_text(args.out, json.dumps(result, indent=2) + "\n")
     print(format_table(result))
     print(f"wrote {args.out}")
@@ -172,10 +180,11 @@ def bench_serve(args: argparse.Namespace) -> dict:
 def format_table(result: dict) -> str:
     lora = f" + {result['lora']}" if result.get("lora") else ""
     lines = [f"model {result['model']}{lora} ({result['threads']} thread(s), load {result['machine']['load'][0]:.1f})",
-             f"{'run':<28} {'conc':>4} {'p50 ms':>8} {'p95 ms':>8} {'req/s':>7} {'ok':>5}"]
+             f"{'run':<28} {'conc':>4} {'drafts':>6} {'p50 ms':>8} {'p95 ms':>8} {'req/s':>7} {'ok':>5}"]
     for name, rows in result["runs"].items():
         for r in rows:
-            lines.append(f"{name:<28} {r['concurrency']:>4} {r['p50_ms']:>8} {r['p95_ms']:>8} {r['rps']:>7} "
+            draft, p50, p95 = ("-" if r.get(k) is None else r[k] for k in ("draft_tokens", "p50_ms", "p95_ms"))
+            lines.append(f"{name:<28} {r['concurrency']:>4} {draft:>6} {p50:>8} {p95:>8} {r['rps']:>7} "
                          f"{r['ok']:>2}/{r['requests']}")
     lines.append(f"floor: one forward pass over prompt+pattern ({result['floor']['tokens_median']} tokens): "
                  f"{result['floor']['p50_ms']} ms; ratios {result['ratios']}")

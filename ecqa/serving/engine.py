@@ -24,14 +24,17 @@ from pathlib import Path
 from typing import Literal
 
 from ecqa.decoding import (
+    DRAFT_YIELD,
     Drafter,
     Greedy,
     GreedyGrammar,
     KVSlot,
+    choose_draft,
     end_of_generation,
     greedy_decode,
     parse_grammar,
     parse_words,
+    pass_costs,
     perceive_gbnf,
     tokenizer_words,
 )
@@ -101,11 +104,24 @@ class LlamaCppEngine:
         self.is_stop = end_of_generation(self.llm)
         self.known_words = tokenizer_words(self.llm)  # real words, for telling a misspelling (ecqa.words)
         self.slots = {"parse": KVSlot.of(self.llm), "perceive": KVSlot.new(self.llm, settings.n_ctx)}
-        self.drafters = {task: Drafter(settings.prompt_lookup_tokens) if settings.prompt_lookup else None
-                         for task in self.slots}
         self._buffers: dict = {}
-        self.prompt_tokens(parse_messages("What color is the vase?"))  # fails now if the template hides the user text
+        warm = self.prompt_tokens(parse_messages("What color is the vase?"))  # fails now if the template hides the user text
         parse_grammar("What color is the vase?", settings.names, self.known_words)  # loads the lexicon now, not in a request
+        self.pass_ms: dict[int, float] = {}  # prompt_lookup auto: what a pass over n tokens took here
+        self.draft_tokens = self._draft_tokens(warm)
+        self.drafters = {task: Drafter(self.draft_tokens) if self.draft_tokens else None for task in self.slots}
+
+    def _draft_tokens(self, context: list[int]) -> int:
+        """How many draft tokens each pass carries: the setting, or with ``prompt_lookup: auto``
+        what :func:`choose_draft` picks from passes over 1 to ``prompt_lookup_tokens + 1`` tokens
+        timed on this host now (about half a second; kernels and cores decide it, not the model)."""
+        s = self.settings
+        if s.prompt_lookup != "auto":
+            return s.prompt_lookup_tokens if s.prompt_lookup else 0
+        costs = pass_costs(self.slots["parse"], context, range(1, s.prompt_lookup_tokens + 2))
+        self.pass_ms = {n: round(c * 1000, 2) for n, c in costs.items()}
+        top = max(DRAFT_YIELD)  # more drafts than were measured: assume they add nothing
+        return choose_draft(costs, {k: DRAFT_YIELD[min(k, top)] for k in range(s.prompt_lookup_tokens + 1)})
 
     def prompt_tokens(self, messages: list[dict]) -> list[int]:
         *head_msgs, user = messages

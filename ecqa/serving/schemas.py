@@ -62,6 +62,7 @@ class ModelInfo(BaseModel):
     object: Literal["model"] = "model"
     engine: str
     owned_by: str = "ecqa"
+    draft_tokens: int | None = None  # llama-cpp: lookup draft tokens per pass (prompt_lookup auto: chosen at load)
 
 
 class ModelList(BaseModel):

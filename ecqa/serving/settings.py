@@ -40,8 +40,10 @@ class ServeSettings:
     n_ctx: int = 512                 # prompts are ~40 tokens, patterns ~30: 512 leaves room for 512-char questions
     grammar: bool = True             # constrain decoding to ecqa.pattern.gbnf(); off only to measure it
     names: Literal["question", "free"] = "question"  # under the grammar, names and qualifiers use the question's words
-    prompt_lookup: bool = True       # speculative decoding with lookup drafts (ecqa.decoding.Drafter); faster on AVX-512 hosts, slower on an AVX2 one (docs/serving.md)
-    prompt_lookup_tokens: int = DEFAULT_DRAFT  # draft tokens per pass: 2-4 tokens cost one token's pass on CPU, 5+ do not
+    # speculative decoding with lookup drafts (ecqa.decoding.Drafter). It paid on the AVX-512 hosts
+    # and lost on an AVX2 one (docs/serving.md), so "auto" times passes at load and decides
+    prompt_lookup: bool | Literal["auto"] = "auto"
+    prompt_lookup_tokens: int = DEFAULT_DRAFT  # draft tokens per pass (auto: at most)
     n_gpu_layers: int = 0            # layers offloaded to the GPU (a CUDA build, e.g. on a Jetson): -1 for all
     # -- generation ---------------------------------------------------------------------------
     max_tokens: int = 64             # the longest gold pattern is ~45 tokens; a cut-off pattern is an error, never returned

@@ -23,7 +23,7 @@ def _engine(model, *overrides):
 
 @pytest.fixture(scope="module")
 def engine(tiny_chat_gguf):
-    e = _engine(tiny_chat_gguf, "max_tokens=24")
+    e = _engine(tiny_chat_gguf, "max_tokens=24", "prompt_lookup=true")  # drafting, whatever this host's timing
     yield e
     e.close()
 
@@ -134,7 +134,7 @@ def test_names_come_from_the_question(engine):
 
 
 def test_speculative_decoding_writes_the_plain_greedy_output(engine, tiny_chat_gguf):
-    """Prompt lookup (on by default) changes how many passes run, not what is written."""
+    """Prompt lookup changes how many passes run, not what is written."""
     plain = _engine(tiny_chat_gguf, "max_tokens=24", "prompt_lookup=false")
     try:
         assert engine.drafters["parse"] is not None and plain.drafters["parse"] is None
@@ -145,6 +145,31 @@ def test_speculative_decoding_writes_the_plain_greedy_output(engine, tiny_chat_g
         assert engine.drafters["parse"].next  # it learned from the answers
     finally:
         plain.close()
+
+
+def test_prompt_lookup_auto_times_passes_and_picks_a_draft(tiny_chat_gguf):
+    auto = _engine(tiny_chat_gguf, "max_tokens=24", "prompt_lookup=auto", "prompt_lookup_tokens=2")
+    try:
+        assert set(auto.pass_ms) == {1, 2, 3} and all(ms > 0 for ms in auto.pass_ms.values())
+        assert auto.draft_tokens in (0, 1, 2)
+        assert (auto.drafters["parse"] is None) == (auto.draft_tokens == 0)
+        # the timing passes left the cache consistent: answers are those of a fresh engine
+        plain = _engine(tiny_chat_gguf, "max_tokens=24", "prompt_lookup=false")
+        try:
+            for q in QUESTIONS[:3]:
+                assert auto.complete("parse", parse_messages(q), time.monotonic() + 30).text == \
+                    plain.complete("parse", parse_messages(q), time.monotonic() + 30).text, q
+        finally:
+            plain.close()
+    finally:
+        auto.close()
+    assert _engine_settings("prompt_lookup=auto").prompt_lookup == "auto"
+    with pytest.raises(Exception, match="prompt_lookup"):
+        _engine_settings("prompt_lookup=sometimes")
+
+
+def _engine_settings(*overrides):
+    return load_settings(None, list(overrides), environ={}, model="x.gguf")
 
 
 def test_parse_is_valid_deterministic_and_perceived(engine):

@@ -48,8 +48,9 @@ def test_batch_perceive_models_health(server):
     assert r.status_code == 200 and r.json()["perception"] in ("remote", "close")
     assert _post(server.url, "/v1/perceive", {"attribute": "color"}).status_code == 200
 
-    assert httpx.get(server.url + "/v1/models").json()["data"][0] == {"id": "tiny-chat", "object": "model",
-                                                                     "engine": "llama-cpp", "owned_by": "ecqa"}
+    model = httpx.get(server.url + "/v1/models").json()["data"][0]
+    assert model.pop("draft_tokens") in (0, 1, 2, 3)  # prompt_lookup auto: what this host's timing chose
+    assert model == {"id": "tiny-chat", "object": "model", "engine": "llama-cpp", "owned_by": "ecqa"}
     assert httpx.get(server.url + "/healthz").json() == {"status": "ok"}
     assert httpx.get(server.url + "/readyz").json()["status"] == "ready"
     assert "swagger" in httpx.get(server.url + "/docs").text.lower()

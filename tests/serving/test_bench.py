@@ -1,0 +1,38 @@
+"""``ecqa bench serve`` end to end on the tiny GGUF: real servers, every run, the table and the JSON."""
+
+from __future__ import annotations
+
+import argparse
+import json
+
+import pytest
+
+from ecqa.serving.bench import add_bench_serve_arguments, bench_serve, format_table
+
+pytestmark = [pytest.mark.llama, pytest.mark.slow]
+
+
+def test_bench_serve_measures_every_run_and_writes_json(tiny_chat_gguf, tmp_path):
+    out, data = tmp_path / "serve.json", tmp_path / "questions.jsonl"
+    # questions the random model answers with a valid pattern (test_server.py): latency is of answers only
+    data.write_text("".join(json.dumps({"question": q}) + "\n" for q in
+                            ["Where are my keys?", "Is the door open?", "Where is the cup?"]))
+    args = add_bench_serve_arguments(argparse.ArgumentParser()).parse_args(
+        ["--model", str(tiny_chat_gguf), "--config", "configs/serve/tiny.yaml", "--data", str(data),
+         "--requests", "4", "--concurrency", "1,2", "--out", str(out)])
+    result = bench_serve(args)
+    assert json.loads(out.read_text()) == json.loads(json.dumps(result))
+    runs = result["runs"]
+    assert [r["concurrency"] for r in runs["llama-cpp"]] == [1, 2]
+    assert {"llama-cpp prompt lookup on", "llama-cpp no prompt lookup", "llama-cpp no grammar"} <= set(runs)
+    for name, rows in runs.items():
+        for r in rows:
+            if name == "llama-cpp no grammar":  # unconstrained, the random model rambles: 422s, no latency
+                assert r["requests"] == 4 and (r["ok"] or r["p50_ms"] is None)
+                continue
+            assert r["ok"] == r["requests"] == 4 and 0 < r["p50_ms"] <= r["p95_ms"], name
+    assert runs["llama-cpp prompt lookup on"][0]["draft_tokens"] == 3  # the setting, not a timing
+    assert runs["llama-cpp no prompt lookup"][0]["draft_tokens"] == 0
+    assert runs["llama-cpp"][0]["draft_tokens"] in (0, 1, 2, 3)  # auto: what this host's passes chose
+    assert result["floor"]["p50_ms"] > 0 and result["ratios"]["p50_c1_over_floor"] > 0
+    assert "prompt lookup on" in format_table(result)
