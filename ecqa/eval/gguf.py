@@ -26,6 +26,7 @@ from ecqa.decoding import (
     Greedy,
     GreedyGrammar,
     KVSlot,
+    auto_draft,
     end_of_generation,
     greedy_decode,
     parse_grammar,
@@ -38,7 +39,7 @@ GRAMMARS = ("none", "free", "question")
 
 class LlamaCppGenerator:
     def __init__(self, path: str | Path, n_ctx: int = 512, n_threads: int | None = None,
-                 lora_path: str | Path | None = None, max_tokens: int = 64, n_draft: int = DEFAULT_DRAFT,
+                 lora_path: str | Path | None = None, max_tokens: int = 64, n_draft: int | str = "auto",
                  grammar: str = "none"):
         from llama_cpp import Llama
 
@@ -52,7 +53,6 @@ class LlamaCppGenerator:
             raise FileNotFoundError(f"{lora_path}: no such GGUF LoRA file")
         self.name = str(path) if lora_path is None else f"{path}+{lora_path}"
         self.max_tokens = max_tokens
-        self.drafter = Drafter(n_draft) if n_draft else None  # speculative; the output is the greedy output
         # Default half the cores, for the prompt too (llama-cpp-python would take all of them
         # there). More threads than free cores is far slower, not faster: llama.cpp's threads
         # spin while they wait, and on a busy 2-core machine 2 threads were 40x slower than 1.
@@ -62,6 +62,12 @@ class LlamaCppGenerator:
         self.template, self.special = self.chat_of(self.llm, path)
         self.is_stop = end_of_generation(self.llm)
         self.slot = KVSlot.of(self.llm)
+        if n_draft == "auto":  # the serving default: draft only where this host's passes make it pay
+            from ecqa.prompts import parse_messages
+
+            n_draft = auto_draft(self.slot, self.prompt_tokens(parse_messages("What color is the vase?")), DEFAULT_DRAFT)[0]
+        self.n_draft = n_draft
+        self.drafter = Drafter(n_draft) if n_draft else None  # speculative; the output is the greedy output
         self.grammar = grammar
         self.known_words = tokenizer_words(self.llm) if grammar == "question" else frozenset()
         self._buffers: dict = {}

@@ -163,6 +163,8 @@ def run_eval(model: str | Path, data: str | Path, out: str | Path | None = None,
         generator, engine = HFGenerator(model, dtype=dtype, batch_size=batch_size), "transformers"
     result = evaluate(generator, parse_rows, perc_rows, progress)
     result["meta"].update({"data": str(data), "perception_source": source, "engine": engine})
+    if getattr(generator, "n_draft", None) is not None:  # llama.cpp: lookup drafts per pass (auto: this host's pick)
+        result["meta"]["draft_tokens"] = generator.n_draft
     result["paths"] = {k: str(v) for k, v in write_report(result, out).items()}
     return result
 

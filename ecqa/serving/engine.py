@@ -24,17 +24,15 @@ from pathlib import Path
 from typing import Literal
 
 from ecqa.decoding import (
-    DRAFT_YIELD,
     Drafter,
     Greedy,
     GreedyGrammar,
     KVSlot,
-    choose_draft,
+    auto_draft,
     end_of_generation,
     greedy_decode,
     parse_grammar,
     parse_words,
-    pass_costs,
     perceive_gbnf,
     tokenizer_words,
 )
@@ -114,14 +112,13 @@ class LlamaCppEngine:
     def _draft_tokens(self, context: list[int]) -> int:
         """How many draft tokens each pass carries: the setting, or with ``prompt_lookup: auto``
         what :func:`choose_draft` picks from passes over 1 to ``prompt_lookup_tokens + 1`` tokens
-        timed on this host now (about half a second; kernels and cores decide it, not the model)."""
+        timed on this host now (:func:`auto_draft`; kernels and cores decide it more than the model)."""
         s = self.settings
         if s.prompt_lookup != "auto":
             return s.prompt_lookup_tokens if s.prompt_lookup else 0
-        costs = pass_costs(self.slots["parse"], context, range(1, s.prompt_lookup_tokens + 2))
-        self.pass_ms = {n: round(c * 1000, 2) for n, c in costs.items()}
-        top = max(DRAFT_YIELD)  # more drafts than were measured: assume they add nothing
-        return choose_draft(costs, {k: DRAFT_YIELD[min(k, top)] for k in range(s.prompt_lookup_tokens + 1)})
+        n, costs = auto_draft(self.slots["parse"], context, s.prompt_lookup_tokens)
+        self.pass_ms = {k: round(c * 1000, 2) for k, c in costs.items()}
+        return n
 
     def prompt_tokens(self, messages: list[dict]) -> list[int]:
         *head_msgs, user = messages

@@ -30,6 +30,7 @@ def engine(tiny_chat_gguf):
 
 def test_prompt_is_the_evaluations_prompt(engine, tiny_chat_gguf):
     gen = LlamaCppGenerator(tiny_chat_gguf, n_threads=1)
+    assert gen.n_draft in (0, 1, 2, 3)  # auto, as the server: what this host's timed passes chose
     try:
         for q in QUESTIONS:
             assert engine.prompt_tokens(parse_messages(q)) == gen.prompt_tokens(parse_messages(q)), q
