@@ -299,13 +299,14 @@ def choose_draft(costs: dict[int, float], yields: dict[int, float] = DRAFT_YIELD
 
 
 def auto_draft(slot: KVSlot, context: list[int], most: int = DEFAULT_DRAFT) -> tuple[int, dict[int, float]]:
-    """The draft length for this host (``prompt_lookup: auto``): passes over 1 to ``most + 1``
-    tokens timed after ``context`` in ``slot`` (about half a second), then :func:`choose_draft`;
-    more drafts than :data:`DRAFT_YIELD` measured are assumed to write nothing more. Returns the
-    length (0: no drafts) and the seconds per pass over n tokens."""
+    """The draft length for this host (``prompt_lookup: auto``), at most ``most``: passes over 1
+    to ``most + 1`` tokens timed after ``context`` in ``slot`` (about half a second), then
+    :func:`choose_draft`. Lengths past :data:`DRAFT_YIELD`'s are not tried: nothing says they
+    would write more per pass. Returns the length (0: no drafts) and the seconds per pass over n
+    tokens."""
+    most = min(most, max(DRAFT_YIELD))
     costs = pass_costs(slot, context, range(1, most + 2))
-    top = max(DRAFT_YIELD)
-    return choose_draft(costs, {k: DRAFT_YIELD[min(k, top)] for k in range(most + 1)}), costs
+    return choose_draft(costs), costs
 
 
 def greedy_decode(slot: KVSlot, prompt: list[int], chooser, is_stop, max_tokens: int, deadline: float,

@@ -111,8 +111,8 @@ class LlamaCppEngine:
 
     def _draft_tokens(self, context: list[int]) -> int:
         """How many draft tokens each pass carries: the setting, or with ``prompt_lookup: auto``
-        what :func:`choose_draft` picks from passes over 1 to ``prompt_lookup_tokens + 1`` tokens
-        timed on this host now (:func:`auto_draft`; kernels and cores decide it more than the model)."""
+        what :func:`auto_draft` picks, up to ``prompt_lookup_tokens``, from passes timed on this
+        host now (kernels and cores decide it more than the model)."""
         s = self.settings
         if s.prompt_lookup != "auto":
             return s.prompt_lookup_tokens if s.prompt_lookup else 0

@@ -43,7 +43,7 @@ class ServeSettings:
     # speculative decoding with lookup drafts (ecqa.decoding.Drafter). It paid on the AVX-512 hosts
     # and lost on an AVX2 one (docs/serving.md), so "auto" times passes at load and decides
     prompt_lookup: bool | Literal["auto"] = "auto"
-    prompt_lookup_tokens: int = DEFAULT_DRAFT  # draft tokens per pass (auto: at most)
+    prompt_lookup_tokens: int = DEFAULT_DRAFT  # draft tokens per pass (auto: at most, and at most 3)
     n_gpu_layers: int = 0            # layers offloaded to the GPU (a CUDA build, e.g. on a Jetson): -1 for all
     # -- generation ---------------------------------------------------------------------------
     max_tokens: int = 64             # the longest gold pattern is ~45 tokens; a cut-off pattern is an error, never returned

@@ -164,6 +164,11 @@ def test_prompt_lookup_auto_times_passes_and_picks_a_draft(tiny_chat_gguf):
             plain.close()
     finally:
         auto.close()
+    wide = _engine(tiny_chat_gguf, "prompt_lookup=auto", "prompt_lookup_tokens=40")
+    try:  # no length past the measured yields is timed (nor chosen)
+        assert set(wide.pass_ms) == {1, 2, 3, 4} and wide.draft_tokens <= 3
+    finally:
+        wide.close()
     assert _engine_settings("prompt_lookup=auto").prompt_lookup == "auto"
     with pytest.raises(Exception, match="prompt_lookup"):
         _engine_settings("prompt_lookup=sometimes")
