@@ -19,7 +19,15 @@ from fastapi import APIRouter, Depends, FastAPI, Request
 from fastapi.openapi.docs import get_swagger_ui_html
 from fastapi.responses import HTMLResponse, JSONResponse, PlainTextResponse
 
-from ecqa.serving.engine import DeadlineExceeded, ModelOutputError, UpstreamError, load_engine, parse_question, perceive
+from ecqa.serving.engine import (
+    DeadlineExceeded,
+    ModelOutputError,
+    PromptTooLong,
+    UpstreamError,
+    load_engine,
+    parse_question,
+    perceive,
+)
 from ecqa.serving.errors import ApiError, error_response, install_handlers, log
 from ecqa.serving.metrics import Metrics
 from ecqa.serving.pool import InstancePool, Overloaded
@@ -152,6 +160,8 @@ async def _run(request: Request, fn, deadline: float):
     except DeadlineExceeded as e:
         state.metrics.model_errors["deadline_exceeded"] += 1
         raise ApiError(504, "deadline_exceeded", f"{e} (deadline {state.settings.deadline_s} s)") from None
+    except PromptTooLong as e:
+        raise ApiError(422, "invalid_request", str(e)) from None
     except ModelOutputError as e:
         state.metrics.model_errors["unparseable"] += 1
         raise ApiError(422, "unparseable", str(e), {"output": e.output[:500], **e.detail}) from None
@@ -195,6 +205,9 @@ async def parse_batch_route(body: BatchParseRequest, request: Request) -> BatchP
         for q in questions:
             try:
                 r = parse_question(engine, q, deadline, s.perception)
+            except PromptTooLong as e:
+                items.append(BatchItem(error={"code": "invalid_request", "message": str(e), "detail": None}))
+                continue
             except ModelOutputError as e:
                 metrics.model_errors["unparseable"] += 1
                 items.append(BatchItem(error={"code": "unparseable", "message": str(e),

@@ -61,6 +61,11 @@ class DeadlineExceeded(Exception):
     """The request's deadline passed while it waited or while the model wrote."""
 
 
+class PromptTooLong(Exception):
+    """The request's text makes a prompt the context cannot hold: the request's fault, not the
+    model's. 512 characters fit in most tokenizers, not in all: a character can take 4 byte tokens."""
+
+
 class ModelOutputError(Exception):
     """The model's answer is not a valid pattern (or perception class)."""
 
@@ -136,7 +141,8 @@ class LlamaCppEngine:
         t0 = time.perf_counter()
         tokens = self.prompt_tokens(messages)
         if len(tokens) >= self.settings.n_ctx - 8:
-            raise ModelOutputError(f"the prompt is {len(tokens)} tokens; the context holds {self.settings.n_ctx}", "")
+            raise PromptTooLong(f"the text makes a prompt of {len(tokens)} tokens; the context (n_ctx) holds "
+                                f"{self.settings.n_ctx}, with room for the answer under {self.settings.n_ctx - 8}")
         limit = max_tokens or (self.settings.max_tokens if task == "parse" else PERCEIVE_MAX_TOKENS)
         s = self.settings
         if not s.grammar:

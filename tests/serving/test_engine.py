@@ -219,6 +219,18 @@ def test_the_prefix_stays_in_the_kv_cache(engine):
     assert cached(parse_slot) == len(parse_slot.tokens) and parse_slot.tokens[:len(after)] == after
 
 
+LONG = "\U0001f9ea\u0327" * 256  # 512 characters, several byte tokens each
+
+
+def test_a_question_too_long_for_the_context_is_the_requests_fault(engine):
+    from ecqa.serving.engine import PromptTooLong
+
+    assert len(engine.prompt_tokens(parse_messages(LONG))) > engine.settings.n_ctx
+    with pytest.raises(PromptTooLong, match="n_ctx"):
+        parse_question(engine, LONG, time.monotonic() + 30)
+    assert parse_question(engine, "Where is the cup?", time.monotonic() + 30).pattern  # and nothing is left behind
+
+
 def test_deadline_stops_generation(engine):
     with pytest.raises(DeadlineExceeded):  # a deadline already past: the first pass is the last
         parse_question(engine, "What color is the vase?", time.monotonic() - 1)

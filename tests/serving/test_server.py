@@ -87,6 +87,17 @@ def test_limits(server, path, body, status, message):
     assert "Traceback" not in r.text and len(r.content) < 3000  # the 10 kB input is not echoed
 
 
+def test_a_question_whose_prompt_overflows_the_context_is_invalid_not_unparseable(server):
+    long = "\U0001f9ea\u0327" * 256  # 512 characters, over 512 tokens (test_engine.py checks the count)
+    r = _post(server.url, "/v1/parse", {"question": long})
+    assert r.status_code == 422 and r.json()["error"]["code"] == "invalid_request", r.text
+    assert "n_ctx" in r.json()["error"]["message"]
+    r = _post(server.url, "/v1/parse/batch", {"questions": [long, "Where are my keys?"]})
+    assert r.status_code == 200
+    first, second = r.json()["results"]
+    assert first["error"]["code"] == "invalid_request" and second["pattern"]
+
+
 def test_limits_at_the_edge_and_odd_bodies(server):
     assert _post(server.url, "/v1/parse", {"question": "x" * 512}).status_code in (200, 422)
     r = _post(server.url, "/v1/parse", {"question": "x" * 512})
