@@ -101,7 +101,7 @@ def _eval(args) -> int:
 
     result = run_eval(args.model, args.data, out=args.out, batch_size=args.batch_size, limit=args.limit,
                       progress=not args.quiet, dtype=args.dtype, threads=args.threads, lora=args.lora,
-                      grammar=args.grammar)
+                      grammar=args.grammar, levels=args.levels)
     print(headline(result))
     print(f"report: {result['paths']['markdown']}")
     return 0
@@ -184,6 +184,9 @@ def make_parser() -> argparse.ArgumentParser:
     p.add_argument("--grammar", choices=["none", "free", "question"], default="none",
                    help="GGUF only: decode under the pattern grammar (free names, or the question's words as "
                         "served); default none, the model alone")
+    p.add_argument("--levels", choices=["model", "lexicon"], default="model",
+                   help="GGUF only: lexicon redoes a node whose name the lexicon knows at another level, as the "
+                        "server does by default (ecqa.decoding.relevel); default model, as the model wrote it")
     p.add_argument("--quiet", action="store_true")
     p.set_defaults(func=_eval)
 

@@ -76,6 +76,12 @@ class GreedyGrammar:
             raise RuntimeError("the grammar allows no token here")
         return int(np.argmax(view["logit"]))
 
+    def allows(self, token: int) -> bool:
+        """Whether the grammar accepts ``token`` next (accepting one it does not aborts llama.cpp)."""
+        self.one[0].id, self.one[0].logit, self.one[0].p = token, 0.0, 0.0
+        self._legal(self.one, 1)
+        return self.one[0].logit != -math.inf
+
     def accept(self, token: int) -> None:
         self.lc.llama_sampler_accept(self.smpl, token)
 
@@ -127,6 +133,10 @@ class Greedy:
     @staticmethod
     def choose(logits: np.ndarray) -> int:
         return int(np.argmax(logits))
+
+    @staticmethod
+    def allows(token: int) -> bool:
+        return True
 
     def accept(self, token: int) -> None:
         pass
@@ -263,6 +273,94 @@ class Drafter:
         if n <= 0:
             return []
         return lookup_draft(sequence, n, min_ngram=2) or self._table(sequence, n)
+
+
+def misplaced_level(text: str, level_of) -> tuple[int, int] | None:
+    """The first node of the pattern ``text`` whose name ``level_of`` knows at another level:
+    (the index in ``text`` of the node's level digit, the level its name has). None when every
+    known name sits at its level, when ``text`` is no valid pattern, or when that level would
+    break rule 2 after the nodes before it (a pattern must stay valid)."""
+    from ecqa.pattern import SEPARATOR, Node, PatternError, parse, rule_violation
+
+    lead = len(text) - len(text.lstrip())
+    try:
+        pattern = parse(text.strip())
+    except PatternError:
+        return None
+    start, prev = lead, None
+    for step, part in zip(pattern.steps, text.strip().split(SEPARATOR)):
+        level = level_of(step.name)
+        if level is not None and level != step.level:
+            if rule_violation(prev, Node(level, step.name)) is not None:
+                return None
+            return start + 1, level  # "V" then the digit
+        start, prev = start + len(part) + len(SEPARATOR), step.level
+    return None
+
+
+def relevel(tokens: list[int], reason: str, detokenize, digit_token, level_of, redecode,
+            max_fixes: int = 4) -> tuple[list[int], str, int]:
+    """The answer with every name the lexicon knows at the lexicon's level (``levels: lexicon``).
+
+    A greedy parser chooses a node's level before its name, and a 135M model sometimes writes a
+    name it knows at the wrong level ("V3 speaker"). Where :func:`misplaced_level` finds one,
+    the answer is redone from that node: its tokens up to the level digit, the lexicon's digit,
+    then ``redecode(forced)`` (greedy again, under the grammar, from the cache), so the model
+    writes the rest of the pattern after the right level rather than having its text patched.
+    ``detokenize(ids) -> str``; ``digit_token(level)`` is the token of that digit, or None;
+    ``redecode(forced) -> (tokens after forced, reason)``, or None when the grammar refuses the
+    forced tokens. Returns the tokens, the finish reason and the number of nodes redone.
+    """
+    fixes = 0
+    while fixes < max_fixes and reason == "stop":
+        text = detokenize(tokens)
+        fix = misplaced_level(text, level_of)
+        if fix is None:
+            break
+        pos, level = fix
+        j = next((k for k in range(len(tokens)) if len(detokenize(tokens[:k])) >= pos), None)
+        digit = digit_token(level)
+        # the digit must be a token of its own, as the llama-style tokenizers we ship split digits
+        if j is None or digit is None or detokenize(tokens[:j]) != text[:pos] or detokenize(tokens[:j + 1]) != text[:pos + 1]:
+            break
+        forced = tokens[:j] + [digit]
+        more = redecode(forced)
+        if more is None:
+            break
+        tokens, reason = forced + more[0], more[1]
+        fixes += 1
+    return tokens, reason, fixes
+
+
+def redecoder(slot: KVSlot, prompt: list[int], new_chooser, is_stop, max_tokens: int, deadline: float,
+              drafter: Drafter | None = None):
+    """``redecode(forced)`` for :func:`relevel`: greedy decoding of ``prompt`` + ``forced`` with a
+    fresh chooser that has accepted ``forced`` (None if its grammar refuses them); what follows
+    the common prefix is all that is evaluated, so redoing a node costs the passes after it."""
+
+    def redecode(forced: list[int]):
+        if len(forced) >= max_tokens:
+            return None
+        chooser = new_chooser()
+        try:
+            for t in forced:
+                if not chooser.allows(t):
+                    return None
+                chooser.accept(t)
+            return greedy_decode(slot, prompt + forced, chooser, is_stop, max_tokens - len(forced), deadline, drafter)
+        finally:
+            chooser.close()
+
+    return redecode
+
+
+def digit_tokens(llm) -> dict[int, int | None]:
+    """The token of each level digit 1-4 alone (None where the tokenizer has none)."""
+    out = {}
+    for level in (1, 2, 3, 4):
+        ids = llm.tokenize(str(level).encode(), add_bos=False, special=False)
+        out[level] = ids[0] if len(ids) == 1 else None
+    return out
 
 
 def pass_costs(slot: KVSlot, context: list[int], sizes, repeats: int = 7) -> dict[int, float]:

@@ -126,10 +126,11 @@ def _merge(cfg: DemoConfig, p: Paths, force: bool) -> dict:
     return {"path": str(merge(p.run, out=p.merged, force=force))}
 
 
-def _eval(model: Path, out: Path, cfg: DemoConfig, grammar: str = "none") -> dict:
+def _eval(model: Path, out: Path, cfg: DemoConfig, grammar: str = "none", levels: str = "model") -> dict:
     from ecqa.eval.run import run_eval
 
-    result = run_eval(model, cfg.regression, out=out, limit=cfg.eval_limit, threads=cfg.threads, grammar=grammar)
+    result = run_eval(model, cfg.regression, out=out, limit=cfg.eval_limit, threads=cfg.threads, grammar=grammar,
+                      levels=levels)
     return _scores(result)
 
 
@@ -280,10 +281,12 @@ def run_demo(cfg: DemoConfig, force: bool = False, log: Callable[[str], None] = 
         ("eval hf", lambda: _evaluated(p.eval("hf")), lambda f: _eval(p.merged, p.eval("hf"), cfg)),
         ("export", lambda: _exported(cfg, p), lambda f: _export(cfg, p, f)),
         # each GGUF alone (how much the quantization costs), but the served one as it is served:
-        # under the grammar over each question's own words (one evaluation each keeps the demo short)
+        # under the grammar over each question's own words, known names at the lexicon's level
+        # (one evaluation each keeps the demo short)
         *[(f"eval {p.report(cfg, q)}", (lambda q=q: _evaluated(p.eval(p.report(cfg, q)))),
            (lambda f, q=q: _eval(p.gguf(q), p.eval(p.report(cfg, q)), cfg,
-                                 grammar="question" if q == cfg.serve_quant else "none")))
+                                 grammar="question" if q == cfg.serve_quant else "none",
+                                 levels="lexicon" if q == cfg.serve_quant else "model")))
           for q in cfg.quants],
     ]
     record_path = cfg.out / "demo.json"

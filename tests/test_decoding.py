@@ -15,6 +15,7 @@ from ecqa.decoding import (
     end_of_generation,
     greedy_decode,
     lookup_draft,
+    misplaced_level,
 )
 from ecqa.prompts import parse_messages
 
@@ -42,6 +43,22 @@ def test_choose_draft_weighs_the_pass_cost_against_the_tokens_it_writes():
     assert choose_draft({1: 10.0, 2: 11.0}, {0: 1.0, 1: 1.36}) == 1
     assert choose_draft({1: 10.0}) == 0  # nothing else timed: no drafts
     assert list(DRAFT_YIELD) == sorted(DRAFT_YIELD) and DRAFT_YIELD[0] == 1.0
+
+
+def test_misplaced_level_finds_the_first_known_name_at_another_level():
+    from ecqa.datagen.lexicon import load_lexicon
+
+    level_of = load_lexicon().level_of
+    assert level_of("speaker") == 4 and level_of("lamp") == 3 and level_of("basement") == 1 and level_of("zorp") is None
+    text = "V2 hallway > V3 speaker (white) > A state"
+    assert misplaced_level(text, level_of) == (text.index("V3") + 1, 4)
+    text = " V1 top floor > V2 hallway > V3 stairs > V4 step > A color"  # leading space, as decoded
+    assert misplaced_level(text, level_of) == (text.index("V4") + 1, 3)
+    assert misplaced_level("V2 basement > V3 storage room > V3 ? (near)", level_of) == (1, 1)  # the first one only
+    assert misplaced_level("V3 lamp (ceramic) > A color", level_of) is None  # every known name in place
+    assert misplaced_level("V3 zorp > A color", level_of) is None  # a name the lexicon lacks: the model's call
+    assert misplaced_level("V3 table > V3 kitchen > A color", level_of) is None  # V2 after V3 breaks rule 2
+    assert misplaced_level("V3 lamp >", level_of) is None  # not a pattern
 
 
 def test_drafter_learns_continuations_and_stays_bounded():

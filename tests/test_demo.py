@@ -34,7 +34,7 @@ def test_demo_runs_every_stage_then_skips_them(tiny_qwen2_dir, tmp_path):
     acc = record["summary"]["accuracy"]
     assert set(acc) == {"hf", "Q8_0", "Q4_K_M+grammar"} and all(r["questions"] == 24 for r in acc.values())
     served = json.loads((out / "eval/Q4_K_M+grammar/eval.json").read_text())
-    assert served["meta"]["engine"] == "llama.cpp, grammar question"
+    assert served["meta"]["engine"] == "llama.cpp, grammar question, levels lexicon"
     assert set(served["predictions"]["perception"].values()) <= {"remote", "close"}  # the grammar held
     sizes = record["summary"]["size_mib"]
     # 64-wide rows are too narrow for K-quant blocks, so llama.cpp falls back to 8 bits there

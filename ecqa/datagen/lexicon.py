@@ -103,6 +103,11 @@ class BeingKind:
     attributes: dict[str, tuple[str, ...]]
 
 
+# The level of each section's kinds (PATTERNS.md: V1 storeys, V2 rooms, V3 big objects and their
+# parts, V4 small objects and living beings); ecqa.datagen.homes places every node so.
+SECTION_LEVELS = {"floors": 1, "rooms": 2, "parts": 3, "big": 3, "items": 4, "beings": 4}
+
+
 @dataclass(frozen=True)
 class Lexicon:
     floors: dict[str, Floor]
@@ -119,6 +124,12 @@ class Lexicon:
     def kind_of(self, noun: str) -> tuple[str, str] | None:
         """(section, key) of the kind a surface noun (singular or plural) names."""
         return self._noun_index.get(noun)
+
+    def level_of(self, noun: str) -> int | None:
+        """The scene-graph level (1-4) of what a surface noun names, None for a noun the lexicon
+        lacks. One noun names one kind (see lexicon.yaml), so it has one level."""
+        kind = self._noun_index.get(noun)
+        return None if kind is None else SECTION_LEVELS[kind[0]]
 
     @functools.cached_property
     def _noun_index(self) -> dict[str, tuple[str, str]]:

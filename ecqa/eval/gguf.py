@@ -20,6 +20,7 @@ import math
 import os
 from pathlib import Path
 
+from ecqa.datagen.lexicon import load_lexicon
 from ecqa.decoding import (
     DEFAULT_DRAFT,
     Drafter,
@@ -27,24 +28,30 @@ from ecqa.decoding import (
     GreedyGrammar,
     KVSlot,
     auto_draft,
+    digit_tokens,
     end_of_generation,
     greedy_decode,
     parse_grammar,
     perceive_gbnf,
+    redecoder,
+    relevel,
     tokenizer_words,
 )
 
 GRAMMARS = ("none", "free", "question")
+LEVELS = ("model", "lexicon")
 
 
 class LlamaCppGenerator:
     def __init__(self, path: str | Path, n_ctx: int = 512, n_threads: int | None = None,
                  lora_path: str | Path | None = None, max_tokens: int = 64, n_draft: int | str = "auto",
-                 grammar: str = "none"):
+                 grammar: str = "none", levels: str = "model"):
         from llama_cpp import Llama
 
         if grammar not in GRAMMARS:
             raise ValueError(f"grammar: {grammar!r}; one of {', '.join(GRAMMARS)}")
+        if levels not in LEVELS:
+            raise ValueError(f"levels: {levels!r}; one of {', '.join(LEVELS)}")
 
         path = Path(path)
         if not path.is_file():
@@ -69,6 +76,9 @@ class LlamaCppGenerator:
         self.n_draft = n_draft
         self.drafter = Drafter(n_draft) if n_draft else None  # speculative; the output is the greedy output
         self.grammar = grammar
+        self.levels = levels  # "lexicon": as the server's default, known names at their level (ecqa.decoding.relevel)
+        self.digits = digit_tokens(self.llm)
+        self.level_of = load_lexicon().level_of
         self.known_words = tokenizer_words(self.llm) if grammar == "question" else frozenset()
         self._buffers: dict = {}
         self.finish_reasons: list[str] = []  # "stop" or "length", one per conversation of the last call
@@ -105,17 +115,24 @@ class LlamaCppGenerator:
         ``generate(do_sample=False)`` writes. ``task``: "parse" or "perceive" (which grammar)."""
         out, self.finish_reasons = [], []
         for messages in conversations:
-            chooser = self.chooser(task, messages)
+            chooser, prompt = self.chooser(task, messages), self.prompt_tokens(messages)
             try:
-                ids, reason = greedy_decode(self.slot, self.prompt_tokens(messages), chooser, self.is_stop,
-                                            self.max_tokens, math.inf, self.drafter)
+                ids, reason = greedy_decode(self.slot, prompt, chooser, self.is_stop, self.max_tokens, math.inf,
+                                            self.drafter)
             finally:
                 chooser.close()
-            out.append(self.llm.detokenize(ids).decode("utf-8", errors="replace").strip())
+            if task == "parse" and self.levels == "lexicon":
+                ids, reason, _ = relevel(ids, reason, self._text, self.digits.get, self.level_of,
+                                         redecoder(self.slot, prompt, lambda m=messages: self.chooser(task, m), self.is_stop,
+                                                   self.max_tokens, math.inf, self.drafter))
+            out.append(self._text(ids).strip())
             self.finish_reasons.append(reason)
             if progress is not None:
                 progress.update(1)
         return out
+
+    def _text(self, ids: list[int]) -> str:
+        return self.llm.detokenize(ids).decode("utf-8", errors="replace")
 
     def close(self) -> None:
         self.llm.close()

@@ -130,12 +130,14 @@ def evaluate(generator, parse_rows: list[dict], perc_rows: list[dict], progress:
 
 def run_eval(model: str | Path, data: str | Path, out: str | Path | None = None, batch_size: int = 32,
              limit: int | None = None, progress: bool = True, dtype: str = "float32",
-             threads: int | None = None, lora: str | Path | None = None, grammar: str = "none") -> dict:
+             threads: int | None = None, lora: str | Path | None = None, grammar: str = "none",
+             levels: str = "model") -> dict:
     """Evaluate a HF model (run, adapter, merged or base directory) or a GGUF file on ``data``
     and write the report. ``threads`` is llama.cpp's (default half the cores); HF uses torch's.
     ``lora``: a GGUF LoRA adapter applied on top of a GGUF ``model`` (``ecqa export`` of a run).
     ``grammar`` (GGUF only): "none" measures the model alone; "question" the served decoding
-    (``ecqa.eval.gguf``); its report goes to ``DATA.GRAMMAR`` beside the plain one."""
+    (``ecqa.eval.gguf``); its report goes to ``DATA.GRAMMAR`` beside the plain one. ``levels``
+    (GGUF only): "lexicon" as the server's default (``ecqa.decoding.relevel``; report ``...lexicon``)."""
     from ecqa.config import ConfigError  # a wrong combination of arguments: the CLI prints it, no traceback
     from ecqa.eval.report import write_report
 
@@ -144,16 +146,19 @@ def run_eval(model: str | Path, data: str | Path, out: str | Path | None = None,
     if lora is not None and model.suffix != ".gguf":
         raise ConfigError(f"--lora applies a GGUF adapter to a GGUF model, not to {model}: "
                           "evaluate the run directory for base + adapter under transformers")
+    if levels != "model" and model.suffix != ".gguf":
+        raise ConfigError(f"--levels {levels} redoes llama.cpp decoding: evaluate a GGUF (ecqa export), not {model}")
     if grammar != "none" and model.suffix != ".gguf":
         raise ConfigError(f"--grammar {grammar} constrains llama.cpp decoding: evaluate a GGUF (ecqa export), not {model}")
     if model.suffix == ".gguf":
         # the edge engine: llama.cpp over the exported file, reports beside it (MODEL.eval/DATA)
         from ecqa.eval.gguf import LlamaCppGenerator
 
-        generator = LlamaCppGenerator(model, n_threads=threads, lora_path=lora, grammar=grammar)
-        engine = "llama.cpp" if grammar == "none" else f"llama.cpp, grammar {grammar}"
+        generator = LlamaCppGenerator(model, n_threads=threads, lora_path=lora, grammar=grammar, levels=levels)
+        engine = "llama.cpp" + ("" if grammar == "none" else f", grammar {grammar}") + \
+            ("" if levels == "model" else f", levels {levels}")
         name = model.stem + (f"+{Path(lora).stem}" if lora else "")
-        report = Path(data).stem + ("" if grammar == "none" else f".{grammar}")
+        report = Path(data).stem + ("" if grammar == "none" else f".{grammar}") + ("" if levels == "model" else f".{levels}")
         out = out if out is not None else model.with_name(name + ".eval") / report
     else:
         if out is None:

@@ -23,17 +23,21 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Literal
 
+from ecqa.datagen.lexicon import load_lexicon
 from ecqa.decoding import (
     Drafter,
     Greedy,
     GreedyGrammar,
     KVSlot,
     auto_draft,
+    digit_tokens,
     end_of_generation,
     greedy_decode,
     parse_grammar,
     parse_words,
     perceive_gbnf,
+    redecoder,
+    relevel,
     tokenizer_words,
 )
 from ecqa.eval.gguf import LlamaCppGenerator, _compile
@@ -107,6 +111,8 @@ class LlamaCppEngine:
         self.is_stop = end_of_generation(self.llm)
         self.known_words = tokenizer_words(self.llm)  # real words, for telling a misspelling (ecqa.words)
         self.slots = {"parse": KVSlot.of(self.llm), "perceive": KVSlot.new(self.llm, settings.n_ctx)}
+        self.digits = digit_tokens(self.llm)  # levels: lexicon redoes a node from its level digit
+        self.level_of = load_lexicon().level_of
         self._buffers: dict = {}
         warm = self.prompt_tokens(parse_messages("What color is the vase?"))  # fails now if the template hides the user text
         parse_grammar("What color is the vase?", settings.names, self.known_words)  # loads the lexicon now, not in a request
@@ -145,21 +151,29 @@ class LlamaCppEngine:
                                 f"{self.settings.n_ctx}, with room for the answer under {self.settings.n_ctx - 8}")
         limit = max_tokens or (self.settings.max_tokens if task == "parse" else PERCEIVE_MAX_TOKENS)
         s = self.settings
-        if not s.grammar:
-            chooser = Greedy()
-        else:  # the parse grammar is the question's own: its words are the names a pattern may use
-            grammar = (parse_grammar(messages[-1]["content"], s.names, self.known_words) if task == "parse"
-                       else PERCEIVE_GBNF)
-            chooser = GreedyGrammar(self.llm._model.vocab, grammar, self._buffers)
+        # the parse grammar is the question's own: its words are the names a pattern may use
+        grammar = None if not s.grammar else (parse_grammar(messages[-1]["content"], s.names, self.known_words)
+                                              if task == "parse" else PERCEIVE_GBNF)
+
+        def new_chooser():
+            return Greedy() if grammar is None else GreedyGrammar(self.llm._model.vocab, grammar, self._buffers)
+
         # under its grammar a perception answer ends with its class: no pass for the end of turn
         done = self._is_class if task == "perceive" and s.grammar else None
+        chooser = new_chooser()
         try:
             out, reason = greedy_decode(self.slots[task], tokens, chooser, self.is_stop, limit, deadline,
                                         self.drafters[task], done)
         finally:
             chooser.close()
-        text = self.llm.detokenize(out).decode("utf-8", errors="replace").strip()
-        return Generation(text, reason, len(tokens), len(out), time.perf_counter() - t0)
+        if task == "parse" and s.levels == "lexicon":
+            out, reason, _ = relevel(out, reason, self._text, self.digits.get, self.level_of,
+                                     redecoder(self.slots[task], tokens, new_chooser, self.is_stop, limit, deadline,
+                                               self.drafters[task]))
+        return Generation(self._text(out).strip(), reason, len(tokens), len(out), time.perf_counter() - t0)
+
+    def _text(self, ids: list[int]) -> str:
+        return self.llm.detokenize(ids).decode("utf-8", errors="replace")
 
     def _is_class(self, out: list[int]) -> bool:
         return self.llm.detokenize(out).decode("utf-8", errors="replace") in PERCEPTION_CLASSES

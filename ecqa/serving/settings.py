@@ -40,6 +40,10 @@ class ServeSettings:
     n_ctx: int = 512                 # prompts are ~40 tokens, patterns ~30: 512 leaves room for 512-char questions
     grammar: bool = True             # constrain decoding to ecqa.pattern.gbnf(); off only to measure it
     names: Literal["question", "free"] = "question"  # under the grammar, names and qualifiers use the question's words
+    # llama-cpp: with "lexicon" a name the lexicon knows sits at its level (V3 sofa, V4 cup); where the
+    # model put it elsewhere, its answer is redone from that node's level (ecqa.decoding.relevel).
+    # "model": as the model wrote it (what the transformers and openai engines always return)
+    levels: Literal["lexicon", "model"] = "lexicon"
     # speculative decoding with lookup drafts (ecqa.decoding.Drafter). It paid on the AVX-512 hosts
     # and lost on an AVX2 one (docs/serving.md), so "auto" times passes at load and decides
     prompt_lookup: bool | Literal["auto"] = "auto"

@@ -93,7 +93,7 @@ def test_greedy_grammar_matches_llamas_grammar_sampler(tiny_chat_gguf):
 
     reference = Llama(model_path=str(tiny_chat_gguf), n_ctx=512, n_threads=1, n_threads_batch=1, verbose=False)
     for names in ("question", "free"):
-        ours = _engine(tiny_chat_gguf, "max_tokens=24", "prompt_lookup=false", f"names={names}")
+        ours = _engine(tiny_chat_gguf, "max_tokens=24", "prompt_lookup=false", "levels=model", f"names={names}")
         try:
             _same_as_the_grammar_sampler(ours, reference, names)
         finally:
@@ -217,6 +217,37 @@ def test_the_prefix_stays_in_the_kv_cache(engine):
     # the first pass: only what follows the cached prefix, plus at most a draft
     assert len(after) - n_common <= passes[0] <= len(after) - n_common + engine.settings.prompt_lookup_tokens
     assert cached(parse_slot) == len(parse_slot.tokens) and parse_slot.tokens[:len(after)] == after
+
+
+def test_levels_lexicon_redoes_a_known_name_from_its_level(engine, tiny_chat_gguf):
+    """The random model writes "V2 cup > A x"; the lexicon says a cup is V4, so the answer is
+    redone from that level digit (the cache keeps the prompt and "V", one token is evaluated)
+    and the model goes on after "V4". The evaluation does exactly the same."""
+    question = "Where is the cup?"
+    plain = _engine(tiny_chat_gguf, "max_tokens=24", "levels=model")
+    try:
+        before = plain.complete("parse", parse_messages(question), time.monotonic() + 30).text
+    finally:
+        plain.close()
+    assert before.startswith("V2 cup "), "the random model changed: pick a question it puts at the wrong level"
+    passes = []
+    slot = engine.slots["parse"]
+    real_eval = slot.eval
+    slot.eval = lambda tokens, n_logits=1: passes.append(len(tokens)) or real_eval(tokens, n_logits)
+    try:
+        after = engine.complete("parse", parse_messages(question), time.monotonic() + 30)
+    finally:
+        del slot.eval
+    assert engine.settings.levels == "lexicon" and after.text.startswith("V4 cup")
+    assert parse(after.text).steps[0].level == 4 and after.finish_reason == "stop"
+    assert after.completion_tokens == len(engine.llm.tokenize(after.text.encode(), add_bos=False))
+    gen = LlamaCppGenerator(tiny_chat_gguf, n_threads=1, max_tokens=24, grammar="question", levels="lexicon")
+    try:
+        for q in [question, *QUESTIONS]:
+            assert gen.generate([parse_messages(q)]) == [engine.complete("parse", parse_messages(q),
+                                                                          time.monotonic() + 30).text], q
+    finally:
+        gen.close()
 
 
 LONG = "\U0001f9ea\u0327" * 256  # 512 characters, several byte tokens each

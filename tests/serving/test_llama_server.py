@@ -31,7 +31,8 @@ def test_openai_engine_through_llama_cpp_server(tiny_chat_gguf, tmp_path):
                     break
             except httpx.HTTPError:
                 time.sleep(0.2)
-        with Server(tiny_chat_gguf, "max_tokens=24") as direct, \
+        # the remote model's answer is the model's own: compare with the engine's levels=model
+        with Server(tiny_chat_gguf, "max_tokens=24", "levels=model") as direct, \
                 Server(tiny_chat_gguf, "engine=openai", f"base_url=http://127.0.0.1:{port}",
                        f"chat_template={tiny_chat_gguf}", "model_name=via-llama-server", "max_tokens=24") as proxied:
             for q in QUESTIONS:
