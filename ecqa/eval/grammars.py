@@ -4,8 +4,9 @@
     python benchmarks/grammar_accuracy.py --model BASE-Q4_K_M.gguf --lora ADAPTER.gguf --threads 2
 
 Rows: "none" (the model alone, what ``ecqa eval`` reports by default), "free" (the pattern
-grammar, any words) and "question" (the pattern grammar over each question's own words: what
-the server runs). Per row: exact match overall and per split, validity, perception accuracy,
+grammar, any words), "question" (the pattern grammar over each question's own words) and
+"question+levels" (that, with known names redone at their lexicon level: what the server runs,
+``ecqa.decoding.relevel``). Per row: exact match overall and per split, validity, perception accuracy,
 seconds, and against "none" how many questions it turned right and how many it turned wrong.
 Decoding is greedy, so each row is exact, not a sample. Writes
 benchmarks/results/grammar_accuracy.json and prints a table.
@@ -22,21 +23,23 @@ from ecqa.eval.gguf import GRAMMARS, LlamaCppGenerator
 from ecqa.eval.run import evaluate, load_rows
 
 DEFAULT_OUT = Path("benchmarks/results/grammar_accuracy.json")
+# row name -> (grammar, levels)
+DECODINGS = {**{g: (g, "model") for g in GRAMMARS}, "question+levels": ("question", "lexicon")}
 
 
 def compare(model: str | Path, data: str | Path, lora: str | Path | None = None, threads: int | None = None,
             limit: int | None = None, progress: bool = True) -> dict:
     parse_rows, perc_rows, _ = load_rows(data, limit)
     rows, preds = {}, {}
-    for grammar in GRAMMARS:
-        gen = LlamaCppGenerator(model, n_threads=threads, lora_path=lora, grammar=grammar)
+    for name, (grammar, levels) in DECODINGS.items():
+        gen = LlamaCppGenerator(model, n_threads=threads, lora_path=lora, grammar=grammar, levels=levels)
         try:
             result = evaluate(gen, parse_rows, perc_rows, progress)
         finally:
             gen.close()
         p = result["parse"]
-        preds[grammar] = result["predictions"]["parse"]
-        rows[grammar] = {"exact_match": p["overall"]["exact_match"], "valid": p["overall"]["valid"],
+        preds[name] = result["predictions"]["parse"]
+        rows[name] = {"exact_match": p["overall"]["exact_match"], "valid": p["overall"]["valid"],
                          "by_split": {k: v["exact_match"] for k, v in p["by_split"].items()},
                          "perception": result["perception"]["accuracy"] if result["perception"] else None,
                          "seconds": result["meta"]["seconds"]}

@@ -89,13 +89,13 @@ def test_a_gguf_file_is_evaluated_with_llama_cpp(tiny_qwen2_dir, tmp_path):
 
 @pytest.mark.slow
 @pytest.mark.llama
-def test_the_grammar_benchmark_compares_three_decodings(tiny_chat_gguf, tmp_path):
+def test_the_grammar_benchmark_compares_four_decodings(tiny_chat_gguf, tmp_path):
     from ecqa.eval.grammars import format_table, main
 
     out = tmp_path / "grammar.json"
     assert main(["--model", str(tiny_chat_gguf), "--limit", "4", "--threads", "1", "--out", str(out)]) == 0
     result = json.loads(out.read_text())
-    assert list(result["rows"]) == ["none", "free", "question"] and result["questions"] == 4
+    assert list(result["rows"]) == ["none", "free", "question", "question+levels"] and result["questions"] == 4
     none = result["rows"]["none"]
     assert none["fixed"] == none["broken"] == 0  # the baseline against itself
     assert all(set(r["by_split"]) == {"test"} for r in result["rows"].values())

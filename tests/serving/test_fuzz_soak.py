@@ -75,8 +75,8 @@ def _check(route: str, r: httpx.Response) -> None:
         return
     items = body["results"] if route == "/v1/parse/batch" else [body] if route == "/v1/parse" else []
     for item in items:
-        if item.get("error"):
-            assert item["error"]["code"] == "unparseable"
+        if item.get("error"):  # the model's output, or a question whose prompt overflows the context
+            assert item["error"]["code"] in ("unparseable", "invalid_request"), item
             continue
         assert from_json(item["parsed"]).to_text() == item["pattern"] == parse(item["pattern"]).to_text()
     if route == "/v1/perceive":
