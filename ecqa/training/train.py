@@ -328,6 +328,40 @@ def shared_prefix_length(input_ids, attention_mask, labels, position_ids=None, m
     return n if n >= minimum else 0
 
 
+def task_groups(input_ids, attention_mask, labels, position_ids=None, max_groups: int = 4, minimum: int = 4):
+    """The rows of a batch in groups that each share a prompt opening, or ``[None]`` (the whole
+    batch as one group). A batch that mixes the parse and perception tasks shares only the
+    template's first tokens; split where the rows first differ (the instruction's first token),
+    each task's rows share their template and instruction again. The split is kept only when it
+    gives at most ``max_groups`` groups and every group of two or more rows shares ``minimum``
+    tokens; otherwise the batch runs whole, as before."""
+    if shared_prefix_length(input_ids, attention_mask, labels, position_ids, minimum) or input_ids.shape[0] < 2:
+        return [None]
+    same = (input_ids == input_ids[:1]).all(0).long().cumprod(0)
+    first_difference = int(same.sum())
+    if first_difference >= input_ids.shape[1]:
+        return [None]
+    keys = input_ids[:, first_difference]
+    groups = [(keys == k).nonzero().flatten() for k in keys.unique()]
+    if len(groups) > max_groups:
+        return [None]
+    for rows in groups:
+        if len(rows) > 1 and not shared_prefix_length(*_rows(rows, input_ids, attention_mask, labels, position_ids),
+                                                       minimum=minimum):
+            return [None]
+    return groups
+
+
+def _rows(rows, input_ids, attention_mask, labels, position_ids):
+    """These rows of a batch, cut to their own last attended column (less padding)."""
+    width = input_ids.shape[1]
+    if attention_mask is not None:
+        attended = attention_mask[rows].bool().any(0).nonzero()
+        width = int(attended.max()) + 1 if len(attended) else width
+    take = lambda t: None if t is None else t[rows, :width]
+    return take(input_ids), take(attention_mask), take(labels), take(position_ids)
+
+
 def _answer_loss_trainer():
     """SFTTrainer whose loss projects only the answer positions through the output layer.
 
@@ -341,7 +375,10 @@ def _answer_loss_trainer():
     of a parse example's ~45 tokens, 24 of a perception pair's ~36), so that shared prefix runs
     once per batch, not once per row: one row's pass fills a KV cache, repeated over the batch,
     and the rows go on from it. Gradients flow back through the cache into the prefix's one pass,
-    so the loss and its gradient are those of the full batch (a test checks it).
+    so the loss and its gradient are those of the full batch (a test checks it). A batch that
+    mixes the two tasks (parse questions and perception pairs overlap in length: 80 of the shipped
+    config's 294 batches) runs as one group per task (``task_groups``), each with its own shared
+    opening and cut to its own longest row.
     """
     import torch
     import torch.nn.functional as F
@@ -363,14 +400,32 @@ def _answer_loss_trainer():
             inner = self.accelerator.unwrap_model(model)
             inner = inner.get_base_model() if hasattr(inner, "get_base_model") else inner
             ids, attention, positions = inputs["input_ids"], inputs.get("attention_mask"), inputs.get("position_ids")
+            labels = inputs["labels"]
+            groups = task_groups(ids, attention, labels, positions) if self.share_prefix else [None]
+            total = 0.0
+            for i, rows in enumerate(groups):
+                # Exactly one pass per step goes through the (DDP) wrapper: its forward is a
+                # collective that every process must make equally often, and another process's
+                # batch may split into another number of groups. The other groups run through
+                # the unwrapped model; their gradients reach DDP summed with the wrapper's
+                # before each parameter's gradient hook fires.
+                through = model if i == len(groups) - 1 else inner
+                part = (ids, attention, labels, positions) if rows is None else _rows(rows, ids, attention, labels, positions)
+                total = total + self._answer_loss_sum(through, inner, *part)
+            n = num_items_in_batch if num_items_in_batch is not None else (labels[:, 1:] != -100).sum()
+            loss = total / torch.as_tensor(n, device=total.device).clamp(min=1)
+            if self.args.average_tokens_across_devices and num_items_in_batch is not None:
+                loss = loss * self.accelerator.num_processes  # DDP averages gradients; undo it for a token mean
+            return (loss, None) if return_outputs else loss
+
+        def _answer_loss_sum(self, model, inner, ids, attention, labels, positions):
+            """The summed cross-entropy of the answer tokens of these rows."""
             cut, cache = 0, None
             if self.share_prefix:
-                cut = shared_prefix_length(ids, attention, inputs["labels"], positions)
+                cut = shared_prefix_length(ids, attention, labels, positions)
             if cut:
-                # Through the unwrapped model: a DDP forward broadcasts buffers, a collective that
-                # every process must call equally often, and another process's batch may share
-                # nothing. Its gradients still reach DDP, summed with the rows' before each
-                # parameter's gradient hook fires. logits_to_keep=1: the head runs on one position.
+                # Through the unwrapped model, for the reason above. logits_to_keep=1: the head
+                # runs on one position.
                 cache = inner(input_ids=ids[:1, :cut], position_ids=None if positions is None else positions[:1, :cut],
                               use_cache=True, logits_to_keep=1).cache
                 cache.batch_repeat_interleave(ids.shape[0])
@@ -382,16 +437,11 @@ def _answer_loss_trainer():
                       cache=cache, use_cache=cache is not None, logits_to_keep=1)
             finally:
                 hook.remove()
-            labels = inputs["labels"][:, cut + 1:]
+            labels = labels[:, cut + 1:]
             mask = labels != -100
             hidden = captured[0][:, :-1][mask]
             logits = inner.get_output_embeddings()(hidden).float()
-            total = F.cross_entropy(logits, labels[mask], reduction="sum")
-            n = num_items_in_batch if num_items_in_batch is not None else mask.sum()
-            loss = total / torch.as_tensor(n, device=total.device).clamp(min=1)
-            if self.args.average_tokens_across_devices and num_items_in_batch is not None:
-                loss = loss * self.accelerator.num_processes  # DDP averages gradients; undo it for a token mean
-            return (loss, None) if return_outputs else loss
+            return F.cross_entropy(logits, labels[mask], reduction="sum")
 
     return AnswerLossTrainer
 

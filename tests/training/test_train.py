@@ -275,10 +275,10 @@ def test_shared_prefix_length_stops_before_rows_differ_and_before_the_answer():
     assert shared_prefix_length(left, torch.tensor([[0] + [1] * 7, [1] * 8]), labels) == 0
 
 
-@pytest.mark.parametrize("task", ["parse", "perceive"])
+@pytest.mark.parametrize("task", ["parse", "perceive", "mixed"])
 def test_shared_prefix_gives_the_loss_and_gradients_of_the_full_batch(tiny_qwen2_dir, dataset_dir, tmp_path, task):
-    """The prompt's common opening runs once per batch; the loss and every LoRA gradient must be
-    those of running each row in full."""
+    """The prompt's common opening runs once per batch (once per task in a mixed batch); the loss
+    and every LoRA gradient must be those of running each row in full."""
     import torch
     from datasets import Dataset
     from peft import LoraConfig
@@ -286,17 +286,29 @@ def test_shared_prefix_gives_the_loss_and_gradients_of_the_full_batch(tiny_qwen2
     from trl import SFTConfig
 
     from ecqa.training.data import load_examples
-    from ecqa.training.train import ModelSection, _answer_loss_trainer, load_model, shared_prefix_length
+    from ecqa.training.train import (ModelSection, _answer_loss_trainer, _rows, load_model, shared_prefix_length,
+                                     task_groups)
 
-    examples = [e for e in load_examples(dataset_dir, "train", 40, 40, 0) if e["task"] == task][:6]
+    examples = load_examples(dataset_dir, "train", 40, 40, 0)
+    if task == "mixed":  # 4 perception pairs, then 3 questions: the tasks differ from the 4th token on
+        examples = [e for e in examples if e["task"] == "perceive"][:4] + [e for e in examples if e["task"] == "parse"][:3]
+    else:
+        examples = [e for e in examples if e["task"] == task][:6]
     args = SFTConfig(output_dir=str(tmp_path), report_to="none", use_cpu=True, bf16=False, completion_only_loss=True)
     trainer = _answer_loss_trainer()(
         model=load_model(ModelSection(base=tiny_qwen2_dir)), args=args, processing_class=AutoTokenizer.from_pretrained(tiny_qwen2_dir),
         train_dataset=Dataset.from_list([{k: e[k] for k in ("prompt", "completion")} for e in examples]),
         peft_config=LoraConfig(r=8, lora_alpha=16, target_modules="all-linear", task_type="CAUSAL_LM", init_lora_weights=False))
     batch = trainer.data_collator([trainer.train_dataset[i] for i in range(len(examples))])
-    cut = shared_prefix_length(batch["input_ids"], batch["attention_mask"], batch["labels"], batch.get("position_ids"))
-    assert cut >= 12  # the template and the task's instruction
+    parts = (batch["input_ids"], batch["attention_mask"], batch["labels"], batch.get("position_ids"))
+    if task == "mixed":
+        assert shared_prefix_length(*parts) == 0
+        groups = task_groups(*parts)
+        assert sorted(len(g) for g in groups) == [3, 4]
+        assert all(shared_prefix_length(*_rows(g, *parts)) >= 12 for g in groups)
+    else:
+        assert shared_prefix_length(*parts) >= 12  # the template and the task's instruction
+        assert task_groups(*parts) == [None]
     results = []
     for share in (False, True):
         trainer.model.zero_grad()
