@@ -10,6 +10,10 @@ names stay free: "Is the door open?" asks for ``A state``, a word the question d
     question_words("How many sinnks do we have in the kitchen?")
     # {'how', 'many', 'sink', 'sinks', 'do', 'we', 'have', 'in', 'the', 'kitchen'} with is_known
 
+A name of the lexicon with several words that the question says ("bluetooth speaker", "chests
+of drawers") is one item of the set, and its words stand alone only where the question says
+them outside it: rule 4 keeps such a name whole ("chest of drawers").
+
 Our reading of "obvious misspelling" (also in docs/patterns.md): a word of four or more letters
 that is not in the lexicon (its nouns, poses and attribute values, ``ecqa/datagen/lexicon.yaml``),
 nor the plural of a word that is, and that is one edit (a dropped, added, changed or swapped
@@ -32,10 +36,11 @@ import functools
 import json
 import re
 from collections.abc import Callable, Iterable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 _WORD = re.compile(r"[a-z0-9][a-z0-9'-]*")  # a pattern word (ecqa.pattern's WORD_FIRST / WORD_REST)
+_PHRASE = re.compile(r"[a-z0-9][a-z0-9'-]*( [a-z0-9][a-z0-9'-]*)*")  # words of a name
 _TOKEN = re.compile(r"[a-z0-9'-]+")  # a word of a lowercase text, for the speller
 _LETTERS = re.compile(r"[a-z]+")
 MIN_CORRECTED = 4  # shorter words have too many one-edit neighbours to call any of them obvious
@@ -51,27 +56,41 @@ class Vocabulary:
 
     words: frozenset[str]
     singular: dict[str, str]  # plural word -> singular word, where the lexicon says so
+    # the lexicon's names of more than one word, singular and plural, each to its singular
+    # ("chests of drawers" -> "chest of drawers"): a question that says one says one thing
+    compounds: dict[str, str] = field(default_factory=dict)
+    multiword_values: frozenset[str] = frozenset()  # "light gray", "faux leather"
 
     @classmethod
     def from_lexicon(cls, lexicon) -> Vocabulary:
-        words, singular = set(), {}
+        words, singular, compounds, nouns, values = set(), {}, {}, set(), set()
         for group in (lexicon.floors, lexicon.rooms, lexicon.parts, lexicon.big, lexicon.items, lexicon.beings):
             for kind in group.values():
                 for noun in kind.nouns:
                     words.update(noun.singular.split())
                     words.update(noun.plural.split())
+                    if " " in noun.singular:
+                        compounds[noun.singular] = compounds[noun.plural] = noun.singular
+                        nouns.update((noun.singular, noun.plural))
+                    else:
+                        nouns.update((noun.singular, noun.plural))
                     for one, many in zip(noun.singular.split(), noun.plural.split()):
                         if one != many:
                             singular[many] = one
-                for values in getattr(kind, "attributes", {}).values():
-                    for value in values:
-                        words.update(value.split())
-                for pose in getattr(kind, "poses", {}):  # people and pets: sitting, lying, ...
-                    words.update(pose.split())
+                for pool in getattr(kind, "attributes", {}).values():
+                    values.update(pool)
+                values.update(getattr(kind, "poses", {}))  # people and pets: sitting, lying, ...
         for pool in lexicon.values.values():
-            for value in pool:
-                words.update(value.split())
-        return cls(frozenset(words), singular)
+            values.update(pool)
+        for value in values:
+            words.update(value.split())
+        # "cardboard box" is a name, and also the value "cardboard" before the name "box": the
+        # generator writes both, so such a compound is not held together
+        ambiguous = {c for c in compounds for k in range(1, len(c.split()))
+                     if " ".join(c.split()[:k]) in values and " ".join(c.split()[k:]) in nouns}
+        compounds = {c: one for c, one in compounds.items() if c not in ambiguous and one not in ambiguous}
+        spans = {v for v in values if " " in v}
+        return cls(frozenset(words), singular, compounds, frozenset(spans))
 
     @functools.cached_property
     def _by_deletion(self) -> dict[str, set[str]]:
@@ -116,14 +135,25 @@ def default_vocabulary() -> Vocabulary:
 
 def question_words(question: str, vocabulary: Vocabulary | None = None,
                    is_known: Callable[[str], bool] | None = None) -> frozenset[str]:
-    """The words a pattern for ``question`` may use in its names and qualifiers: the question's
+    """The items a pattern for ``question`` may make its names and qualifiers of: the question's
     words and their singular forms, with each obvious misspelling replaced by its corrections
-    (and their singular forms). Empty when the question has no word a pattern can hold.
-    ``is_known(word)``: true for real words beyond the lexicon (see the module docstring)."""
+    (and their singular forms), and the lexicon's compound names it says, each as one item
+    (as said and singular), whose words then count only where said outside a compound. Empty
+    when the question has no word a pattern can hold. ``is_known(word)``: true for real words
+    beyond the lexicon (see the module docstring). ``unsaid`` checks a pattern against it."""
     vocab = vocabulary or default_vocabulary()
-    said = set(_WORD.findall(question.lower()))
-    said |= {w.strip("'-") for w in said} - {""}
+    tokens = _WORD.findall(question.lower())
     out: set[str] = set()
+    covered = [False] * len(tokens)
+    values = _occurrences(tokens, vocab.multiword_values)
+    for i, j in _occurrences(tokens, vocab.compounds):
+        # "the ceiling light gray": "ceiling light", or "ceiling" and "light gray"
+        if any(a < i < b or a < j < b for a, b in values):
+            continue
+        out |= {vocab.compounds[" ".join(tokens[i:j])], " ".join(tokens[i:j])}
+        covered[i:j] = [True] * (j - i)
+    said = {t for t, c in zip(tokens, covered) if not c}
+    said |= {w.strip("'-") for w in said} - {""}
     for word in said:
         fixes = vocab.corrections(word)
         # a real word the lexicon lacks ("selves", "lamb") may be meant as said: keep it beside
@@ -133,7 +163,14 @@ def question_words(question: str, vocabulary: Vocabulary | None = None,
         for w in fixes or (word,):
             out.add(w)
             out |= vocab.singular_forms(w)
-    return frozenset(w for w in out if _WORD.fullmatch(w))
+    return frozenset(w for w in out if _PHRASE.fullmatch(w))
+
+
+def _occurrences(tokens: list[str], phrases) -> list[tuple[int, int]]:
+    """The spans ``(start, end)`` of ``tokens`` that are one of ``phrases`` (of two or more words)."""
+    longest = max((len(p.split()) for p in phrases), default=0)
+    return [(i, i + n) for i in range(len(tokens)) for n in range(2, min(longest, len(tokens) - i) + 1)
+            if " ".join(tokens[i:i + n]) in phrases]
 
 
 def build_real_words(tokenizer_files: Iterable[str | Path]) -> list[str]:
@@ -190,10 +227,21 @@ def default_speller() -> Speller:
     return Speller(default_vocabulary(), real_words())
 
 
-def pattern_words(pattern) -> set[str]:
-    """The words of an ``ecqa.pattern.Pattern``'s node names and qualifiers: what its question's
-    :func:`question_words` must hold."""
-    return {w for step in pattern.steps for phrase in (step.name, *step.qualifiers) for w in phrase.split()}
+def unsaid(pattern, allowed: frozenset[str]) -> list[str]:
+    """The names and qualifiers of an ``ecqa.pattern.Pattern`` that are not phrases of
+    ``allowed`` (a question's :func:`question_words`): what the grammar over that question
+    would refuse. Empty for a pattern the question supports."""
+    out = []
+    for step in pattern.steps:
+        for phrase in (step.name, *step.qualifiers):
+            words = phrase.split()
+            ends = {0}  # how many leading words are made of allowed items
+            for j in range(1, len(words) + 1):
+                if any(" ".join(words[i:j]) in allowed for i in ends if i < j):
+                    ends.add(j)
+            if len(words) not in ends:
+                out.append(phrase)
+    return out
 
 
 def whole_words(tokens: Iterable[str]) -> frozenset[str]:

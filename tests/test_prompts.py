@@ -6,7 +6,7 @@ from ecqa.io import read_jsonl
 from ecqa.pattern import parse
 from ecqa.prompts import PARSE_INSTRUCTION, normalize_question, parse_messages
 from ecqa.training.data import parse_example
-from ecqa.words import pattern_words, question_words
+from ecqa.words import question_words, unsaid
 
 
 def test_normalize_folds_case_quotes_widths_and_whitespace():
@@ -27,12 +27,12 @@ def test_normalize_corrects_obvious_misspellings_only():
 
 
 def test_normalize_is_idempotent_and_keeps_the_words_of_every_gold_pattern():
-    """Normalizing twice changes nothing, and every name and qualifier word of a gold pattern is
-    still a word of the normalized question (the served grammar's set)."""
+    """Normalizing twice changes nothing, and every name and qualifier of a gold pattern is
+    still made of the normalized question's words (the served grammar's set)."""
     for row in read_jsonl("data/eval/regression.jsonl"):
         once = normalize_question(row["question"])
         assert normalize_question(once) == once
-        assert pattern_words(parse(row["pattern"])) <= question_words(once), row["question"]
+        assert not unsaid(parse(row["pattern"]), question_words(once)), row["question"]
 
 
 def test_training_evaluation_and_serving_read_the_same_prompt():

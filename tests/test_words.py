@@ -18,16 +18,16 @@ from ecqa.words import (
     build_real_words,
     default_speller,
     default_vocabulary,
-    pattern_words,
     question_words,
+    unsaid,
     whole_words,
 )
 
 REGRESSION = Path("data/eval/regression.jsonl")
 
 
-def _pattern_words(text: str) -> set[str]:
-    return pattern_words(parse(text))
+def _unsaid(text: str, allowed) -> set[str]:
+    return set(unsaid(parse(text), allowed))
 
 
 def test_every_gold_pattern_of_the_regression_set_is_allowed():
@@ -38,7 +38,7 @@ def test_every_gold_pattern_of_the_regression_set_is_allowed():
     for row in read_jsonl(REGRESSION):
         for question in (row["question"], normalize_question(row["question"])):
             for is_known in (None, known):
-                missing = _pattern_words(row["pattern"]) - question_words(question, is_known=is_known)
+                missing = _unsaid(row["pattern"], question_words(question, is_known=is_known))
                 assert not missing, (question, row["pattern"], missing)
 
 
@@ -50,10 +50,10 @@ def test_every_gold_pattern_of_the_dataset_is_allowed(dataset_dir):
     for split in ("train", "test", "test_unseen_phrasing", "test_unseen_vocab"):
         for row in read_jsonl(dataset_dir / f"{split}.jsonl"):
             n += 1
-            missing = _pattern_words(row["pattern"]) - question_words(row["question"])
+            missing = _unsaid(row["pattern"], question_words(row["question"]))
             if missing:
                 bad += 1
-                assert all(w in default_vocabulary().words for w in missing), (row["question"], missing)
+                assert all(w in default_vocabulary().words for m in missing for w in m.split()), (row["question"], missing)
     assert n > 20000 and bad <= 5, (n, bad)
 
 
@@ -68,6 +68,35 @@ def test_misspellings_are_replaced_and_real_words_kept():
     assert "lamb" not in question_words("What color is the lamb?")  # no tokenizer: replaced
     # words far from the lexicon stay as said: a new kind of thing still parses
     assert {"theremin", "xylophone"} <= question_words("Is the theremin next to the xylophone?")
+
+
+def test_a_compound_name_the_question_says_is_one_unit():
+    """A name of the lexicon that has several words is one item: its words do not stand alone
+    where the question says only the compound (docs/patterns.md, "Compound names")."""
+    def allows(question, pattern):
+        return not unsaid(parse(pattern), question_words(question))
+
+    q = "is the white bluetooth speaker in the hallway off?"
+    assert allows(q, "V2 hallway > V4 bluetooth speaker (white) > A state")
+    assert not allows(q, "V2 hallway > V4 speaker (white, bluetooth) > A state")
+    q = "count the chests of drawers on the ground floor."
+    assert allows(q, "V1 ground floor > V3 chest of drawers > A count")
+    assert not allows(q, "V1 ground floor > V3 drawer > A count")
+    assert not allows(q, "V1 floor (ground) > V3 chest of drawers > A count")
+    # said alone elsewhere in the question, the word stands alone there
+    assert allows("is the cat on the cat bed asleep?", "V3 cat bed > V4 cat > A state")
+    # "cardboard box" is also the material "cardboard" of a "box": both readings stay open
+    assert allows("where is the cardboard box?", "V4 box (cardboard) > V3 ?")
+    assert allows("where is the cardboard box?", "V4 cardboard box > V3 ?")
+    # "ceiling light" overlaps the color "light gray": not held together
+    assert allows("is the hallway ceiling light gray in color?", "V2 hallway > V3 ceiling > A color")
+    assert allows("is the hallway ceiling light on?", "V2 hallway > V3 ceiling light > A state")
+    # the grammars take the compound as one alternative of a name's items
+    words = question_words("is the white bluetooth speaker in the hallway off?")
+    assert is_valid("V2 hallway > V4 bluetooth speaker (white) > A state")
+    assert re.fullmatch(regex(words), "V2 hallway > V4 bluetooth speaker (white) > A state")
+    assert not re.fullmatch(regex(words), "V2 hallway > V4 speaker (white) > A state")
+    assert '"bluetooth speaker"' in gbnf(words) and '"speaker"' not in gbnf(words)
 
 
 def test_plurals_possessives_and_casing():
@@ -110,8 +139,9 @@ def test_gbnf_with_words_lists_them_and_falls_back_when_none():
     g = gbnf({"sofa", "living", "room"})
     assert 'saidword ::= "living" | "room" | "sofa"' in g and '"A " name' in g
     assert gbnf(set()) == gbnf() and "saidword" not in gbnf()
+    assert '"living room"' in gbnf({"living room"})  # a compound name: one item of the names
     with pytest.raises(ValueError, match="not a pattern word"):
-        gbnf({"two words"})
+        gbnf({"two  spaces"})
     with pytest.raises(ValueError, match="not a pattern word"):
         gbnf({"Sofa"})
 
@@ -187,7 +217,7 @@ def test_every_gold_pattern_survives_the_speller(dataset_dir):
             n += 1
             read = normalize_question(row["question"])
             changed += read != " ".join(row["question"].lower().split())
-            missing = _pattern_words(row["pattern"]) - question_words(read)
+            missing = _unsaid(row["pattern"], question_words(read))
             assert missing <= {"black"}, (row["question"], read, missing)
     assert 0.01 < changed / n < 0.06, (changed, n)
 

@@ -61,7 +61,7 @@ def test_a_gguf_file_is_evaluated_with_llama_cpp(tiny_qwen2_dir, tmp_path):
     from ecqa.export.convert import export
     from ecqa.io import read_jsonl
     from ecqa.pattern import PatternError, parse
-    from ecqa.words import pattern_words, question_words
+    from ecqa.words import question_words, unsaid
 
     export(tiny_qwen2_dir, tmp_path / "export", "f32", ["Q8_0"], progress=False)
     gguf = next((tmp_path / "export").glob("*-Q8_0.gguf"))
@@ -81,7 +81,7 @@ def test_a_gguf_file_is_evaluated_with_llama_cpp(tiny_qwen2_dir, tmp_path):
         except PatternError as e:
             assert e.incomplete, (text, e.message)
             continue
-        assert pattern_words(p) <= question_words(rows[qid]["question"], is_known=lambda w: True), (qid, text)
+        assert not unsaid(p, question_words(rows[qid]["question"], is_known=lambda w: True)), (qid, text)
     assert set(constrained["predictions"]["perception"].values()) <= {"remote", "close"}
     assert main(["eval", "--model", str(tmp_path / "missing.gguf"), "--limit", "1"]) == 2
     assert main(["eval", "--model", str(tiny_qwen2_dir), "--limit", "1", "--grammar", "question"]) == 2

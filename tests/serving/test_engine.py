@@ -118,7 +118,7 @@ def _same_as_the_grammar_sampler(ours, reference, names):
 def test_names_come_from_the_question(engine):
     """Under the default grammar a pattern's names and qualifiers are words of its question
     (ecqa.words), even from a random model; with names=free they need not be."""
-    from ecqa.words import pattern_words, question_words
+    from ecqa.words import question_words, unsaid
 
     free = _engine(engine.settings.model, "max_tokens=24", "names=free")
     try:
@@ -126,7 +126,7 @@ def test_names_come_from_the_question(engine):
         for q in QUESTIONS:
             allowed = question_words(q, is_known=engine.known_words.__contains__)
             p = parse_question(engine, q, time.monotonic() + 30).pattern
-            assert pattern_words(p) <= allowed or not allowed, (q, p.to_text())
+            assert not unsaid(p, allowed) or not allowed, (q, p.to_text())
             pf = parse_question(free, q, time.monotonic() + 30).pattern
             foreign += not {w for s in pf.steps for w in s.name.split()} <= allowed
         assert foreign, "the random model never strays: the test cannot tell the grammars apart"
