@@ -60,37 +60,29 @@ class Vocabulary:
     # ("chests of drawers" -> "chest of drawers"): a question that says one says one thing
     compounds: dict[str, str] = field(default_factory=dict)
     multiword_values: frozenset[str] = frozenset()  # "light gray", "faux leather"
+    plurals: frozenset[str] = frozenset()  # words of the lexicon's plurals only: "teakettles", not "drawers" or "clothes"
 
     @classmethod
     def from_lexicon(cls, lexicon) -> Vocabulary:
-        words, singular, compounds, nouns, values = set(), {}, {}, set(), set()
-        for group in (lexicon.floors, lexicon.rooms, lexicon.parts, lexicon.big, lexicon.items, lexicon.beings):
-            for kind in group.values():
-                for noun in kind.nouns:
-                    words.update(noun.singular.split())
-                    words.update(noun.plural.split())
-                    if " " in noun.singular:
-                        compounds[noun.singular] = compounds[noun.plural] = noun.singular
-                        nouns.update((noun.singular, noun.plural))
-                    else:
-                        nouns.update((noun.singular, noun.plural))
-                    for one, many in zip(noun.singular.split(), noun.plural.split()):
-                        if one != many:
-                            singular[many] = one
-                for pool in getattr(kind, "attributes", {}).values():
-                    values.update(pool)
-                values.update(getattr(kind, "poses", {}))  # people and pets: sitting, lying, ...
-        for pool in lexicon.values.values():
-            values.update(pool)
-        for value in values:
-            words.update(value.split())
+        nouns = [noun for kind in _kinds(lexicon) for noun in kind.nouns]
+        values = {v for pool in lexicon.values.values() for v in pool}
+        for kind in _kinds(lexicon):
+            values.update(v for pool in getattr(kind, "attributes", {}).values() for v in pool)
+            values.update(getattr(kind, "poses", {}))  # people and pets: sitting, lying, ...
+        names = {n.singular for n in nouns} | {n.plural for n in nouns}
+        words = {w for phrase in names | values for w in phrase.split()}
+        singular = {many: one for n in nouns for one, many in zip(n.singular.split(), n.plural.split()) if one != many}
         # "cardboard box" is a name, and also the value "cardboard" before the name "box": the
         # generator writes both, so such a compound is not held together
-        ambiguous = {c for c in compounds for k in range(1, len(c.split()))
-                     if " ".join(c.split()[:k]) in values and " ".join(c.split()[k:]) in nouns}
-        compounds = {c: one for c, one in compounds.items() if c not in ambiguous and one not in ambiguous}
-        spans = {v for v in values if " " in v}
-        return cls(frozenset(words), singular, compounds, frozenset(spans))
+        def ambiguous(name):
+            w = name.split()
+            return any(" ".join(w[:k]) in values and " ".join(w[k:]) in names for k in range(1, len(w)))
+        compounds = {said: n.singular for n in nouns if " " in n.singular and not ambiguous(n.singular)
+                     for said in (n.singular, n.plural)}
+        # a word said only in plurals ("teakettles"; not "drawers", which "chest of drawers" says)
+        in_singular = {w for phrase in {n.singular for n in nouns} | values for w in phrase.split()}
+        plurals = {w for n in nouns for w in n.plural.split()} - in_singular
+        return cls(frozenset(words), singular, compounds, frozenset(v for v in values if " " in v), frozenset(plurals))
 
     @functools.cached_property
     def _by_deletion(self) -> dict[str, set[str]]:
@@ -124,6 +116,11 @@ class Vocabulary:
             if word.endswith("ves"):
                 out.update((word[:-3] + "f", word[:-3] + "fe"))
         return out
+
+
+def _kinds(lexicon):
+    for group in (lexicon.floors, lexicon.rooms, lexicon.parts, lexicon.big, lexicon.items, lexicon.beings):
+        yield from group.values()
 
 
 @functools.lru_cache(maxsize=1)
@@ -163,6 +160,7 @@ def question_words(question: str, vocabulary: Vocabulary | None = None,
         for w in fixes or (word,):
             out.add(w)
             out |= vocab.singular_forms(w)
+    out -= vocab.plurals  # rule 4: names are singular, and the lexicon knows these ones' singular
     return frozenset(w for w in out if _PHRASE.fullmatch(w))
 
 

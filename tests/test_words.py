@@ -62,7 +62,9 @@ def test_misspellings_are_replaced_and_real_words_kept():
     words = question_words(q)
     assert {"sink", "kitchen", "in", "the"} <= words and not {"sinnks", "sinnk"} & words
     # plural of a typo: the correction's singular joins ("claendars" -> "calendars" -> "calendar")
-    assert {"calendar", "calendars"} <= question_words("How many claendars are on the wall?")
+    assert "calendar" in question_words("How many claendars are on the wall?")
+    # ... but not that plural: rule 4 makes names singular, and the lexicon knows this one's singular
+    assert "calendars" not in question_words("How many claendars are on the wall?")
     # a real word the lexicon lacks stays beside its correction when the tokenizer knows it
     assert {"lamb", "lamp"} <= question_words("What color is the lamb?", is_known={"lamb"}.__contains__)
     assert "lamb" not in question_words("What color is the lamb?")  # no tokenizer: replaced
@@ -102,7 +104,12 @@ def test_a_compound_name_the_question_says_is_one_unit():
 def test_plurals_possessives_and_casing():
     words = question_words("WHERE ARE THE PEOPLE'S SHELVES? Are the stairs, scissors and sofas clean",
                            is_known={"where"}.__contains__)
-    assert {"people", "person", "shelves", "shelf", "stairs", "scissors", "sofa", "where"} <= words
+    assert {"person", "shelf", "stairs", "scissors", "sofa", "where"} <= words
+    # the lexicon's plurals are left out (rule 4: names are singular); nouns said only in the
+    # plural stay, and so does a plural word that a singular name says ("chest of drawers")
+    assert not {"shelves", "sofas"} & words
+    assert {"drawers", "drawer"} <= question_words("is the dresser's drawers open?")
+    assert {"sofas", "sofa"} <= question_words("how many sofas?", Vocabulary(frozenset({"sofa"}), {}))
     assert "people's" in words and all(re.fullmatch(r"[a-z0-9][a-z0-9'-]*", w) for w in words)
     assert question_words("¿¡ 🙂 \x01 ???") == frozenset()
 
