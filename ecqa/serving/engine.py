@@ -172,11 +172,10 @@ class LlamaCppEngine:
                                                self.drafters[task]))
         return Generation(self._text(out).strip(), reason, len(tokens), len(out), time.perf_counter() - t0)
 
-    def _text(self, ids: list[int]) -> str:
-        return self.llm.detokenize(ids).decode("utf-8", errors="replace")
+    _text = LlamaCppGenerator._text  # reads self.llm
 
     def _is_class(self, out: list[int]) -> bool:
-        return self.llm.detokenize(out).decode("utf-8", errors="replace") in PERCEPTION_CLASSES
+        return self._text(out) in PERCEPTION_CLASSES
 
     def close(self) -> None:
         for slot in self.slots.values():
