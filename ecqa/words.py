@@ -12,7 +12,8 @@ names stay free: "Is the door open?" asks for ``A state``, a word the question d
 
 A name of the lexicon with several words that the question says ("bluetooth speaker", "chests
 of drawers") is one item of the set, and its words stand alone only where the question says
-them outside it: rule 4 keeps such a name whole ("chest of drawers").
+them outside it: rule 4 keeps such a name whole ("chest of drawers"). So is a qualifier value
+of several words ("faux leather"), and the lexicon's plurals are left out (names are singular).
 
 Our reading of "obvious misspelling" (also in docs/patterns.md): a word of four or more letters
 that is not in the lexicon (its nouns, poses and attribute values, ``ecqa/datagen/lexicon.yaml``),
@@ -43,6 +44,9 @@ _WORD = re.compile(r"[a-z0-9][a-z0-9'-]*")  # a pattern word (ecqa.pattern's WOR
 _PHRASE = re.compile(r"[a-z0-9][a-z0-9'-]*( [a-z0-9][a-z0-9'-]*)*")  # words of a name
 _TOKEN = re.compile(r"[a-z0-9'-]+")  # a word of a lowercase text, for the speller
 _LETTERS = re.compile(r"[a-z]+")
+# the attributes whose values the generator writes as qualifiers ("the red book", "the girl in
+# denim shorts"; ecqa.datagen.questions): the others are answers (titles, brands, notes)
+QUALIFIER_ATTRIBUTES = ("color", "size", "material", "clothing")
 MIN_CORRECTED = 4  # shorter words have too many one-edit neighbours to call any of them obvious
 MAX_CORRECTED = 32  # longer than any real word: not worth the deletions of a 500-letter "word"
 # English words for telling a typo from a word: the lowercase words that the Qwen2 and SmolLM2
@@ -61,6 +65,9 @@ class Vocabulary:
     compounds: dict[str, str] = field(default_factory=dict)
     multiword_values: frozenset[str] = frozenset()  # "light gray", "faux leather"
     plurals: frozenset[str] = frozenset()  # words of the lexicon's plurals only: "teakettles", not "drawers" or "clothes"
+    # qualifier values of several words that name no thing: "faux leather", "speckled gray" (not
+    # "light gray": a light is a thing; not "black shirt": a shirt is one too)
+    qualifier_phrases: frozenset[str] = frozenset()
 
     @classmethod
     def from_lexicon(cls, lexicon) -> Vocabulary:
@@ -82,7 +89,12 @@ class Vocabulary:
         # a word said only in plurals ("teakettles"; not "drawers", which "chest of drawers" says)
         in_singular = {w for phrase in {n.singular for n in nouns} | values for w in phrase.split()}
         plurals = {w for n in nouns for w in n.plural.split()} - in_singular
-        return cls(frozenset(words), singular, compounds, frozenset(v for v in values if " " in v), frozenset(plurals))
+        noun_words = {w for name in names for w in name.split()}
+        qualifier_phrases = {v for kind in _kinds(lexicon) for attribute, pool in getattr(kind, "attributes", {}).items()
+                             if attribute in QUALIFIER_ATTRIBUTES for v in pool
+                             if " " in v and noun_words.isdisjoint(v.split())}
+        return cls(frozenset(words), singular, compounds, frozenset(v for v in values if " " in v), frozenset(plurals),
+                   frozenset(qualifier_phrases))
 
     @functools.cached_property
     def _by_deletion(self) -> dict[str, set[str]]:
@@ -134,8 +146,9 @@ def question_words(question: str, vocabulary: Vocabulary | None = None,
                    is_known: Callable[[str], bool] | None = None) -> frozenset[str]:
     """The items a pattern for ``question`` may make its names and qualifiers of: the question's
     words and their singular forms, with each obvious misspelling replaced by its corrections
-    (and their singular forms), and the lexicon's compound names it says, each as one item
-    (as said and singular), whose words then count only where said outside a compound. Empty
+    (and their singular forms), but not the lexicon's plurals; and the lexicon's compound names
+    and multiword qualifier values it says, each as one item (a name as said and singular),
+    whose words then count only where said outside such an item. Empty
     when the question has no word a pattern can hold. ``is_known(word)``: true for real words
     beyond the lexicon (see the module docstring). ``unsaid`` checks a pattern against it."""
     vocab = vocabulary or default_vocabulary()
@@ -143,12 +156,17 @@ def question_words(question: str, vocabulary: Vocabulary | None = None,
     out: set[str] = set()
     covered = [False] * len(tokens)
     values = _occurrences(tokens, vocab.multiword_values)
-    for i, j in _occurrences(tokens, vocab.compounds):
+    names = _occurrences(tokens, vocab.compounds)
+    for i, j in names:
         # "the ceiling light gray": "ceiling light", or "ceiling" and "light gray"
         if any(a < i < b or a < j < b for a, b in values):
             continue
         out |= {vocab.compounds[" ".join(tokens[i:j])], " ".join(tokens[i:j])}
         covered[i:j] = [True] * (j - i)
+    for i, j in _occurrences(tokens, vocab.qualifier_phrases):  # "faux leather": one qualifier
+        if not any(a < i < b or a < j < b for a, b in names):
+            out.add(" ".join(tokens[i:j]))
+            covered[i:j] = [True] * (j - i)
     said = {t for t, c in zip(tokens, covered) if not c}
     said |= {w.strip("'-") for w in said} - {""}
     for word in said:

@@ -101,6 +101,22 @@ def test_a_compound_name_the_question_says_is_one_unit():
     assert '"bluetooth speaker"' in gbnf(words) and '"speaker"' not in gbnf(words)
 
 
+def test_a_multiword_qualifier_value_is_one_unit():
+    """A color, size, material or clothing of several words that names no thing ("faux leather",
+    "speckled gray") is one qualifier: its words do not stand alone where only it says them."""
+    def allows(question, pattern):
+        return not unsaid(parse(pattern), question_words(question))
+
+    q = "what is the color of the faux leather sectional in the living room?"
+    assert allows(q, "V2 living room > V3 sectional (faux leather) > A color")
+    assert not allows(q, "V2 living room > V3 sectional (faux) > A color")
+    assert not allows("which room is the speckled gray worktop in?", "V3 worktop (speckled, gray) > V2 ?")
+    # "light" is a thing (a lamp): "light gray" is not held, so "is the light gray?" still parses
+    assert allows("is the light gray?", "V3 light > A color")
+    # an answer value (a title, a note) is not a qualifier: "a horse" does not hide "horse"
+    assert allows("is there a horse figurine on the shelf?", "V3 shelf > V4 horse figurine > A existence")
+
+
 def test_plurals_possessives_and_casing():
     words = question_words("WHERE ARE THE PEOPLE'S SHELVES? Are the stairs, scissors and sofas clean",
                            is_known={"where"}.__contains__)
