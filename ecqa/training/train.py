@@ -376,7 +376,7 @@ def _answer_loss_trainer():
     once per batch, not once per row: one row's pass fills a KV cache, repeated over the batch,
     and the rows go on from it. Gradients flow back through the cache into the prefix's one pass,
     so the loss and its gradient are those of the full batch (a test checks it). A batch that
-    mixes the two tasks (parse questions and perception pairs overlap in length: 80 of the shipped
+    mixes the two tasks (parse questions and perception pairs overlap in length: 79 of the shipped
     config's 294 batches) runs as one group per task (``task_groups``), each with its own shared
     opening and cut to its own longest row.
     """
