@@ -8,9 +8,10 @@ the same examples, and both count only non-padding tokens. What differs is what 
   baseline  every example padded to the longest one in the data, random batches, the model's
             own loss (logits for every position, prompt positions masked);
   ecqa      batches of similar length padded to their own longest (group_by_length), only the
-            answer positions go through the output layer (AnswerLossTrainer), and the prompt's
-            shared opening (template + instruction) runs once per batch (train.share_prefix);
-            a third row turns that last one off, to show what it adds.
+            answer positions go through the output layer (AnswerLossTrainer), the prompt's
+            shared opening (template + instruction) runs once per batch (train.share_prefix),
+            and each LoRA product is added inside its matmul (train.fused_lora); two more rows
+            turn each of the last two off, to show what it adds.
 Prints a table and writes benchmarks/results/train_throughput.json.
 """
 
@@ -72,7 +73,14 @@ def run_baseline(model_dir: Path, examples: list[dict], args) -> dict:
             "padded_width": width, "train_loss": round(result.training_loss, 4)}
 
 
-def run_ecqa(model_dir: Path, data_dir: Path, n: int, args, share_prefix: bool = True) -> dict:
+ECQA_ROWS = {  # name -> train overrides; the first is what ecqa ships
+    "ecqa: grouped, answer-only head, shared prefix, fused LoRA": {},
+    "ecqa without the shared prefix": {"share_prefix": False},
+    "ecqa without the fused LoRA forward": {"fused_lora": False},
+}
+
+
+def run_ecqa(model_dir: Path, data_dir: Path, n: int, args, name: str) -> dict:
     from ecqa.config import from_dict
     from ecqa.training.train import TrainConfig, train
 
@@ -83,10 +91,9 @@ def run_ecqa(model_dir: Path, data_dir: Path, n: int, args, share_prefix: bool =
             "lora": {"r": args.r, "alpha": 2 * args.r},
             "train": {"output_dir": f"{out}/run", "max_steps": args.steps, "batch_size": args.batch_size,
                       "lr": 1e-3, "save_steps": 10_000, "logging_steps": 10, "threads": args.threads,
-                      "share_prefix": share_prefix}})
+                      **ECQA_ROWS[name]}})
         run = train(cfg, progress=False)
         summary = json.loads((run / "train.json").read_text())
-    name = "ecqa: grouped, answer-only head, shared prefix" if share_prefix else "ecqa without the shared prefix"
     return {"name": name,
             "seconds": summary["seconds_this_session"], "tokens_non_padding": summary["tokens_non_padding"],
             "tokens_per_second": summary["tokens_per_second"], "train_loss": round(summary["train_loss"], 4)}
@@ -111,17 +118,20 @@ def main(argv=None) -> int:
     model_dir, data_dir = Path(args.model), Path(args.data)
     examples = _examples(data_dir, args.examples, 0)
     base = run_baseline(model_dir, examples, args)
-    ours = run_ecqa(model_dir, data_dir, args.examples, args)
-    unshared = run_ecqa(model_dir, data_dir, args.examples, args, share_prefix=False)
+    ours, *without = (run_ecqa(model_dir, data_dir, args.examples, args, name) for name in ECQA_ROWS)
+    runs = [base, ours, *without]
     ratio = ours["tokens_per_second"] / base["tokens_per_second"]
     result = {"model": str(model_dir), "steps": args.steps, "batch_size": args.batch_size, "lora_r": args.r,
               "machine": f"{platform.processor() or platform.machine()}, {torch.get_num_threads()} threads",
-              "torch": torch.__version__, "runs": [base, ours, unshared], "speedup": round(ratio, 2),
-              "shared_prefix_gain": round(ours["tokens_per_second"] / unshared["tokens_per_second"], 2)}
-    print(f"\n{'run':<58} {'tokens/s':>9} {'tokens':>8} {'seconds':>8}")
-    for r in (base, ours, unshared):
-        print(f"{r['name']:<58} {r['tokens_per_second']:>9.1f} {r['tokens_non_padding']:>8} {r['seconds']:>8.1f}")
-    print(f"speedup (non-padding tokens/s): {ratio:.2f}x; the shared prefix alone: {result['shared_prefix_gain']:.2f}x")
+              "torch": torch.__version__, "runs": runs, "speedup": round(ratio, 2),
+              # what each part adds: ecqa's tokens/s over the same run without it
+              "gains": {r["name"].removeprefix("ecqa without the "): round(ours["tokens_per_second"] / r["tokens_per_second"], 2)
+                        for r in without}}
+    print(f"\n{'run':<60} {'tokens/s':>9} {'tokens':>8} {'seconds':>8} {'loss':>7}")
+    for r in runs:
+        print(f"{r['name']:<60} {r['tokens_per_second']:>9.1f} {r['tokens_non_padding']:>8} {r['seconds']:>8.1f} {r['train_loss']:>7.4f}")
+    gains = ", ".join(f"{k} {v:.2f}x" for k, v in result["gains"].items())
+    print(f"speedup over the baseline (non-padding tokens/s): {ratio:.2f}x; each part alone: {gains}")
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     from ecqa.io import atomic_write_text

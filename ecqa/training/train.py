@@ -14,6 +14,7 @@ A run directory holds everything about one run:
 
 from __future__ import annotations
 
+import functools
 import json
 import os
 import re
@@ -78,6 +79,7 @@ class TrainSection:
     max_length: int = 256            # no question comes near it; guards against bad data
     group_by_length: bool = True     # batches of similar length: little padding, no wasted work
     share_prefix: bool = True        # the prompt's shared opening runs once per batch (single process or DDP, no checkpointing)
+    fused_lora: bool = True          # each LoRA product is added inside its matmul (single process or DDP)
     gradient_checkpointing: bool = False
     logging_steps: int = 10
     save_steps: int = 100
@@ -118,7 +120,7 @@ def last_checkpoint(run: Path) -> Path | None:
 
 
 # How a run is executed, not what it computes: a resumed run may change these.
-RUNTIME_KEYS = ("threads", "keep_freed_memory", "share_prefix", "report_to")
+RUNTIME_KEYS = ("threads", "keep_freed_memory", "share_prefix", "fused_lora", "report_to")
 
 
 def _identity(cfg: dict) -> dict:
@@ -309,6 +311,58 @@ def keep_freed_memory() -> bool:
                 mallopt(M_TOP_PAD, 64 << 20)])        # grow it in 64 MB steps
 
 
+@functools.cache
+def _fused_lora_class():
+    """peft's LoRA linear layer with the adapter's product added inside its last matmul.
+
+    peft computes ``base(x) + lora_B(lora_A(x)) * scaling``: besides the two matmuls that is a
+    scaling and an addition over the layer's full output width, and the scaling again in the
+    backward pass, for every one of the 210 adapted layers of SmolLM2 (7 per layer). Here the
+    base output takes the product in place, ``out.addmm_(h, B.T, alpha=scaling)``, so no
+    full-width tensor is made or read besides the output itself; the scaling falls on the rank-r
+    side. Same weights, same state dict, the same sums in another order (gradients agree to
+    float rounding; a test checks it). Anything else (merged or disabled adapters, several
+    adapters, DoRA and other variants, mixed dtypes) goes to peft's own forward."""
+    from peft.tuners.lora.layer import Linear
+
+    class FusedLoraLinear(Linear):
+        def forward(self, x, *args, **kwargs):
+            active = self.active_adapters
+            if (args or kwargs or self.disable_adapters or self.merged or len(active) != 1
+                    or active[0] not in self.lora_A or active[0] in self.lora_variant):
+                return super().forward(x, *args, **kwargs)
+            name = active[0]
+            lora_b = self.lora_B[name]
+            # lora_bias, or fp32 adapters on a bf16 base (peft's autocast_adapter_dtype): peft's way
+            if lora_b.bias is not None or not x.dtype == lora_b.weight.dtype == self.base_layer.weight.dtype:
+                return super().forward(x, *args, **kwargs)
+            out = self.base_layer(x)
+            h = self.lora_A[name](self.lora_dropout[name](x))
+            flat = out.view(-1, out.shape[-1])  # a linear layer's output is contiguous
+            flat.addmm_(h.reshape(-1, h.shape[-1]), lora_b.weight.t(), alpha=self.scaling[name])
+            return out
+
+    return FusedLoraLinear
+
+
+def fuse_lora(model) -> int:
+    """Give every plain LoRA linear layer of ``model`` the fused forward above; returns how many.
+    Only layers over a ``torch.nn.Linear`` (not quantized ones, not Conv1D-style fan_in_fan_out)
+    change; the class swap keeps every parameter, buffer and hook. Not under FSDP or DeepSpeed,
+    whose per-module hooks gather the sharded ``lora_B`` weight that this forward reads directly."""
+    import torch
+    from peft.tuners.lora.layer import Linear
+
+    fused = _fused_lora_class()
+    n = 0
+    for module in model.modules():
+        if (type(module) is Linear and type(module.get_base_layer()) is torch.nn.Linear
+                and not module.fan_in_fan_out):
+            module.__class__ = fused
+            n += 1
+    return n
+
+
 def shared_prefix_length(input_ids, attention_mask, labels, position_ids=None, minimum: int = 4) -> int:
     """How many leading positions of a batch can run once for all its rows: the tokens (and
     their positions) are the same in every row and attended, and neither they nor the token
@@ -367,9 +421,11 @@ def _answer_loss_trainer():
 
     trl's own loss does the same through a tiled kernel that also computes full-vocabulary
     entropy for its metrics; on CPU that kernel is most of a step for the 152k-vocabulary Qwen2
-    models (measured: about 4 s of a 4.4 s step on tiny-qwen2). Here the backbone runs through
-    the (possibly DDP-wrapped) model as usual, a forward hook keeps its last hidden state, and
-    only the positions whose next token is a label go through the output layer.
+    models (measured: about 4 s of a 4.4 s step on tiny-qwen2). Here the model runs through its
+    (possibly DDP) wrapper as usual, but with a boolean ``logits_to_keep`` that sends only the
+    positions whose next token is a label through the output layer. (``logits_to_keep=1``, which
+    this used before, still ran the head on every row's last position, through a broadcast
+    batched matmul: about 85 ms a step on SmolLM2, for logits nobody read.)
 
     The prompt opens the same way in every example of a task (template + fixed instruction: 16
     of a parse example's ~45 tokens, 24 of a perception pair's ~36), so that shared prefix runs
@@ -424,24 +480,20 @@ def _answer_loss_trainer():
             if self.share_prefix:
                 cut = shared_prefix_length(ids, attention, labels, positions)
             if cut:
-                # Through the unwrapped model, for the reason above. logits_to_keep=1: the head
-                # runs on one position.
+                # Through the unwrapped model, for the reason above; no position goes through the head.
                 cache = inner(input_ids=ids[:1, :cut], position_ids=None if positions is None else positions[:1, :cut],
-                              use_cache=True, logits_to_keep=1).cache
+                              use_cache=True, logits_to_keep=ids.new_zeros(0)).cache
                 cache.batch_repeat_interleave(ids.shape[0])
-            captured = []
-            hook = inner.get_decoder().register_forward_hook(lambda mod, args, out: captured.append(out[0]))
-            try:
-                model(input_ids=ids[:, cut:], attention_mask=attention,
-                      position_ids=None if positions is None else positions[:, cut:],
-                      cache=cache, use_cache=cache is not None, logits_to_keep=1)
-            finally:
-                hook.remove()
             labels = labels[:, cut + 1:]
-            mask = labels != -100
-            hidden = captured[0][:, :-1][mask]
-            logits = inner.get_output_embeddings()(hidden).float()
-            return F.cross_entropy(logits, labels[mask], reduction="sum")
+            answer = labels != -100
+            # The head runs on the positions whose next token is an answer label, and only on
+            # those: a boolean logits_to_keep returns their logits flattened, row by row.
+            keep = torch.zeros(ids.shape[0], ids.shape[1] - cut, dtype=torch.bool, device=ids.device)
+            keep[:, :-1] = answer
+            logits = model(input_ids=ids[:, cut:], attention_mask=attention,
+                           position_ids=None if positions is None else positions[:, cut:],
+                           cache=cache, use_cache=cache is not None, logits_to_keep=keep).logits
+            return F.cross_entropy(logits.float(), labels[answer], reduction="sum")
 
     return AnswerLossTrainer
 
@@ -537,8 +589,10 @@ def train(cfg: TrainConfig, force: bool = False, progress: bool = True) -> Path:
                          processing_class=tokenizer, peft_config=peft_config, callbacks=[log])
     # Checkpointed layers drop the KV cache, and FSDP and DeepSpeed gather sharded weights in
     # their own forward, which the prefix pass goes around.
-    trainer.share_prefix = (t.share_prefix and not t.gradient_checkpointing
-                            and not (trainer.is_fsdp_enabled or trainer.is_deepspeed_enabled))
+    sharded = trainer.is_fsdp_enabled or trainer.is_deepspeed_enabled
+    trainer.share_prefix = t.share_prefix and not t.gradient_checkpointing and not sharded
+    if t.fused_lora and not sharded:
+        fuse_lora(trainer.model)
     resume = last_checkpoint(run)
     if resume is not None and trainer.is_world_process_zero():
         print(f"resuming from {resume}")

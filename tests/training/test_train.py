@@ -275,22 +275,19 @@ def test_shared_prefix_length_stops_before_rows_differ_and_before_the_answer():
     assert shared_prefix_length(left, torch.tensor([[0] + [1] * 7, [1] * 8]), labels) == 0
 
 
-@pytest.mark.parametrize("task", ["parse", "perceive", "mixed"])
-def test_shared_prefix_gives_the_loss_and_gradients_of_the_full_batch(tiny_qwen2_dir, dataset_dir, tmp_path, task):
-    """The prompt's common opening runs once per batch (once per task in a mixed batch); the loss
-    and every LoRA gradient must be those of running each row in full."""
-    import torch
+def _trainer_and_batch(tiny_qwen2_dir, dataset_dir, tmp_path, task):
+    """An answer-loss trainer on tiny-qwen2 with random (nonzero) LoRA weights, and one batch
+    of ``task`` rows ("mixed": 4 perception pairs, then 3 questions)."""
     from datasets import Dataset
     from peft import LoraConfig
     from transformers import AutoTokenizer
     from trl import SFTConfig
 
     from ecqa.training.data import load_examples
-    from ecqa.training.train import (ModelSection, _answer_loss_trainer, _rows, load_model, shared_prefix_length,
-                                     task_groups)
+    from ecqa.training.train import ModelSection, _answer_loss_trainer, load_model
 
     examples = load_examples(dataset_dir, "train", 40, 40, 0)
-    if task == "mixed":  # 4 perception pairs, then 3 questions: the tasks differ from the 4th token on
+    if task == "mixed":  # the tasks differ from the 4th token on
         examples = [e for e in examples if e["task"] == "perceive"][:4] + [e for e in examples if e["task"] == "parse"][:3]
     else:
         examples = [e for e in examples if e["task"] == task][:6]
@@ -299,7 +296,33 @@ def test_shared_prefix_gives_the_loss_and_gradients_of_the_full_batch(tiny_qwen2
         model=load_model(ModelSection(base=tiny_qwen2_dir)), args=args, processing_class=AutoTokenizer.from_pretrained(tiny_qwen2_dir),
         train_dataset=Dataset.from_list([{k: e[k] for k in ("prompt", "completion")} for e in examples]),
         peft_config=LoraConfig(r=8, lora_alpha=16, target_modules="all-linear", task_type="CAUSAL_LM", init_lora_weights=False))
-    batch = trainer.data_collator([trainer.train_dataset[i] for i in range(len(examples))])
+    return trainer, trainer.data_collator([trainer.train_dataset[i] for i in range(len(examples))])
+
+
+def _loss_and_grads(trainer, batch):
+    trainer.model.zero_grad()
+    loss = trainer.compute_loss(trainer.model, batch)
+    loss.backward()
+    return loss.item(), {n: p.grad.clone() for n, p in trainer.model.named_parameters() if p.requires_grad}
+
+
+def _assert_same(a, b):
+    import torch
+
+    (loss_a, grads_a), (loss_b, grads_b) = a, b
+    assert loss_b == pytest.approx(loss_a, rel=1e-5)
+    assert grads_a.keys() == grads_b.keys() and len(grads_a) > 0
+    for name in grads_a:
+        torch.testing.assert_close(grads_b[name], grads_a[name], rtol=1e-4, atol=1e-6, msg=name)
+
+
+@pytest.mark.parametrize("task", ["parse", "perceive", "mixed"])
+def test_shared_prefix_gives_the_loss_and_gradients_of_the_full_batch(tiny_qwen2_dir, dataset_dir, tmp_path, task):
+    """The prompt's common opening runs once per batch (once per task in a mixed batch); the loss
+    and every LoRA gradient must be those of running each row in full."""
+    from ecqa.training.train import _rows, shared_prefix_length, task_groups
+
+    trainer, batch = _trainer_and_batch(tiny_qwen2_dir, dataset_dir, tmp_path, task)
     parts = (batch["input_ids"], batch["attention_mask"], batch["labels"], batch.get("position_ids"))
     if task == "mixed":
         assert shared_prefix_length(*parts) == 0
@@ -311,14 +334,42 @@ def test_shared_prefix_gives_the_loss_and_gradients_of_the_full_batch(tiny_qwen2
         assert task_groups(*parts) == [None]
     results = []
     for share in (False, True):
-        trainer.model.zero_grad()
         trainer.share_prefix = share
-        loss = trainer.compute_loss(trainer.model, batch)
-        loss.backward()
-        grads = {n: p.grad.clone() for n, p in trainer.model.named_parameters() if p.requires_grad}
-        results.append((loss.item(), grads))
-    (full, g_full), (shared, g_shared) = results
-    assert shared == pytest.approx(full, rel=1e-5)
-    assert g_full.keys() == g_shared.keys() and len(g_full) > 0
-    for name in g_full:
-        torch.testing.assert_close(g_shared[name], g_full[name], rtol=1e-4, atol=1e-6, msg=name)
+        results.append(_loss_and_grads(trainer, batch))
+    _assert_same(*results)
+
+
+def test_fused_lora_computes_what_peft_does(tiny_qwen2_dir, dataset_dir, tmp_path, monkeypatch):
+    """The fused LoRA forward (the product added inside the matmul) gives peft's outputs, loss
+    and gradients, keeps the adapter's state dict, and leaves disabled adapters to peft."""
+    import torch
+    from peft.tuners.lora.layer import Linear
+
+    from ecqa.training.train import fuse_lora
+
+    trainer, batch = _trainer_and_batch(tiny_qwen2_dir, dataset_dir, tmp_path, "mixed")
+    model = trainer.model
+    n_lora = sum(type(m) is Linear for m in model.modules())
+    keys = set(model.state_dict())
+    ids = batch["input_ids"]
+    with torch.no_grad():
+        plain_logits = model(input_ids=ids).logits
+        with model.disable_adapter():
+            base_logits = model(input_ids=ids).logits
+    plain = _loss_and_grads(trainer, batch)
+
+    assert fuse_lora(model) == n_lora == 7 * model.config.num_hidden_layers  # q k v o gate up down
+    assert sum(type(m) is Linear for m in model.modules()) == 0
+    assert set(model.state_dict()) == keys
+    assert fuse_lora(model) == 0  # already fused
+    with torch.no_grad(), model.disable_adapter():  # peft's own forward: the base model alone
+        torch.testing.assert_close(model(input_ids=ids).logits, base_logits, rtol=0, atol=0)
+
+    def peft_forward(*args, **kwargs):
+        raise AssertionError("the fused layer fell back to peft's forward")
+
+    monkeypatch.setattr(Linear, "forward", peft_forward)
+    with torch.no_grad():
+        torch.testing.assert_close(model(input_ids=ids).logits, plain_logits, rtol=1e-5, atol=1e-5)
+    assert not torch.allclose(plain_logits, base_logits, atol=1e-3)  # the adapter does something
+    _assert_same(plain, _loss_and_grads(trainer, batch))
