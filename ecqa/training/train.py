@@ -412,8 +412,7 @@ def _rows(rows, input_ids, attention_mask, labels, position_ids):
     if attention_mask is not None:
         attended = attention_mask[rows].bool().any(0).nonzero()
         width = int(attended.max()) + 1 if len(attended) else width
-    take = lambda t: None if t is None else t[rows, :width]
-    return take(input_ids), take(attention_mask), take(labels), take(position_ids)
+    return tuple(None if t is None else t[rows, :width] for t in (input_ids, attention_mask, labels, position_ids))
 
 
 def _answer_loss_trainer():
