@@ -79,7 +79,7 @@ class TrainSection:
     max_length: int = 256            # no question comes near it; guards against bad data
     group_by_length: bool = True     # batches of similar length: little padding, no wasted work
     share_prefix: bool = True        # the prompt's shared opening runs once per batch (single process or DDP, no checkpointing)
-    fused_lora: bool = True          # each LoRA product is added inside its matmul (single process or DDP)
+    fused_lora: bool = True          # each LoRA product is added inside its matmul (single process or DDP; same-dtype adapters)
     gradient_checkpointing: bool = False
     logging_steps: int = 10
     save_steps: int = 100
@@ -322,7 +322,10 @@ def _fused_lora_class():
     full-width tensor is made or read besides the output itself; the scaling falls on the rank-r
     side. Same weights, same state dict, the same sums in another order (gradients agree to
     float rounding; a test checks it). Anything else (merged or disabled adapters, several
-    adapters, DoRA and other variants, mixed dtypes) goes to peft's own forward."""
+    adapters, DoRA and other variants, lora_bias, mixed dtypes or autocast, hooks on ``lora_B``)
+    goes to peft's own forward. A hook on the base layer sees its output before the product is
+    added to it in place."""
+    import torch
     from peft.tuners.lora.layer import Linear
 
     class FusedLoraLinear(Linear):
@@ -333,8 +336,11 @@ def _fused_lora_class():
                 return super().forward(x, *args, **kwargs)
             name = active[0]
             lora_b = self.lora_B[name]
-            # lora_bias, or fp32 adapters on a bf16 base (peft's autocast_adapter_dtype): peft's way
-            if lora_b.bias is not None or not x.dtype == lora_b.weight.dtype == self.base_layer.weight.dtype:
+            # lora_bias; fp32 adapters on a bf16 base (peft's autocast_adapter_dtype) or autocast,
+            # where the products' dtypes differ; hooks on lora_B, which is never called here
+            if (lora_b.bias is not None or lora_b._forward_hooks or lora_b._forward_pre_hooks
+                    or torch.is_autocast_enabled(x.device.type)
+                    or not x.dtype == self.lora_A[name].weight.dtype == lora_b.weight.dtype == self.base_layer.weight.dtype):
                 return super().forward(x, *args, **kwargs)
             out = self.base_layer(x)
             h = self.lora_A[name](self.lora_dropout[name](x))
@@ -347,9 +353,12 @@ def _fused_lora_class():
 
 def fuse_lora(model) -> int:
     """Give every plain LoRA linear layer of ``model`` the fused forward above; returns how many.
-    Only layers over a ``torch.nn.Linear`` (not quantized ones, not Conv1D-style fan_in_fan_out)
-    change; the class swap keeps every parameter, buffer and hook. Not under FSDP or DeepSpeed,
-    whose per-module hooks gather the sharded ``lora_B`` weight that this forward reads directly."""
+    Only layers over a ``torch.nn.Linear`` whose adapter weights have the base weight's dtype
+    change: not quantized ones, not Conv1D-style fan_in_fan_out, not fp32 adapters on a bf16 base
+    (peft's default on GPUs, so there this does nothing; it pays where the elementwise work is
+    slow, on CPUs). The class swap keeps every parameter, buffer and hook. Not under FSDP or
+    DeepSpeed, whose per-module hooks gather the sharded ``lora_B`` weight that this forward
+    reads directly."""
     import torch
     from peft.tuners.lora.layer import Linear
 
@@ -357,7 +366,9 @@ def fuse_lora(model) -> int:
     n = 0
     for module in model.modules():
         if (type(module) is Linear and type(module.get_base_layer()) is torch.nn.Linear
-                and not module.fan_in_fan_out):
+                and not module.fan_in_fan_out
+                and all(w.dtype == module.get_base_layer().weight.dtype
+                        for w in [*module.lora_A.parameters(), *module.lora_B.parameters()])):
             module.__class__ = fused
             n += 1
     return n
@@ -590,8 +601,7 @@ def train(cfg: TrainConfig, force: bool = False, progress: bool = True) -> Path:
     # their own forward, which the prefix pass goes around.
     sharded = trainer.is_fsdp_enabled or trainer.is_deepspeed_enabled
     trainer.share_prefix = t.share_prefix and not t.gradient_checkpointing and not sharded
-    if t.fused_lora and not sharded:
-        fuse_lora(trainer.model)
+    fused = fuse_lora(trainer.model) if t.fused_lora and not sharded else 0
     resume = last_checkpoint(run)
     if resume is not None and trainer.is_world_process_zero():
         print(f"resuming from {resume}")
@@ -612,6 +622,7 @@ def train(cfg: TrainConfig, force: bool = False, progress: bool = True) -> Path:
             "tokens_per_second": round((tokens - log.tokens_at_begin) / max(seconds, 1e-9), 1),
             "world_size": trainer.args.world_size,
             "trainable_parameters": sum(p.numel() for p in trainer.model.parameters() if p.requires_grad),
+            "fused_lora_layers": fused,
         }
         atomic_write_text(run / "train.json", json.dumps(summary, indent=2) + "\n")
         plot_loss(run)

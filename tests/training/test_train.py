@@ -54,6 +54,7 @@ def tiny_run(tiny_qwen2_dir, dataset_dir, tmp_path_factory) -> Path:
 def test_run_directory_holds_adapter_log_curve_and_summary(tiny_run):
     summary = json.loads((tiny_run / "train.json").read_text())
     assert summary["steps"] == 40 and summary["tokens_non_padding"] > 0 and summary["tokens_per_second"] > 0
+    assert summary["fused_lora_layers"] == 7 * 2  # q k v o gate up down in each of tiny-qwen2's 2 layers
     assert (tiny_run / "adapter" / "adapter_config.json").exists()
     assert (tiny_run / "loss.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     log = read_log(tiny_run)
@@ -373,3 +374,63 @@ def test_fused_lora_computes_what_peft_does(tiny_qwen2_dir, dataset_dir, tmp_pat
         torch.testing.assert_close(model(input_ids=ids).logits, plain_logits, rtol=1e-5, atol=1e-5)
     assert not torch.allclose(plain_logits, base_logits, atol=1e-3)  # the adapter does something
     _assert_same(plain, _loss_and_grads(trainer, batch))
+
+
+@pytest.mark.parametrize("case", ["plain", "rslora", "dropout", "lora_bias", "dora", "merged", "autocast",
+                                  "bf16 base, fp32 adapter", "two adapters"])
+def test_fused_lora_falls_back_to_peft_where_it_does_not_apply(case, monkeypatch):
+    """Where the fused forward would compute something else (a bias on lora_B, DoRA, merged
+    weights, autocast, mixed dtypes, several adapters) the layer is left alone or peft's own
+    forward runs; where it applies it runs and gives peft's output and gradients."""
+    import torch
+    from peft import LoraConfig, get_peft_model
+    from peft.tuners.lora.layer import Linear
+
+    from ecqa.training.train import fuse_lora
+
+    class Two(torch.nn.Module):
+        def __init__(self):
+            super().__init__()
+            self.a, self.b = torch.nn.Linear(8, 12), torch.nn.Linear(12, 4, bias=False)
+
+        def forward(self, x):
+            return self.b(torch.relu(self.a(x)))
+
+    torch.manual_seed(0)
+    base = Two().to(torch.bfloat16) if case.startswith("bf16") else Two()
+    options = {"rslora": {"use_rslora": True}, "dropout": {"lora_dropout": 0.5}, "lora_bias": {"lora_bias": True},
+               "dora": {"use_dora": True}}.get(case, {})
+    model = get_peft_model(base, LoraConfig(r=4, lora_alpha=8, target_modules=["a", "b"], init_lora_weights=False,
+                                            **options), autocast_adapter_dtype=True)
+    if case == "two adapters":
+        model.add_adapter("other", LoraConfig(r=2, target_modules=["a", "b"], init_lora_weights=False))
+        model.base_model.set_adapter(["default", "other"])
+    if case == "merged":
+        model.merge_adapter()
+    x = torch.randn(3, 5, 8, dtype=next(base.parameters()).dtype)
+
+    def run():
+        torch.manual_seed(1)  # the same dropout masks
+        model.zero_grad()
+        if case == "autocast":
+            with torch.autocast("cpu", dtype=torch.bfloat16):
+                y = model(x)
+        else:
+            y = model(x)
+        if y.requires_grad:  # merged: the adapter takes no part
+            y.float().square().sum().backward()
+        return y.detach(), [p.grad.clone() for p in model.parameters() if p.requires_grad and p.grad is not None]
+
+    y_peft, g_peft = run()
+    n = fuse_lora(model)
+    assert n == (0 if case.startswith("bf16") else 2)
+    calls = []
+    peft_forward = Linear.forward
+    monkeypatch.setattr(Linear, "forward", lambda self, *a, **k: calls.append(1) or peft_forward(self, *a, **k))
+    y_fused, g_fused = run()
+    fused_ran = n and not calls
+    assert fused_ran == (case in ("plain", "rslora", "dropout")), case
+    torch.testing.assert_close(y_fused, y_peft, rtol=1e-5, atol=1e-5)
+    assert len(g_fused) == len(g_peft) > 0 or case == "merged"
+    for a, b in zip(g_fused, g_peft):
+        torch.testing.assert_close(a, b, rtol=1e-4, atol=1e-5)
