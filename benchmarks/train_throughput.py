@@ -12,12 +12,17 @@ the same examples, and both count only non-padding tokens. What differs is what 
             shared opening (template + instruction) runs once per batch (train.share_prefix),
             and each LoRA product is added inside its matmul (train.fused_lora); two more rows
             turn each of the last two off, to show what it adds.
+The rows run one after another, so a host whose speed drifts (shared cloud cores do, by 10-30%
+within an hour) would tilt every ratio. With ``--repeats 2`` (the default) they run in order
+and then in reverse order, and each row's tokens/s is its tokens over its mean time: a drift
+that is linear in time then falls equally on every row. Each repeat's tokens/s is kept too.
 Prints a table and writes benchmarks/results/train_throughput.json.
 """
 
 from __future__ import annotations
 
 import argparse
+import functools
 import json
 import platform
 import sys
@@ -99,6 +104,15 @@ def run_ecqa(model_dir: Path, data_dir: Path, n: int, args, name: str) -> dict:
             "tokens_per_second": summary["tokens_per_second"], "train_loss": round(summary["train_loss"], 4)}
 
 
+def _combine(repeats: list[dict]) -> dict:
+    """One row from its repeats, which train on the same tokens (same data, same seed)."""
+    row = dict(repeats[0])
+    row["seconds"] = round(sum(r["seconds"] for r in repeats) / len(repeats), 1)
+    row["tokens_per_second"] = round(row["tokens_non_padding"] / row["seconds"], 1)
+    row["tokens_per_second_each_repeat"] = [r["tokens_per_second"] for r in repeats]
+    return row
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("--model", default="checkpoints/base/smollm2-135m")
@@ -108,6 +122,8 @@ def main(argv=None) -> int:
     p.add_argument("--batch-size", type=int, default=16)
     p.add_argument("--r", type=int, default=16)
     p.add_argument("--threads", type=int, default=0, help="torch threads (0: torch's default)")
+    p.add_argument("--repeats", type=int, default=2,
+                   help="run the rows this many times, every other time in reverse order (see above)")
     p.add_argument("--out", default="benchmarks/results/train_throughput.json")
     args = p.parse_args(argv)
 
@@ -116,20 +132,30 @@ def main(argv=None) -> int:
     if args.threads:
         torch.set_num_threads(args.threads)
     model_dir, data_dir = Path(args.model), Path(args.data)
+    if args.repeats < 1:
+        p.error("--repeats must be at least 1")
     examples = _examples(data_dir, args.examples, 0)
-    base = run_baseline(model_dir, examples, args)
-    ours, *without = (run_ecqa(model_dir, data_dir, args.examples, args, name) for name in ECQA_ROWS)
-    runs = [base, ours, *without]
+    jobs = [functools.partial(run_baseline, model_dir, examples, args),
+            *(functools.partial(run_ecqa, model_dir, data_dir, args.examples, args, name) for name in ECQA_ROWS)]
+    times: list[list[dict]] = [[] for _ in jobs]
+    for repeat in range(args.repeats):
+        order = range(len(jobs)) if repeat % 2 == 0 else reversed(range(len(jobs)))
+        for i in order:
+            times[i].append(jobs[i]())
+    base, ours, *without = runs = [_combine(repeats) for repeats in times]
     ratio = ours["tokens_per_second"] / base["tokens_per_second"]
     result = {"model": str(model_dir), "steps": args.steps, "batch_size": args.batch_size, "lora_r": args.r,
+              "repeats": args.repeats,
               "machine": f"{platform.processor() or platform.machine()}, {torch.get_num_threads()} threads",
               "torch": torch.__version__, "runs": runs, "speedup": round(ratio, 2),
               # what each part adds: ecqa's tokens/s over the same run without it
               "gains": {r["name"].removeprefix("ecqa without the "): round(ours["tokens_per_second"] / r["tokens_per_second"], 2)
                         for r in without}}
-    print(f"\n{'run':<60} {'tokens/s':>9} {'tokens':>8} {'seconds':>8} {'loss':>7}")
+    print(f"\n{'run':<60} {'tokens/s':>9} {'each repeat':>14} {'tokens':>8} {'seconds':>8} {'loss':>7}")
     for r in runs:
-        print(f"{r['name']:<60} {r['tokens_per_second']:>9.1f} {r['tokens_non_padding']:>8} {r['seconds']:>8.1f} {r['train_loss']:>7.4f}")
+        each = "/".join(f"{x:.0f}" for x in r["tokens_per_second_each_repeat"])
+        print(f"{r['name']:<60} {r['tokens_per_second']:>9.1f} {each:>14} {r['tokens_non_padding']:>8} "
+              f"{r['seconds']:>8.1f} {r['train_loss']:>7.4f}")
     gains = ", ".join(f"{k} {v:.2f}x" for k, v in result["gains"].items())
     print(f"speedup over the baseline (non-padding tokens/s): {ratio:.2f}x; each part alone: {gains}")
     out = Path(args.out)

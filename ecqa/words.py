@@ -159,12 +159,12 @@ def question_words(question: str, vocabulary: Vocabulary | None = None,
     names = _occurrences(tokens, vocab.compounds)
     for i, j in names:
         # "the ceiling light gray": "ceiling light", or "ceiling" and "light gray"
-        if any(a < i < b or a < j < b for a, b in values):
+        if _crosses((i, j), values):
             continue
         out |= {vocab.compounds[" ".join(tokens[i:j])], " ".join(tokens[i:j])}
         covered[i:j] = [True] * (j - i)
     for i, j in _occurrences(tokens, vocab.qualifier_phrases):  # "faux leather": one qualifier
-        if not any(a < i < b or a < j < b for a, b in names):
+        if not _crosses((i, j), names):
             out.add(" ".join(tokens[i:j]))
             covered[i:j] = [True] * (j - i)
     said = {t for t, c in zip(tokens, covered) if not c}
@@ -180,6 +180,13 @@ def question_words(question: str, vocabulary: Vocabulary | None = None,
             out |= vocab.singular_forms(w)
     out -= vocab.plurals  # rule 4: names are singular, and the lexicon knows these ones' singular
     return frozenset(w for w in out if _PHRASE.fullmatch(w))
+
+
+def _crosses(span: tuple[int, int], spans: list[tuple[int, int]]) -> bool:
+    """Whether ``span`` starts or ends strictly inside one of ``spans``: whether it overlaps one
+    without holding it whole (the same span, or one inside ``span``, does not count)."""
+    i, j = span
+    return any(a < i < b or a < j < b for a, b in spans)
 
 
 def _occurrences(tokens: list[str], phrases) -> list[tuple[int, int]]:

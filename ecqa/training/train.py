@@ -348,7 +348,17 @@ def _fused_lora_class():
             flat.addmm_(h.reshape(-1, h.shape[-1]), lora_b.weight.t(), alpha=self.scaling[name])
             return out
 
+    # named as a module attribute (see __getattr__ below), so that a fused model pickles whole
+    FusedLoraLinear.__module__, FusedLoraLinear.__qualname__ = __name__, "FusedLoraLinear"
     return FusedLoraLinear
+
+
+def __getattr__(name: str):
+    # FusedLoraLinear is built on first use, because it subclasses peft's layer and this module
+    # imports neither peft nor torch at import time; pickle finds the class by this name
+    if name == "FusedLoraLinear":
+        return _fused_lora_class()
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 def fuse_lora(model) -> int:

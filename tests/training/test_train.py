@@ -434,3 +434,24 @@ def test_fused_lora_falls_back_to_peft_where_it_does_not_apply(case, monkeypatch
     assert len(g_fused) == len(g_peft) > 0 or case == "merged"
     for a, b in zip(g_fused, g_peft):
         torch.testing.assert_close(a, b, rtol=1e-4, atol=1e-5)
+
+
+def test_a_fused_model_pickles_whole():
+    """torch.save(model) pickles each module's class by name: the fused class must be found
+    again, and the loaded model must still run the fused forward and compute the same."""
+    import pickle
+
+    import torch
+    from peft import LoraConfig, get_peft_model
+
+    from ecqa.training import train
+
+    torch.manual_seed(0)
+    base = torch.nn.Sequential(torch.nn.Linear(8, 12), torch.nn.ReLU(), torch.nn.Linear(12, 4))
+    model = get_peft_model(base, LoraConfig(r=4, target_modules=["0", "2"], init_lora_weights=False))
+    assert train.fuse_lora(model) == 2
+    loaded = pickle.loads(pickle.dumps(model))
+    fused = [m for m in loaded.modules() if type(m) is train.FusedLoraLinear]
+    assert len(fused) == 2
+    x = torch.randn(3, 8)
+    torch.testing.assert_close(loaded(x), model(x))
