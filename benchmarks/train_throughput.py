@@ -106,6 +106,8 @@ def run_ecqa(model_dir: Path, data_dir: Path, n: int, args, name: str) -> dict:
 
 def _combine(repeats: list[dict]) -> dict:
     """One row from its repeats, which train on the same tokens (same data, same seed)."""
+    if len({r["tokens_non_padding"] for r in repeats}) != 1:
+        raise RuntimeError(f"{repeats[0]['name']}: the repeats trained on different tokens")
     row = dict(repeats[0])
     row["seconds"] = round(sum(r["seconds"] for r in repeats) / len(repeats), 1)
     row["tokens_per_second"] = round(row["tokens_non_padding"] / row["seconds"], 1)
