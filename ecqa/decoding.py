@@ -120,11 +120,23 @@ def parse_words(question: str, names: str, known: frozenset[str] = frozenset()) 
     return question_words(question, is_known=known.__contains__ if known else None)
 
 
+def parse_relations(question: str, names: str) -> frozenset[str] | None:
+    """The relations the answer to ``question`` may use: with ``names: question`` those the
+    question says (``ecqa.words.said_relations``; None, all of them, when it says none), with
+    ``names: free`` all of them (None)."""
+    from ecqa.words import said_relations
+
+    if names == "free":
+        return None
+    return said_relations(question) or None
+
+
 def parse_grammar(question: str, names: str, known: frozenset[str] = frozenset()) -> str:
-    """The GBNF that constrains the answer to ``question`` (see :func:`parse_words`)."""
+    """The GBNF that constrains the answer to ``question`` (see :func:`parse_words` and
+    :func:`parse_relations`)."""
     from ecqa.pattern import gbnf
 
-    return gbnf(parse_words(question, names, known))
+    return gbnf(parse_words(question, names, known), parse_relations(question, names))
 
 
 class Greedy:

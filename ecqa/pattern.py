@@ -496,15 +496,17 @@ def _gbnf_literal(s: str) -> str:
     return json.dumps(s)  # GBNF string literals use JSON-style escapes
 
 
-def gbnf(words: Iterable[str] | None = None) -> str:
+def gbnf(words: Iterable[str] | None = None, relations: Iterable[str] | None = None) -> str:
     """The GBNF grammar for llama.cpp: the spec's grammar with rules 1 and 2 built in.
 
     One rule ``after-k`` per level says what may follow a V``k`` node; rule 2 thereby holds by
     construction, and a target can only be the last step (rule 1). With ``words`` (a question's,
     from ``ecqa.words.question_words``), node names and qualifiers are phrases of those words
-    only (rules 3-5); attribute names stay free. No words at all gives the free grammar.
+    only (rules 3-5); attribute names stay free. With ``relations`` (``ecqa.words.said_relations``),
+    a query's relation is one of those (rule 6). No words and no relations give the free grammar.
     """
     words = sorted(set(words or ()))
+    relations = _relations(relations)
     for w in words:
         if not _PHRASE_RE.fullmatch(w):
             raise ValueError(f"{w!r} is not a pattern word, nor words separated by single spaces")
@@ -530,7 +532,7 @@ def gbnf(words: Iterable[str] | None = None) -> str:
         'name ::= word ( " " word )*',
         f"word ::= [{WORD_FIRST}] [{WORD_REST}]*",
         'said ::= ' + ('saidword ( " " saidword )*' if words else "name"),
-        "relation ::= " + " | ".join(_gbnf_literal(r) for r in RELATIONS),
+        "relation ::= " + " | ".join(_gbnf_literal(r) for r in relations),
     ]
     if words:
         lines.append("saidword ::= " + " | ".join(_gbnf_literal(w) for w in words))
@@ -542,9 +544,18 @@ def _regex_escape(s: str) -> str:
     return "".join("\\" + c if c in "\\.^$|?*+()[]{}" else c for c in s)
 
 
-def regex(words: Iterable[str] | None = None) -> str:
+def _relations(relations: Iterable[str] | None) -> list[str]:
+    """``relations`` in the order of :data:`RELATIONS` (all of them for none), each checked."""
+    chosen = set(relations or ())
+    if unknown := chosen - set(RELATIONS):
+        raise ValueError(f"{sorted(unknown)}: not relations; they are {', '.join(RELATIONS)}")
+    return [r for r in RELATIONS if r in chosen or not chosen]
+
+
+def regex(words: Iterable[str] | None = None, relations: Iterable[str] | None = None) -> str:
     """A regex (Python and ECMAScript syntax) that fully matches exactly the valid patterns
-    (with ``words``: those whose names and qualifiers use only these words, as :func:`gbnf`).
+    (with ``words``: those whose names and qualifiers use only these words; with ``relations``:
+    whose relation is one of these; as :func:`gbnf`).
 
     Built from the same transition table as :func:`gbnf`: ``chain[k]`` matches every node
     chain (each node followed by " > ") whose last node is at level k. The table must be
@@ -558,7 +569,7 @@ def regex(words: Iterable[str] | None = None) -> str:
         said = f"{one}(?: {one})*"
     node = {lv: f"V{lv} {said}(?: \\((?:{said})(?:, {said})*\\))?{esc(SEPARATOR)}"
             for lv in LEVELS}
-    relation = "(?:" + "|".join(esc(r) for r in sorted(RELATIONS, key=len, reverse=True)) + ")"
+    relation = "(?:" + "|".join(esc(r) for r in sorted(_relations(relations), key=len, reverse=True)) + ")"
     chain: dict[int, str] = {}
     for lv in LEVELS:  # in increasing order: every edge into lv comes from a smaller level
         into = [prev for prev in LEVELS if prev != lv and lv in _allowed_after(prev)[0]]

@@ -68,6 +68,8 @@ class Vocabulary:
     # qualifier values of several words that name no thing: "faux leather", "speckled gray" (not
     # "light gray": a light is a thing; not "black shirt": a shirt is one too)
     qualifier_phrases: frozenset[str] = frozenset()
+    # what users say -> the pattern's relation (PATTERNS.md rule 6): "beside" -> "next to"
+    relation_words: dict[str, str] = field(default_factory=dict)
 
     @classmethod
     def from_lexicon(cls, lexicon) -> Vocabulary:
@@ -94,7 +96,7 @@ class Vocabulary:
                              if attribute in QUALIFIER_ATTRIBUTES for v in pool
                              if " " in v and noun_words.isdisjoint(v.split())}
         return cls(frozenset(words), singular, compounds, frozenset(v for v in values if " " in v), frozenset(plurals),
-                   frozenset(qualifier_phrases))
+                   frozenset(qualifier_phrases), dict(lexicon.relation_words))
 
     @functools.cached_property
     def _by_deletion(self) -> dict[str, set[str]]:
@@ -180,6 +182,30 @@ def question_words(question: str, vocabulary: Vocabulary | None = None,
             out |= vocab.singular_forms(w)
     out -= vocab.plurals  # rule 4: names are singular, and the lexicon knows these ones' singular
     return frozenset(w for w in out if _PHRASE.fullmatch(w))
+
+
+def said_relations(question: str, vocabulary: Vocabulary | None = None) -> frozenset[str]:
+    """The pattern relations that ``question`` says (PATTERNS.md rule 6, through the lexicon's
+    ``relation_words``: "beside" and "by" say ``next to``, "on top of" says ``on``). A word of
+    four or more letters one edit from a relation's word counts as that word ("cloose to" says
+    ``near``), as :func:`question_words` corrects names. Empty when the question says no
+    relation; then a grammar allows them all.
+
+    The chain's own relations are said too ("on the table in the kitchen"), so the set is wider
+    than the target's relation; what it rules out is a relation the question gives no word for
+    ("near" when it says "beside")."""
+    vocab = vocabulary or default_vocabulary()
+    tokens = _WORD.findall(question.lower())
+
+    def same(said: str, word: str) -> bool:
+        return said == word or (len(word) >= MIN_CORRECTED and _one_edit(said, word))
+
+    out = set()
+    for phrase, relation in vocab.relation_words.items():
+        words = phrase.split()
+        if any(all(same(tokens[i + k], w) for k, w in enumerate(words)) for i in range(len(tokens) - len(words) + 1)):
+            out.add(relation)
+    return frozenset(out)
 
 
 def _crosses(span: tuple[int, int], spans: list[tuple[int, int]]) -> bool:

@@ -8,6 +8,7 @@ from pathlib import Path
 
 import pytest
 
+from ecqa.decoding import parse_grammar
 from ecqa.io import read_jsonl
 from ecqa.pattern import gbnf, is_valid, parse, regex
 from ecqa.prompts import normalize_question
@@ -19,6 +20,7 @@ from ecqa.words import (
     default_speller,
     default_vocabulary,
     question_words,
+    said_relations,
     unsaid,
     whole_words,
 )
@@ -158,6 +160,44 @@ def test_the_regex_allows_only_the_questions_words():
         assert re.compile(regex()).fullmatch(bad)  # the free grammar takes any word
 
 
+def test_said_relations_reads_the_lexicons_relation_words():
+    """PATTERNS.md rule 6 through the lexicon: the words say the relation, a typo of four or
+    more letters still says it, and a question with none says none."""
+    assert said_relations("please, anything beside the plaster ceiling in the study?") == {"next to", "in"}
+    assert said_relations("What's on top of the desk to the left of the bed?") == {"on", "left of"}
+    assert said_relations("is the lamp over the oven on?") == {"above", "on"}  # "oven" one letter from "over": wider, harmless
+    assert said_relations("what can you see cloose to the jacket?") == {"near"}  # "close to", one letter off
+    assert said_relations("what is underneath it") == {"under"}
+    assert said_relations("what color is the vase?") == frozenset()
+    assert said_relations("is the banana ripe") == frozenset()  # "in" is a word, not a piece of one
+
+
+def test_gbnf_and_regex_take_only_the_relations_given():
+    rx = re.compile(regex(relations={"next to", "in"}))
+    assert rx.fullmatch("V2 study > V3 ceiling (plaster) > V3 ? (next to)")
+    assert not rx.fullmatch("V2 study > V3 ceiling (plaster) > V3 ? (near)")
+    assert re.compile(regex()).fullmatch("V2 study > V3 ceiling (plaster) > V3 ? (near)")
+    assert 'relation ::= "in" | "next to"\n' in gbnf(relations={"next to", "in"})
+    assert gbnf(relations=set()) == gbnf() and regex(relations=()) == regex()
+    with pytest.raises(ValueError, match="not relations"):
+        gbnf(relations={"beside"})
+
+
+def test_every_gold_relation_is_one_its_question_says(dataset_dir):
+    """The served grammar allows only the relations the question says (``parse_relations``): a
+    gold relation outside that set could not be written. Every split the generator writes."""
+    seen = 0
+    for path in [REGRESSION, *sorted(dataset_dir.glob("*.jsonl"))]:
+        for row in read_jsonl(path):
+            target = parse(row["pattern"]).target
+            if getattr(target, "relation", None) is None:
+                continue
+            said = said_relations(normalize_question(row["question"]))
+            assert not said or target.relation in said, (path.name, row["question"], row["pattern"])
+            seen += 1
+    assert seen > 2000
+
+
 def test_gbnf_with_words_lists_them_and_falls_back_when_none():
     g = gbnf({"sofa", "living", "room"})
     assert 'saidword ::= "living" | "room" | "sofa"' in g and '"A " name' in g
@@ -205,7 +245,8 @@ def test_llama_cpp_takes_the_gold_and_refuses_a_foreign_name(tiny_random_gguf):
 
     rows = [json.loads(line) for line in REGRESSION.read_text().splitlines()][::12]
     for row in rows:
-        assert _accepts(vocab, gbnf(question_words(row["question"])), ids(row["pattern"])), row
+        grammar = gbnf(question_words(row["question"]), said_relations(row["question"]))
+        assert _accepts(vocab, grammar, ids(row["pattern"])), row
     cases = [("Is the medium houseplant in the living room dry?", "V2 living room > V4 houseplant (medium) > A state",
               "V2 living room > V4 plant (medium) > A state"),
              ("Is the knob on the stovetop made of glass?", "V3 stovetop > V3 knob > A material",
@@ -216,6 +257,12 @@ def test_llama_cpp_takes_the_gold_and_refuses_a_foreign_name(tiny_random_gguf):
         g = gbnf(question_words(question))
         assert _accepts(vocab, g, ids(gold)) and not _accepts(vocab, g, ids(wrong)), question
         assert _accepts(vocab, gbnf(), ids(wrong))  # the free grammar would have let it through
+    # the relation: "beside" says next to, and nothing says near
+    question = "Please, anything beside the plaster ceiling in the study?"
+    gold, wrong = "V2 study > V3 ceiling (plaster) > V3 ? (next to)", "V2 study > V3 ceiling (plaster) > V3 ? (near)"
+    g = parse_grammar(normalize_question(question), "question")
+    assert _accepts(vocab, g, ids(gold)) and not _accepts(vocab, g, ids(wrong))
+    assert _accepts(vocab, parse_grammar(question, "free"), ids(wrong))
 
 
 def test_the_speller_replaces_a_typo_only_when_one_real_word_is_that_near():

@@ -34,6 +34,7 @@ from ecqa.decoding import (
     end_of_generation,
     greedy_decode,
     parse_grammar,
+    parse_relations,
     parse_words,
     perceive_gbnf,
     redecoder,
@@ -257,9 +258,11 @@ class OpenAIEngine:
         if constraint == "grammar":
             body["grammar"] = parse_grammar(messages[-1]["content"], names, self.known_words) \
                 if task == "parse" else PERCEIVE_GBNF
+        elif constraint == "guided_regex" and task == "parse":
+            question = messages[-1]["content"]
+            body["guided_regex"] = regex(parse_words(question, names, self.known_words), parse_relations(question, names))
         elif constraint == "guided_regex":
-            body["guided_regex"] = regex(parse_words(messages[-1]["content"], names, self.known_words)) \
-                if task == "parse" else "|".join(PERCEPTION_CLASSES)
+            body["guided_regex"] = "|".join(PERCEPTION_CLASSES)
         remaining = deadline - time.monotonic()
         if remaining <= 0:
             raise DeadlineExceeded("the deadline passed before the upstream call")
