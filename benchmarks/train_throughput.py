@@ -139,12 +139,12 @@ def main(argv=None) -> int:
     examples = _examples(data_dir, args.examples, 0)
     jobs = [functools.partial(run_baseline, model_dir, examples, args),
             *(functools.partial(run_ecqa, model_dir, data_dir, args.examples, args, name) for name in ECQA_ROWS)]
-    times: list[list[dict]] = [[] for _ in jobs]
+    results: list[list[dict]] = [[] for _ in jobs]
     for repeat in range(args.repeats):
         order = range(len(jobs)) if repeat % 2 == 0 else reversed(range(len(jobs)))
         for i in order:
-            times[i].append(jobs[i]())
-    base, ours, *without = runs = [_combine(repeats) for repeats in times]
+            results[i].append(jobs[i]())
+    base, ours, *without = runs = [_combine(repeats) for repeats in results]
     ratio = ours["tokens_per_second"] / base["tokens_per_second"]
     result = {"model": str(model_dir), "steps": args.steps, "batch_size": args.batch_size, "lora_r": args.r,
               "repeats": args.repeats,

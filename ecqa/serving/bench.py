@@ -14,6 +14,12 @@ What it measures, each through the real HTTP server on loopback (a subprocess):
   fresh KV cache: what the answer costs if generating it were free. The server has to run the
   prompt plus one forward pass per generated token (plus the perception question's prompt for
   an attribute target), so it cannot reach the floor; the target is within 2x of it.
+The runs go one after another, and a shared cloud host's speed drifts (a one-token pass of the
+same model took 13 ms and 21 ms an hour apart here; a run whose floor came last measured it at
+340 ms against 203 ms the hour before), which would tilt every ratio. With ``--repeats 2`` (the
+default) the runs go in order and then in reverse order, each run's latencies are pooled over
+its repeats, and a drift that is linear in time falls equally on every run. Each repeat's p50
+is kept too, and the ratios of each repeat, to show the noise.
 Writes benchmarks/results/serve.json and prints a table.
 """
 
@@ -42,6 +48,8 @@ def add_bench_serve_arguments(parser: argparse.ArgumentParser) -> argparse.Argum
     parser.add_argument("--requests", type=int, default=32, help="requests per measurement")
     parser.add_argument("--concurrency", default="1,4,16")
     parser.add_argument("--threads", type=int, default=1, help="n_threads and n_threads_batch of every engine")
+    parser.add_argument("--repeats", type=int, default=2,
+                        help="run everything this many times, every other time in reverse order (see above)")
     parser.add_argument("--out", default=str(DEFAULT_OUT))
     return parser
 
@@ -98,16 +106,37 @@ def _load(url: str, questions: list[str], concurrency: int) -> dict:
     with ThreadPoolExecutor(concurrency) as pool:
         times = list(pool.map(one, questions))
     wall = time.perf_counter() - t0
-    ok = sorted(t for t in times if t > 0)  # latency of the answers only (a 422 is not an answer)
-    row = {"concurrency": concurrency, "requests": len(times), "ok": len(ok), "p50_ms": None, "p95_ms": None,
-           "rps": round(len(times) / wall, 2)}
+    # latency of the answers only (a 422 is not an answer)
+    return {"concurrency": concurrency, "requests": len(times), "latencies": [t for t in times if t > 0], "wall_s": wall}
+
+
+def _ms(seconds: float | None) -> float | None:
+    return None if seconds is None else round(seconds * 1000, 1)
+
+
+def _median(xs: list[float]) -> float | None:
+    return statistics.median(xs) if xs else None
+
+
+def _summary(repeats: list[dict]) -> dict:
+    """One row from its repeats (the same requests each time): their answers' latencies pooled,
+    all the requests over all the wall time, and each repeat's p50."""
+    ok = sorted(t for r in repeats for t in r["latencies"])
+    requests = sum(r["requests"] for r in repeats)
+    row = {"concurrency": repeats[0]["concurrency"], "requests": requests, "ok": len(ok), "p50_ms": None,
+           "p95_ms": None, "rps": round(requests / sum(r["wall_s"] for r in repeats), 2),
+           "p50_ms_each_repeat": [_ms(_median(r["latencies"])) for r in repeats]}
     if ok:
         q = statistics.quantiles(ok, n=20) if len(ok) >= 2 else [ok[0]] * 19
-        row.update(p50_ms=round(statistics.median(ok) * 1000, 1), p95_ms=round(q[18] * 1000, 1))
+        row.update(p50_ms=_ms(statistics.median(ok)), p95_ms=_ms(q[18]))
+    if "draft_tokens" in repeats[0]:  # prompt_lookup: auto times each server's passes at load: it may differ
+        row["draft_tokens"] = repeats[0]["draft_tokens"]
+        row["draft_tokens_each_repeat"] = [r["draft_tokens"] for r in repeats]
     return row
 
 
 def _measure(model: str, config: str, overrides: list[str], questions: list[str], levels: list[int]) -> list[dict]:
+    """One server's loads, one per concurrency level (unsummarized: latencies and wall time)."""
     import httpx
 
     proc, url = _server(model, config, overrides)
@@ -120,7 +149,8 @@ def _measure(model: str, config: str, overrides: list[str], questions: list[str]
 
 
 def floor_ms(model: str, questions: list[str], threads: int, lora: str | None = None) -> dict:
-    """Median time of one pass over prompt + pattern tokens, on an emptied KV cache."""
+    """Median time of one pass over prompt + pattern tokens, on an emptied KV cache (and the
+    times of every pass, to pool over repeats)."""
     from ecqa.prompts import parse_messages
     from ecqa.serving.engine import LlamaCppEngine
     from ecqa.serving.settings import load_settings
@@ -139,7 +169,7 @@ def floor_ms(model: str, questions: list[str], threads: int, lora: str | None = 
         times.append(time.perf_counter() - t)
         n_tokens.append(len(tokens))
     engine.close()
-    return {"p50_ms": round(statistics.median(times) * 1000, 1), "tokens_median": statistics.median(n_tokens)}
+    return {"p50_ms": _ms(statistics.median(times)), "tokens_median": statistics.median(n_tokens), "times": times}
 
 
 def bench_serve(args: argparse.Namespace) -> dict:
@@ -149,28 +179,51 @@ def bench_serve(args: argparse.Namespace) -> dict:
     model = args.model or load_settings(args.config, environ={}).model
     if not Path(model).is_file():
         raise FileNotFoundError(f"{model}: no such GGUF file (pass --model)")
+    if args.repeats < 1:
+        raise ValueError("--repeats must be at least 1")
     levels = [int(c) for c in args.concurrency.split(",")]
     questions = _questions(args.data, args.requests)
     t = [f"n_threads={args.threads}", f"n_threads_batch={args.threads}"]
     lc = [*t, *([f"lora={args.lora}"] if args.lora else [])]  # the llama.cpp runs
-    result = {"model": model, "lora": args.lora, "hf_model": args.hf_model, "requests": args.requests, "threads": args.threads,
+    result = {"model": model, "lora": args.lora, "hf_model": args.hf_model, "requests": args.requests,
+              "repeats": args.repeats, "threads": args.threads,
               "machine": {"cpus": os.cpu_count(), "platform": platform.platform(), "load": os.getloadavg()},
               "runs": {}}
+    jobs = {"llama-cpp": (model, lc, questions, levels)}
+    for name, override in (("prompt lookup on", "prompt_lookup=true"), ("no prompt lookup", "prompt_lookup=false"),
+                           ("free names", "names=free"), ("no grammar", "grammar=false"),
+                           ("no perception", "perception=false")):
+        jobs[f"llama-cpp {name}"] = (model, [*lc, override], questions, [1])
+    if args.hf_model:
+        jobs["transformers"] = (args.hf_model, [*t, "engine=transformers"], questions[: max(8, args.requests // 4)], [1])
+    names = [*jobs, "floor"]
+    done: dict[str, list] = {name: [] for name in names}
+    for repeat in range(args.repeats):
+        for name in names if repeat % 2 == 0 else reversed(names):
+            if name == "floor":
+                done[name].append(floor_ms(model, questions[:16], args.threads, args.lora))
+            else:
+                m, overrides, qs, lv = jobs[name]
+                done[name].append(_measure(m, args.config, overrides, qs, lv))
     runs = result["runs"]
-    runs["llama-cpp"] = _measure(model, args.config, lc, questions, levels)
-    runs["llama-cpp prompt lookup on"] = _measure(model, args.config, [*lc, "prompt_lookup=true"], questions, [1])
-    runs["llama-cpp no prompt lookup"] = _measure(model, args.config, [*lc, "prompt_lookup=false"], questions, [1])
-    runs["llama-cpp free names"] = _measure(model, args.config, [*lc, "names=free"], questions, [1])
-    runs["llama-cpp no grammar"] = _measure(model, args.config, [*lc, "grammar=false"], questions, [1])
-    runs["llama-cpp no perception"] = _measure(model, args.config, [*lc, "perception=false"], questions, [1])
-    if args.hf_model:
-        runs["transformers"] = _measure(args.hf_model, args.config, [*t, "engine=transformers"],
-                                        questions[: max(8, args.requests // 4)], [1])
-    result["floor"] = floor_ms(model, questions[:16], args.threads, args.lora)
-    c1, hf = runs["llama-cpp"][0]["p50_ms"], runs.get("transformers", [{}])[0].get("p50_ms")
-    result["ratios"] = {"p50_c1_over_floor": round(c1 / result["floor"]["p50_ms"], 2) if c1 else None}
-    if args.hf_model:
-        result["ratios"]["transformers_p50_over_llama_cpp"] = round(hf / c1, 2) if c1 and hf else None
+    for name in jobs:  # done[name][repeat][level] -> runs[name][level]
+        runs[name] = [_summary([rep[i] for rep in done[name]]) for i in range(len(jobs[name][3]))]
+    floors = done["floor"]
+    result["floor"] = {"p50_ms": _ms(statistics.median(x for f in floors for x in f["times"])),
+                       "tokens_median": floors[0]["tokens_median"],
+                       "p50_ms_each_repeat": [f["p50_ms"] for f in floors]}
+
+    def ratios(c1, floor, hf):
+        out = {"p50_c1_over_floor": round(c1 / floor, 2) if c1 and floor else None}
+        if args.hf_model:
+            out["transformers_p50_over_llama_cpp"] = round(hf / c1, 2) if c1 and hf else None
+        return out
+
+    hf_row = runs.get("transformers", [{}])[0]
+    result["ratios"] = ratios(runs["llama-cpp"][0]["p50_ms"], result["floor"]["p50_ms"], hf_row.get("p50_ms"))
+    result["ratios_each_repeat"] = [
+        ratios(runs["llama-cpp"][0]["p50_ms_each_repeat"][k], result["floor"]["p50_ms_each_repeat"][k],
+               (hf_row.get("p50_ms_each_repeat") or [None] * args.repeats)[k]) for k in range(args.repeats)]
     atomic_write_text(args.out, json.dumps(result, indent=2) + "\n")
     print(format_table(result))
     print(f"wrote {args.out}")
@@ -188,6 +241,9 @@ def format_table(result: dict) -> str:
                          f"{r['ok']:>2}/{r['requests']}")
     lines.append(f"floor: one forward pass over prompt+pattern ({result['floor']['tokens_median']} tokens): "
                  f"{result['floor']['p50_ms']} ms; ratios {result['ratios']}")
+    if result.get("repeats", 1) > 1:
+        lines.append(f"each repeat (in order, then reversed): c1 p50 {result['runs']['llama-cpp'][0]['p50_ms_each_repeat']}"
+                     f" ms, floor {result['floor']['p50_ms_each_repeat']} ms, ratios {result['ratios_each_repeat']}")
     return "\n".join(lines)
 
 

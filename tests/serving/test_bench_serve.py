@@ -7,11 +7,23 @@ import json
 
 import pytest
 
-from ecqa.serving.bench import add_bench_serve_arguments, bench_serve, format_table
-
-pytestmark = [pytest.mark.llama, pytest.mark.slow]
+from ecqa.serving.bench import _summary, add_bench_serve_arguments, bench_serve, format_table
 
 
+def test_a_runs_repeats_are_pooled():
+    """Latencies pooled over the repeats (the p50 of all answers, not a mean of p50s), requests
+    over the total wall time, and each repeat's own p50 kept."""
+    first = {"concurrency": 1, "requests": 3, "latencies": [0.1, 0.3], "wall_s": 1.0, "draft_tokens": 0}
+    second = {"concurrency": 1, "requests": 3, "latencies": [0.2, 0.4, 0.5], "wall_s": 2.0, "draft_tokens": 3}
+    row = _summary([first, second])
+    assert row["p50_ms"] == 300.0 and row["p50_ms_each_repeat"] == [200.0, 400.0]
+    assert row["requests"] == 6 and row["ok"] == 5 and row["rps"] == 2.0
+    assert row["draft_tokens_each_repeat"] == [0, 3]
+    assert _summary([{**first, "latencies": []}])["p50_ms"] is None  # no answer, no latency
+
+
+@pytest.mark.llama
+@pytest.mark.slow
 def test_bench_serve_measures_every_run_and_writes_json(tiny_chat_gguf, tmp_path):
     out, data = tmp_path / "serve.json", tmp_path / "questions.jsonl"
     # questions the random model answers with a valid pattern (test_server.py): latency is of answers only
@@ -19,7 +31,7 @@ def test_bench_serve_measures_every_run_and_writes_json(tiny_chat_gguf, tmp_path
                             ["Where are my keys?", "Is the door open?", "Where is the cup?"]))
     args = add_bench_serve_arguments(argparse.ArgumentParser()).parse_args(
         ["--model", str(tiny_chat_gguf), "--config", "configs/serve/tiny.yaml", "--data", str(data),
-         "--requests", "4", "--concurrency", "1,2", "--out", str(out)])
+         "--requests", "4", "--concurrency", "1,2", "--repeats", "2", "--out", str(out)])
     result = bench_serve(args)
     assert json.loads(out.read_text()) == json.loads(json.dumps(result))
     runs = result["runs"]
@@ -27,10 +39,12 @@ def test_bench_serve_measures_every_run_and_writes_json(tiny_chat_gguf, tmp_path
     assert {"llama-cpp prompt lookup on", "llama-cpp no prompt lookup", "llama-cpp no grammar"} <= set(runs)
     for name, rows in runs.items():
         for r in rows:
+            assert len(r["p50_ms_each_repeat"]) == 2, name
             if name == "llama-cpp no grammar":  # unconstrained, the random model rambles: 422s, no latency
-                assert r["requests"] == 4 and (r["ok"] or r["p50_ms"] is None)
+                assert r["requests"] == 8 and (r["ok"] or r["p50_ms"] is None)
                 continue
-            assert r["ok"] == r["requests"] == 4 and 0 < r["p50_ms"] <= r["p95_ms"], name
+            assert r["ok"] == r["requests"] == 8 and 0 < r["p50_ms"] <= r["p95_ms"], name  # 4 requests, twice
+    assert len(result["floor"]["p50_ms_each_repeat"]) == len(result["ratios_each_repeat"]) == 2
     assert runs["llama-cpp prompt lookup on"][0]["draft_tokens"] == 3  # the setting, not a timing
     assert runs["llama-cpp no prompt lookup"][0]["draft_tokens"] == 0
     assert runs["llama-cpp"][0]["draft_tokens"] in (0, 1, 2, 3)  # auto: what this host's passes chose
