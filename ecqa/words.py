@@ -6,6 +6,7 @@ qualifiers are words of the question, plurals made singular, obvious misspelling
 into a per-request grammar, so the served model cannot write a word the question does not
 support ("plant" for "houseplant", "stove" for "stovetop", "blanket" for "basket"). Attribute
 names stay free: "Is the door open?" asks for ``A state``, a word the question does not say.
+:func:`said_relations` does the same for a query's relation (rule 6): "beside" says ``next to``.
 
     question_words("How many sinnks do we have in the kitchen?")
     # {'how', 'many', 'sink', 'sinks', 'do', 'we', 'have', 'in', 'the', 'kitchen'} with is_known
