@@ -9,7 +9,9 @@ What it measures, each through the real HTTP server on loopback (a subprocess):
   with the draft length ``prompt_lookup: auto`` chose at load);
 - prompt lookup (speculative decoding) on with 3 drafts and off, the grammar's names free (not the
   question's words), the grammar off, the perception question off, at concurrency 1;
-- the transformers engine on the same model (``--hf-model``, its HF directory), at concurrency 1;
+- the transformers engine on the same model (``--hf-model``, its HF directory) and the same
+  questions, at concurrency 1 (until 2026-12-17 it ran only the first quarter of them, so its
+  ratio compared two sets of questions);
 - the floor: one forward pass (``KVSlot.eval``) over the prompt and the pattern tokens together, on a
   fresh KV cache: what the answer costs if generating it were free. The server has to run the
   prompt plus one forward pass per generated token (plus the perception question's prompt for
@@ -195,7 +197,7 @@ def bench_serve(args: argparse.Namespace) -> dict:
                            ("no perception", "perception=false")):
         jobs[f"llama-cpp {name}"] = (model, [*lc, override], questions, [1])
     if args.hf_model:
-        jobs["transformers"] = (args.hf_model, [*t, "engine=transformers"], questions[: max(8, args.requests // 4)], [1])
+        jobs["transformers"] = (args.hf_model, [*t, "engine=transformers"], questions, [1])
     names = [*jobs, "floor"]
     done: dict[str, list] = {name: [] for name in names}
     for repeat in range(args.repeats):
