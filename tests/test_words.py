@@ -169,7 +169,7 @@ def test_said_relations_reads_the_lexicons_relation_words():
     assert said_relations("what can you see cloose to the jacket?") == {"near"}  # "close to", one letter off
     assert said_relations("what is underneath it") == {"under"}
     assert said_relations("what color is the vase?") == frozenset()
-    assert said_relations("is the banana ripe") == frozenset()  # "in" is a word, not a piece of one
+    assert said_relations("what is the painting made of?") == frozenset()  # "in" inside a word says nothing
 
 
 def test_gbnf_and_regex_take_only_the_relations_given():

@@ -14,9 +14,9 @@ def test_a_runs_repeats_are_pooled():
     """Latencies pooled over the repeats (the p50 of all answers, not a mean of p50s), requests
     over the total wall time, and each repeat's own p50 kept."""
     first = {"concurrency": 1, "requests": 3, "latencies": [0.1, 0.3], "wall_s": 1.0, "draft_tokens": 0}
-    second = {"concurrency": 1, "requests": 3, "latencies": [0.2, 0.4, 0.5], "wall_s": 2.0, "draft_tokens": 3}
+    second = {"concurrency": 1, "requests": 3, "latencies": [0.4, 0.45, 0.5], "wall_s": 2.0, "draft_tokens": 3}
     row = _summary([first, second])
-    assert row["p50_ms"] == 300.0 and row["p50_ms_each_repeat"] == [200.0, 400.0]
+    assert row["p50_ms"] == 400.0 and row["p50_ms_each_repeat"] == [200.0, 450.0]  # the mean of p50s: 325
     assert row["requests"] == 6 and row["ok"] == 5 and row["rps"] == 2.0
     assert row["draft_tokens_each_repeat"] == [0, 3]
     assert _summary([{**first, "latencies": []}])["p50_ms"] is None  # no answer, no latency
