@@ -107,13 +107,31 @@ def _merge(args) -> int:
 
 
 def _eval(args) -> int:
+    """0: scored (and every floor held), 1: a floor not held, 2: bad input (main prints it)."""
+    from ecqa.eval.gate import load_floors
     from ecqa.eval.run import headline, run_eval
 
+    floors = load_floors(args.floors) if args.floors else None  # a bad floors file fails before anything loads
     result = run_eval(args.model, args.data, out=args.out, batch_size=args.batch_size, limit=args.limit,
                       progress=not args.quiet, dtype=args.dtype, threads=args.threads, lora=args.lora,
-                      grammar=args.grammar, levels=args.levels)
+                      grammar=args.grammar, levels=args.levels, server=args.server, openai=args.openai,
+                      chat_template=args.chat_template, constraint=args.constraint, floors=floors,
+                      junit=args.junit)
     print(headline(result))
-    print(f"report: {result['paths']['markdown']}")
+    print(f"report: {result['paths']['markdown']}" +
+          (f", junit: {result['paths']['junit']}" if "junit" in result["paths"] else ""))
+    return 0 if result.get("gate", {"passed": True})["passed"] else 1
+
+
+def _eval_diff(args) -> int:
+    """0: at most --max-regressed questions regressed (or no limit given), 1: more."""
+    from ecqa.eval.diff import diff, format_diff, load_report, summary_json
+
+    d = diff(load_report(args.old), load_report(args.new))
+    print(json.dumps(summary_json(d), indent=2) if args.json else format_diff(d))
+    if args.max_regressed is not None and len(d["regressed"]) > args.max_regressed:
+        print(f"{len(d['regressed'])} questions regressed; at most {args.max_regressed} allowed", file=sys.stderr)
+        return 1
     return 0
 
 
@@ -188,25 +206,49 @@ def make_parser() -> argparse.ArgumentParser:
     p.add_argument("--force", action="store_true")
     p.set_defaults(func=_merge)
 
-    p = sub.add_parser("eval", help="pattern accuracy and perception accuracy of a model")
-    p.add_argument("--model", required=True, help="a run, adapter, merged or base model directory, or a GGUF file")
+    p = sub.add_parser("eval", help="pattern accuracy and perception accuracy of a model, a server or an "
+                       "OpenAI-compatible server; a gate (--floors) and a diff (eval diff) for CI",
+                       description="Exit 0: scored, every floor held; 1: a floor not held; 2: bad input "
+                                   "(a bad line, an invalid gold, an unknown floor, an unreachable server).")
+    src = p.add_argument_group("the model (one of)")
+    src.add_argument("--model", help="a run, adapter, merged or base model directory, or a GGUF file; "
+                     "with --openai the model's name on that server")
+    src.add_argument("--server", metavar="URL", help="a running `ecqa serve` (ECQA_API_KEY is sent when set)")
+    src.add_argument("--openai", metavar="URL", help="an OpenAI-compatible server (llama.cpp's, vLLM) asked with "
+                     "our prompts and grammar, as `ecqa serve` engine=openai asks it (OPENAI_API_KEY when set)")
     p.add_argument("--data", nargs="+", default=list(DEFAULT_DATA),
-                   help="questions JSONL files or a dataset directory (default: the regression set and the "
-                        "human-written questions)")
-    p.add_argument("--out", help="report directory (default MODEL/eval/DATA_NAME)")
+                   help="question JSONL files (one {\"question\", \"pattern\"} a line; docs/evaluation.md) or "
+                        "dataset directories (default: the regression set and the human-written questions)")
+    p.add_argument("--out", help="report directory (default MODEL/eval/DATA, MODEL.eval/DATA for a GGUF, "
+                   "eval/NAME/DATA for a server)")
+    p.add_argument("--floors", metavar="FILE", help="YAML: metric -> floor (exact_match.human_test: 0.85); "
+                   "exit 1 when one is not held")
+    p.add_argument("--junit", metavar="FILE", help="also write JUnit XML: one test case per question")
     p.add_argument("--batch-size", type=int, default=32)
     p.add_argument("--limit", type=int, help="only the first N questions (and N perception pairs)")
     p.add_argument("--dtype", choices=["float32", "bfloat16", "float16"], default="float32")
     p.add_argument("--threads", type=int, help="llama.cpp threads for a GGUF (default: half the cores)")
     p.add_argument("--lora", help="a GGUF LoRA adapter to apply on top of a GGUF --model")
-    p.add_argument("--grammar", choices=["none", "free", "question"], default="none",
-                   help="GGUF only: decode under the pattern grammar (free names, or the question's words as "
-                        "served); default none, the model alone")
+    p.add_argument("--grammar", choices=["none", "free", "question"],
+                   help="GGUF and --openai: decode under the pattern grammar (free names, or the question's words "
+                        "as served); default none for a GGUF (the model alone), question for --openai")
     p.add_argument("--levels", choices=["model", "lexicon"], default="model",
                    help="GGUF only: lexicon redoes a node whose name the lexicon knows at another level, as the "
                         "server does by default (ecqa.decoding.relevel); default model, as the model wrote it")
-    p.add_argument("--quiet", action="store_true")
+    p.add_argument("--chat-template", metavar="GGUF", help="--openai: render the prompt with this GGUF's template "
+                   "and send it to /v1/completions (default: the messages to /v1/chat/completions)")
+    p.add_argument("--constraint", choices=["grammar", "guided_regex"], default="grammar",
+                   help="--openai: how the grammar travels (llama.cpp: grammar, vLLM: guided_regex)")
+    p.add_argument("--quiet", action="store_true", help="no progress bar (there is none when not on a terminal)")
     p.set_defaults(func=_eval)
+    ev = p.add_subparsers(dest="action", metavar="diff")
+    d = ev.add_parser("diff", help="the questions that went right -> wrong and wrong -> right between two reports",
+                      description="Exit 0, or 1 when more than --max-regressed questions regressed.")
+    d.add_argument("old", help="an eval.json or its report directory")
+    d.add_argument("new")
+    d.add_argument("--json", action="store_true", help='print {"regressed": [ids], "fixed": [ids], ...}')
+    d.add_argument("--max-regressed", type=int, metavar="N", help="exit 1 when more than N questions regressed")
+    d.set_defaults(func=_eval_diff)
 
     from ecqa.export import add_export_arguments, export_main
 
@@ -248,6 +290,8 @@ def make_parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     from ecqa.config import ConfigError
+    from ecqa.eval.data import DataError
+    from ecqa.eval.sources import SourceError
     from ecqa.io import OutputExistsError
     from ecqa.training.models import PrepareError
 
@@ -260,7 +304,7 @@ def main(argv: list[str] | None = None) -> int:
         args.override = [*args.override, *extra]
     try:
         return args.func(args)
-    except (ConfigError, OutputExistsError, FileNotFoundError, PrepareError) as e:
+    except (ConfigError, DataError, SourceError, OutputExistsError, FileNotFoundError, PrepareError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
 

@@ -37,12 +37,13 @@ from ecqa.decoding import (
     relevel,
     tokenizer_words,
 )
+from ecqa.eval.sources import ChatSource
 
 GRAMMARS = ("none", "free", "question")
 LEVELS = ("model", "lexicon")
 
 
-class LlamaCppGenerator:
+class LlamaCppGenerator(ChatSource):
     def __init__(self, path: str | Path, n_ctx: int = 512, n_threads: int | None = None,
                  lora_path: str | Path | None = None, max_tokens: int = 64, n_draft: int | str = "auto",
                  grammar: str = "none", levels: str = "model"):

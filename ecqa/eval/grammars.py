@@ -19,8 +19,9 @@ import json
 import os
 from pathlib import Path
 
+from ecqa.eval.data import load_rows
 from ecqa.eval.gguf import GRAMMARS, LlamaCppGenerator
-from ecqa.eval.run import evaluate, load_rows
+from ecqa.eval.run import evaluate
 
 DEFAULT_OUT = Path("benchmarks/results/grammar_accuracy.json")
 # row name -> (grammar, levels)

@@ -13,69 +13,14 @@ from __future__ import annotations
 
 import json
 import time
-from collections import Counter
 from pathlib import Path
 
-from ecqa.io import read_jsonl
-from ecqa.prompts import parse_messages, perceive_messages, perception_pairs_from_patterns
+from ecqa.eval.data import data_name, load_rows
+from ecqa.eval.sources import ChatSource
 from ecqa.training.merge import adapter_dir_of
 
-TEST_SPLITS = ("test", "test_unseen_phrasing", "test_unseen_vocab")
-PERCEPTION_TEST_SPLITS = ("test", "test_unseen")
 
-
-def data_name(data) -> str:
-    """A report's name for its data: the file or directory stem, joined with '+' for several."""
-    paths = [data] if isinstance(data, (str, Path)) else list(data)
-    return "+".join(Path(p).stem for p in paths)
-
-
-def load_rows(data, limit: int | None = None) -> tuple[list[dict], list[dict], str]:
-    """(parse rows, perception rows, where the perception rows came from). ``data`` is one
-    questions file or dataset directory, or a list of them (their rows in order; ids must not repeat)."""
-    if not isinstance(data, (str, Path)):
-        paths = list(data)
-        if len(paths) != 1:
-            parse_rows, perc_rows, sources = [], [], []
-            for path in paths:
-                p_rows, c_rows, source = load_rows(path)
-                parse_rows += p_rows
-                perc_rows += c_rows
-                sources.append(source)
-            for kind, rows in (("question", parse_rows), ("perception", perc_rows)):
-                dup = next((i for i, n in Counter(r["id"] for r in rows).items() if n > 1), None)
-                if dup is not None:
-                    raise ValueError(f"{kind} id {dup!r} is in more than one of {', '.join(map(str, paths))}")
-            if limit:
-                parse_rows, perc_rows = parse_rows[:limit], perc_rows[:limit]
-            return parse_rows, perc_rows, "; ".join(sources)
-        data = paths[0]
-    data = Path(data)
-    if data.is_dir():
-        parse_rows = [r for s in TEST_SPLITS if (data / f"{s}.jsonl").exists() for r in read_jsonl(data / f"{s}.jsonl")]
-        perc_rows = [r for s in PERCEPTION_TEST_SPLITS if (data / "perception" / f"{s}.jsonl").exists()
-                     for r in read_jsonl(data / "perception" / f"{s}.jsonl")]
-        if not parse_rows:
-            raise FileNotFoundError(f"{data}: no {'/'.join(TEST_SPLITS)}.jsonl; not a dataset directory")
-        source = f"{data}/perception"
-    elif data.exists():
-        rows = read_jsonl(data)
-        parse_rows = [r for r in rows if "question" in r]
-        perc_rows = [r for r in rows if "attribute" in r and "question" not in r]
-        source = str(data)
-        if not perc_rows:
-            perc_rows = perception_pairs_from_patterns(parse_rows)
-            source = f"the attribute targets of {data}"
-        if not parse_rows and not perc_rows:
-            raise ValueError(f"{data}: no question or perception rows")
-    else:
-        raise FileNotFoundError(f"{data}: no such file or directory")
-    if limit:
-        parse_rows, perc_rows = parse_rows[:limit], perc_rows[:limit]
-    return parse_rows, perc_rows, source
-
-
-class HFGenerator:
+class HFGenerator(ChatSource):
     """Greedy generation with transformers: left-padded batches of similar length."""
 
     def __init__(self, path: str | Path, dtype: str = "float32", batch_size: int = 32, max_new_tokens: int = 64,
@@ -128,22 +73,22 @@ def _base_of(adapter: Path) -> str:
     return json.loads((adapter / "adapter_config.json").read_text())["base_model_name_or_path"]
 
 
-def evaluate(generator, parse_rows: list[dict], perc_rows: list[dict], progress: bool = True) -> dict:
-    """Generate for every row and score. Returns the result that report.write_report writes."""
+def evaluate(source, parse_rows: list[dict], perc_rows: list[dict], progress: bool = True) -> dict:
+    """Ask ``source`` (``ecqa.eval.sources``) every row and score. Returns the result that
+    report.write_report writes. The bar shows on a terminal only (tqdm's ``disable=None``)."""
     from tqdm import tqdm
 
     from ecqa.eval.score import score_parse, score_perception
 
-    bar = tqdm(total=len(parse_rows) + len(perc_rows), desc="eval", unit="q", disable=not progress)
+    bar = tqdm(total=len(parse_rows) + len(perc_rows), desc="eval", unit="q", disable=None if progress else True)
     t0 = time.perf_counter()
-    parse_pred = generator.generate([parse_messages(r["question"]) for r in parse_rows], bar) if parse_rows else []
+    parse_pred = source.parse([r["question"] for r in parse_rows], bar) if parse_rows else []
     t_parse = time.perf_counter() - t0
-    perc_pred = generator.generate([perceive_messages(r["attribute"], r.get("object")) for r in perc_rows], bar,
-                                   task="perceive") if perc_rows else []
+    perc_pred = source.perceive([(r["attribute"], r.get("object")) for r in perc_rows], bar) if perc_rows else []
     bar.close()
     seconds = time.perf_counter() - t0
     return {
-        "model": generator.name,
+        "model": source.name,
         "parse": score_parse(parse_rows, parse_pred) if parse_rows else None,
         "perception": score_perception(perc_rows, perc_pred) if perc_rows else None,
         "predictions": {"parse": dict(zip([r["id"] for r in parse_rows], parse_pred)),
@@ -153,50 +98,108 @@ def evaluate(generator, parse_rows: list[dict], perc_rows: list[dict], progress:
     }
 
 
-def run_eval(model: str | Path, data: str | Path, out: str | Path | None = None, batch_size: int = 32,
-             limit: int | None = None, progress: bool = True, dtype: str = "float32",
-             threads: int | None = None, lora: str | Path | None = None, grammar: str = "none",
-             levels: str = "model") -> dict:
-    """Evaluate a HF model (run, adapter, merged or base directory) or a GGUF file on ``data``
-    and write the report. ``threads`` is llama.cpp's (default half the cores); HF uses torch's.
-    ``lora``: a GGUF LoRA adapter applied on top of a GGUF ``model`` (``ecqa export`` of a run).
-    ``grammar`` (GGUF only): "none" measures the model alone; "question" the served decoding
-    (``ecqa.eval.gguf``); its report goes to ``DATA.GRAMMAR`` beside the plain one. ``levels``
-    (GGUF only): "lexicon" as the server's default (``ecqa.decoding.relevel``; report ``...lexicon``)."""
-    from ecqa.config import ConfigError  # a wrong combination of arguments: the CLI prints it, no traceback
-    from ecqa.eval.report import write_report
+def _source(model, server, openai, chat_template, lora, grammar, levels, dtype, batch_size, threads, constraint):
+    """(source, engine description, report name, default report directory) for the arguments
+    of ``run_eval``; a combination that makes no sense is a ConfigError."""
+    import os
 
-    parse_rows, perc_rows, source = load_rows(data, limit)
+    from ecqa.config import ConfigError  # a wrong combination of arguments: the CLI prints it, no traceback
+
+    remote = [flag for flag, value in (("--server", server), ("--openai", openai)) if value]
+    if len(remote) > 1:
+        raise ConfigError("--server and --openai: one model source at a time")
+    gguf = model is not None and not remote and Path(model).suffix == ".gguf"
+    if server:
+        from ecqa.eval.sources import ServerSource
+
+        if model is not None or lora or grammar is not None or levels != "model" or chat_template:
+            raise ConfigError("--server judges the model as that server serves it: --model, --lora, --grammar, "
+                              "--levels and --chat-template are the server's settings, not eval's")
+        source = ServerSource(server, api_key=os.environ.get("ECQA_API_KEY") or None)
+        return source, f"ecqa serve at {server} ({source.engine})", "", Path("eval") / source.name
+    if openai:
+        from ecqa.eval.sources import OpenAISource
+
+        if model is None:
+            raise ConfigError("--openai URL needs --model NAME: the model's name on that server")
+        if lora or levels != "model":
+            raise ConfigError("--openai: --lora and --levels apply to a GGUF evaluated here")
+        grammar = grammar or "question"
+        source = OpenAISource(openai, str(model), chat_template=chat_template,
+                              names="free" if grammar == "free" else "question",
+                              constraint="none" if grammar == "none" else constraint,
+                              api_key=os.environ.get("OPENAI_API_KEY") or None)
+        suffix = "" if grammar == "none" else f".{grammar}"
+        return source, f"openai at {openai}, grammar {grammar} ({constraint})", suffix, Path("eval") / str(model)
+    if model is None:
+        raise ConfigError("say what to evaluate: --model (a directory or GGUF), --server URL or --openai URL")
     model = Path(model)
-    if lora is not None and model.suffix != ".gguf":
-        raise ConfigError(f"--lora applies a GGUF adapter to a GGUF model, not to {model}: "
-                          "evaluate the run directory for base + adapter under transformers")
-    if levels != "model" and model.suffix != ".gguf":
-        raise ConfigError(f"--levels {levels} redoes llama.cpp decoding: evaluate a GGUF (ecqa export), not {model}")
-    if grammar != "none" and model.suffix != ".gguf":
-        raise ConfigError(f"--grammar {grammar} constrains llama.cpp decoding: evaluate a GGUF (ecqa export), not {model}")
-    if model.suffix == ".gguf":
-        # the edge engine: llama.cpp over the exported file, reports beside it (MODEL.eval/DATA)
+    if chat_template:
+        raise ConfigError("--chat-template is for --openai (the GGUF whose template renders the prompt)")
+    for flag, value, needs in (("--lora", lora, "applies a GGUF adapter to a GGUF model"),
+                               ("--levels", levels != "model", "redoes llama.cpp decoding"),
+                               ("--grammar", grammar not in (None, "none"), "constrains llama.cpp decoding")):
+        if value and not gguf:
+            raise ConfigError(f"{flag} {needs}: evaluate a GGUF (ecqa export), not {model}")
+    if gguf:  # the edge engine: llama.cpp over the exported file, reports beside it (MODEL.eval/DATA)
         from ecqa.eval.gguf import LlamaCppGenerator
 
-        generator = LlamaCppGenerator(model, n_threads=threads, lora_path=lora, grammar=grammar, levels=levels)
+        grammar = grammar or "none"
+        source = LlamaCppGenerator(model, n_threads=threads, lora_path=lora, grammar=grammar, levels=levels)
         engine = "llama.cpp" + ("" if grammar == "none" else f", grammar {grammar}") + \
             ("" if levels == "model" else f", levels {levels}")
-        name = model.stem + (f"+{Path(lora).stem}" if lora else "")
-        report = data_name(data) + ("" if grammar == "none" else f".{grammar}") + ("" if levels == "model" else f".{levels}")
-        out = out if out is not None else model.with_name(name + ".eval") / report
-    else:
-        if out is None:
-            if adapter_dir_of(model) is None and not (model / "config.json").exists():
-                raise FileNotFoundError(f"{model}: not a model, adapter or run directory")
-            out = model / "eval" / data_name(data)
-        generator, engine = HFGenerator(model, dtype=dtype, batch_size=batch_size), "transformers"
-    result = evaluate(generator, parse_rows, perc_rows, progress)
+        suffix = ("" if grammar == "none" else f".{grammar}") + ("" if levels == "model" else f".{levels}")
+        return source, engine, suffix, model.with_name(model.stem + (f"+{Path(lora).stem}" if lora else "") + ".eval")
+    if adapter_dir_of(model) is None and not (model / "config.json").exists():
+        raise FileNotFoundError(f"{model}: not a model, adapter or run directory, nor a GGUF file")
+    return HFGenerator(model, dtype=dtype, batch_size=batch_size), "transformers", "", model / "eval"
+
+
+def run_eval(model: str | Path | None, data, out: str | Path | None = None, batch_size: int = 32,
+             limit: int | None = None, progress: bool = True, dtype: str = "float32",
+             threads: int | None = None, lora: str | Path | None = None, grammar: str | None = None,
+             levels: str = "model", server: str | None = None, openai: str | None = None,
+             chat_template: str | None = None, constraint: str = "grammar",
+             floors: dict[str, float] | None = None, junit: str | Path | None = None) -> dict:
+    """Evaluate a model on ``data`` (question files or dataset directories, ``ecqa.eval.data``)
+    and write the report (eval.json, eval.md, charts) to ``out``. The model is one of:
+
+    - ``model``: a HF directory (run, adapter, merged or base) or a GGUF file. ``threads`` is
+      llama.cpp's (default half the cores); ``lora`` a GGUF LoRA adapter on top of a GGUF;
+      ``grammar`` (GGUF): "none" (default, the model alone), "free", or "question" (the served
+      decoding), its report at ``DATA.GRAMMAR``; ``levels`` "lexicon" as the server's default.
+    - ``server``: a running ``ecqa serve`` (``ECQA_API_KEY`` is sent when set).
+    - ``openai`` with ``model`` the remote name: an OpenAI-compatible server asked as ``ecqa
+      serve``'s openai engine asks it (``grammar`` default "question"; ``constraint`` grammar
+      or guided_regex; ``chat_template`` a GGUF to render the prompt; ``OPENAI_API_KEY``).
+
+    ``floors`` (``ecqa.eval.gate``) are checked against the data before the model answers, and
+    the verdict is ``result["gate"]``; ``junit``: also write one JUnit test case per question.
+    """
+    from ecqa.eval.gate import check_floors, gate
+    from ecqa.eval.report import write_report
+
+    parse_rows, perc_rows, source_of_perception = load_rows(data, limit)
+    if floors is not None:
+        check_floors(floors, parse_rows, perc_rows, "--floors")
+    source, engine, suffix, default_out = _source(model, server, openai, chat_template, lora, grammar, levels, dtype,
+                                                  batch_size, threads, constraint)
+    try:
+        result = evaluate(source, parse_rows, perc_rows, progress)
+    finally:
+        source.close()
     result["meta"].update({"data": str(data) if isinstance(data, (str, Path)) else [str(d) for d in data],
-                           "perception_source": source, "engine": engine})
-    if getattr(generator, "n_draft", None) is not None:  # llama.cpp: lookup drafts per pass (auto: this host's pick)
-        result["meta"]["draft_tokens"] = generator.n_draft
+                           "perception_source": source_of_perception, "engine": engine})
+    if getattr(source, "n_draft", None) is not None:  # llama.cpp: lookup drafts per pass (auto: this host's pick)
+        result["meta"]["draft_tokens"] = source.n_draft
+    if floors is not None:
+        result["gate"] = gate(result, floors)
+    out = Path(out) if out is not None else default_out / (data_name(data) + suffix)
     result["paths"] = {k: str(v) for k, v in write_report(result, out).items()}
+    if junit is not None:
+        from ecqa.eval.junit import write_junit
+
+        result["paths"]["junit"] = str(write_junit(result, junit))
     return result
 
 
@@ -209,4 +212,8 @@ def headline(result: dict) -> str:
             parts.append(f"  {split}: exact {m['exact_match']:.1%} (n={m['n']})")
     if result.get("perception"):
         parts.append(f"perception {result['perception']['accuracy']:.1%} (n={result['perception']['n']})")
+    if result.get("gate"):
+        from ecqa.eval.gate import format_gate
+
+        parts.append(format_gate(result["gate"]))
     return "\n".join(parts)

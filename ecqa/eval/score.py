@@ -153,12 +153,20 @@ def _parse_errors(rows: Sequence[dict], predictions: Sequence[str], verdicts: li
     return errors
 
 
+def _parse_rows(rows: Sequence[dict], predictions: Sequence[str], verdicts: list[_Verdict]) -> list[dict]:
+    # every question's verdict: what `ecqa eval diff` compares and `--junit` writes, one case each
+    return [{"id": row["id"], "split": row["split"], "family": row["family"], "question": row["question"],
+             "gold": row["pattern"], "predicted": pred, "exact": v.exact, "valid": v.valid}
+            for row, pred, v in zip(rows, predictions, verdicts)]
+
+
 def score_parse(rows: list[dict], predictions: list[str]) -> dict[str, Any]:
     """Score predicted pattern texts against gold rows (as in ``data/eval/regression.jsonl``).
 
-    Returns ``{"n", "invalid_examples", "overall", "by_split", "by_family", "by_group", "errors"}``: each
-    metrics dict has ``n``, ``exact_match``, ``valid``, ``step_precision``, ``step_recall``, ``step_f1`` and
-    ``target_accuracy``; ``by_family`` entries also carry the family's ``group``.
+    Returns ``{"n", "invalid_examples", "overall", "by_split", "by_family", "by_group", "errors", "rows"}``:
+    each metrics dict has ``n``, ``exact_match``, ``valid``, ``step_precision``, ``step_recall``, ``step_f1``
+    and ``target_accuracy``; ``by_family`` entries also carry the family's ``group``; ``rows`` has one
+    verdict per question (id, split, family, question, gold, predicted, exact, valid).
     """
     _check_inputs(rows, predictions, PARSE_KEYS, "parse")
     golds = [_parse_gold(i, row) for i, row in enumerate(rows)]
@@ -174,6 +182,7 @@ def score_parse(rows: list[dict], predictions: list[str]) -> dict[str, Any]:
         "by_family": by_family,
         "by_group": _grouped(rows, verdicts, "group", _parse_metrics),
         "errors": _parse_errors(rows, predictions, verdicts),
+        "rows": _parse_rows(rows, predictions, verdicts),
     }
 
 
@@ -192,9 +201,10 @@ def _accuracy(pairs: list[tuple[str, str]]) -> dict[str, Any]:
 def score_perception(rows: list[dict], predictions: list[str]) -> dict[str, Any]:
     """Score predicted perception classes against gold rows (as in ``DIR/perception/*.jsonl``).
 
-    Returns ``{"n", "accuracy", "by_split", "confusion", "errors"}``: ``by_split`` maps a split to
+    Returns ``{"n", "accuracy", "by_split", "confusion", "errors", "rows"}``: ``by_split`` maps a split to
     ``{"n", "accuracy"}``; ``confusion[gold][pred]`` counts, with gold in remote/close and pred in
-    remote/close/other (anything that is not one of the two classes after ``strip().lower()``).
+    remote/close/other (anything that is not one of the two classes after ``strip().lower()``);
+    ``rows`` has one verdict per pair (id, split, attribute, object, gold, predicted, correct).
     """
     _check_inputs(rows, predictions, PERCEPTION_KEYS, "perception")
     for i, row in enumerate(rows):
@@ -214,4 +224,7 @@ def score_perception(rows: list[dict], predictions: list[str]) -> dict[str, Any]
         "by_split": _grouped(rows, pairs, "split", _accuracy),
         "confusion": confusion,
         "errors": errors,
+        "rows": [{"id": row["id"], "split": row["split"], "attribute": row["attribute"], "object": row["object"],
+                  "gold": gold, "predicted": raw, "correct": gold == pred}
+                 for row, raw, (gold, pred) in zip(rows, predictions, pairs)],
     }

@@ -125,7 +125,7 @@ def _base_and_adapter(run: Path, out: Path, types: list[str], progress: bool) ->
 
 
 def main(argv: list[str] | None = None) -> int:
-    from ecqa.eval.run import load_rows
+    from ecqa.eval.data import load_rows
     from ecqa.io import atomic_write_text
 
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])

@@ -9,9 +9,11 @@ and the two tasks built on it (:func:`parse_question`, :func:`perceive`).
 - ``transformers``: ``ecqa.eval.run.HFGenerator``'s greedy generation, unconstrained; the text
   is then checked with ``ecqa.pattern.parse`` like every engine's. No grammar: a model that
   writes an invalid pattern gets a 422, never a 200.
-- ``openai``: any OpenAI-compatible ``/v1/completions`` server, sent the prompt rendered with
-  the model's chat template and the GBNF grammar in the ``grammar`` field (llama.cpp's server
-  and llama-cpp-python's read it) or ``ecqa.pattern.regex()`` as ``guided_regex`` (vLLM).
+- ``openai``: any OpenAI-compatible server, sent the GBNF grammar in the ``grammar`` field
+  (llama.cpp's server and llama-cpp-python's read it) or ``ecqa.pattern.regex()`` as
+  ``guided_regex`` (vLLM). With ``chat_template`` (a GGUF) the prompt is rendered here with the
+  model's own template and sent to ``/v1/completions``; without it the messages go to
+  ``/v1/chat/completions`` and the server renders them.
 
 Engines are not thread-safe; the pool (:mod:`ecqa.serving.pool`) gives each to one thread at a time.
 """
@@ -228,9 +230,10 @@ def _shorter(gen, max_new_tokens: int):
 # An OpenAI-compatible server
 # ---------------------------------------------------------------------------------------------
 class OpenAIEngine:
-    """Forwards to ``{base_url}/v1/completions``. The prompt is rendered here with the served
-    model's template (read from a GGUF with gguf-py), so the remote model sees what it was
-    trained on; the constraint travels as ``grammar`` (llama.cpp) or ``guided_regex`` (vLLM)."""
+    """Forwards to ``{base_url}/v1/completions`` with the prompt rendered here from the served
+    model's template (read from a GGUF with gguf-py, so the remote model sees what it was trained
+    on), or, with no ``chat_template``, to ``/v1/chat/completions`` with the messages. The
+    constraint travels as ``grammar`` (llama.cpp) or ``guided_regex`` (vLLM)."""
 
     def __init__(self, settings: ServeSettings):
         import httpx
@@ -238,7 +241,10 @@ class OpenAIEngine:
         self.settings = settings
         self.name = settings.name
         self.perception_cache = PerceptionCache(settings.perception_cache) if settings.perception_cache else None
-        self.template, self.special, self.stop, self.known_words = _template_from_gguf(Path(settings.chat_template))
+        if settings.chat_template:
+            self.template, self.special, self.stop, self.known_words = _template_from_gguf(Path(settings.chat_template))
+        else:  # the server's own template and stop tokens; real words from the speller's list
+            self.template, self.special, self.stop, self.known_words = None, {}, None, frozenset()
         parse_grammar("What color is the vase?", settings.names, self.known_words)  # loads the lexicon now
         headers = {"Authorization": f"Bearer {settings.upstream_api_key}"} if settings.upstream_api_key else {}
         self.http = httpx.Client(base_url=settings.base_url.rstrip("/"), headers=headers,
@@ -250,10 +256,13 @@ class OpenAIEngine:
         import httpx
 
         t0 = time.perf_counter()
-        body = {"model": self.settings.model, "prompt": self.render(messages),
-                "max_tokens": max_tokens or (self.settings.max_tokens if task == "parse" else PERCEIVE_MAX_TOKENS),
+        body = {"model": self.settings.model, "max_tokens": max_tokens or (self.settings.max_tokens if task == "parse" else PERCEIVE_MAX_TOKENS),
                 "temperature": 0.0, "top_k": 1, "top_p": 1.0, "min_p": 0.0, "repeat_penalty": 1.0,
-                "frequency_penalty": 0.0, "presence_penalty": 0.0, "stop": self.stop}
+                "frequency_penalty": 0.0, "presence_penalty": 0.0}
+        if self.template is not None:
+            route, body["prompt"], body["stop"] = "/v1/completions", self.render(messages), self.stop
+        else:
+            route, body["messages"] = "/v1/chat/completions", messages
         constraint, names = self.settings.constraint, self.settings.names
         if constraint == "grammar":
             body["grammar"] = parse_grammar(messages[-1]["content"], names, self.known_words) \
@@ -267,7 +276,7 @@ class OpenAIEngine:
         if remaining <= 0:
             raise DeadlineExceeded("the deadline passed before the upstream call")
         try:
-            r = self.http.post("/v1/completions", json=body, timeout=remaining)
+            r = self.http.post(route, json=body, timeout=remaining)
         except httpx.TimeoutException:
             raise DeadlineExceeded("the upstream server did not answer before the deadline") from None
         except httpx.HTTPError as e:
@@ -276,7 +285,8 @@ class OpenAIEngine:
             raise UpstreamError(f"the upstream server answered {r.status_code}")
         out = r.json()
         choice, usage = out["choices"][0], out.get("usage") or {}
-        return Generation(choice["text"].strip(), choice.get("finish_reason") or "stop",
+        text = choice["text"] if self.template is not None else (choice.get("message") or {}).get("content") or ""
+        return Generation(text.strip(), choice.get("finish_reason") or "stop",
                           usage.get("prompt_tokens", 0), usage.get("completion_tokens", 0), time.perf_counter() - t0)
 
     def close(self) -> None:

@@ -66,7 +66,7 @@ class ServeSettings:
     dtype: Literal["float32", "bfloat16", "float16"] = "float32"
     # -- openai engine (a llama.cpp server, vLLM, ...) ---------------------------------------
     base_url: str | None = None      # e.g. http://127.0.0.1:8080 (the /v1/completions route is appended)
-    chat_template: str | None = None  # a GGUF file whose chat template renders the prompt (the served model's own)
+    chat_template: str | None = None  # a GGUF whose chat template renders the prompt; unset: /v1/chat/completions
     constraint: Literal["grammar", "guided_regex", "none"] = "grammar"  # llama.cpp: grammar; vLLM: guided_regex
     upstream_api_key: str | None = None
 
@@ -82,8 +82,8 @@ class ServeSettings:
                 raise ValueError(f"{name}: must be 0 or more")
         if self.deadline_s <= 0 or self.shutdown_timeout_s < 0:
             raise ValueError("deadline_s must be positive and shutdown_timeout_s not negative")
-        if self.engine == "openai" and not (self.base_url and self.chat_template):
-            raise ValueError("engine openai: base_url and chat_template (a GGUF with the model's template) are required")
+        if self.engine == "openai" and not self.base_url:
+            raise ValueError("engine openai: base_url is required (the OpenAI-compatible server)")
         if self.lora is not None and self.engine != "llama-cpp":
             raise ValueError(f"lora: a GGUF adapter for the llama-cpp engine, not {self.engine} "
                              "(serve the merged model, or the adapter through the remote server)")

@@ -1,4 +1,4 @@
-"""What `ecqa eval` reads and how it asks the model (generation itself runs in tests/regression)."""
+"""`ecqa eval` over a GGUF under llama.cpp (what it reads: test_data.py; generation at scale runs in tests/regression)."""
 
 from __future__ import annotations
 
@@ -7,51 +7,7 @@ import json
 import pytest
 from conftest import REPO
 
-from ecqa.eval.run import load_rows
-from ecqa.io import dumps_jsonl
-
 REGRESSION = REPO / "data/eval/regression.jsonl"
-
-
-def test_a_questions_file_also_gates_perception():
-    parse_rows, perc_rows, source = load_rows(REGRESSION)
-    assert len(parse_rows) == 672
-    attribute_rows = [r for r in parse_rows if r["pattern_json"]["target"]["kind"] == "attribute"]
-    assert len(perc_rows) == len(attribute_rows) > 50
-    assert "attribute targets" in source
-    for row, pair in zip(attribute_rows, perc_rows):
-        assert pair["attribute"] == row["pattern_json"]["target"]["name"]
-        assert pair["object"] == row["pattern_json"]["steps"][-1]["name"]
-        assert pair["perception"] == row["perception"] in ("remote", "close")
-
-
-def test_a_dataset_directory_gives_every_test_split(dataset_dir):
-    parse_rows, perc_rows, _ = load_rows(dataset_dir)
-    assert {r["split"] for r in parse_rows} == {"test", "test_unseen_phrasing", "test_unseen_vocab"}
-    assert {r["split"] for r in perc_rows} == {"test", "test_unseen"}
-    assert not any(r["split"] == "train" for r in parse_rows)
-
-
-def test_bad_data_is_a_clear_error(tmp_path):
-    with pytest.raises(FileNotFoundError, match="no such file"):
-        load_rows(tmp_path / "missing.jsonl")
-    (tmp_path / "empty").mkdir()
-    with pytest.raises(FileNotFoundError, match="not a dataset directory"):
-        load_rows(tmp_path / "empty")
-    bad = tmp_path / "bad.jsonl"
-    bad.write_text('{"question": "x"}\nnot json\n')
-    with pytest.raises(ValueError, match="bad.jsonl:2: not a JSON line"):
-        load_rows(bad)
-    other = tmp_path / "other.jsonl"
-    other.write_text(dumps_jsonl([{"foo": 1}]))
-    with pytest.raises(ValueError, match="no question or perception rows"):
-        load_rows(other)
-
-
-def test_limit_takes_the_first_rows():
-    parse_rows, perc_rows, _ = load_rows(REGRESSION, limit=5)
-    assert [r["id"] for r in parse_rows] == [json.loads(line)["id"] for line in REGRESSION.read_text().splitlines()[:5]]
-    assert len(perc_rows) <= 5
 
 
 @pytest.mark.slow

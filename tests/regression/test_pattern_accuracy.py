@@ -1,5 +1,6 @@
-"""The gate: train a real model for a few minutes, evaluate it on the frozen regression set, and
-fail when its pattern accuracy falls under the floor recorded in floors.yaml.
+"""The gate: train a real model for a few minutes, then run the tool users run,
+``ecqa eval --model RUN --data REGRESSION HUMAN --floors floors.yaml --junit ...``, and fail
+when it exits 1 (a number under its floor in floors.yaml).
 
 Every model change and every data or prompt change has to keep these numbers. The model is
 SmolLM2-135M-Instruct (real pretrained weights): a random tiny model cannot learn the patterns
@@ -9,56 +10,56 @@ so it would gate nothing.
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import pytest
-import yaml
 from conftest import REPO
 
-from ecqa.eval.run import HFGenerator, evaluate, load_rows
+from ecqa.cli import main
+from ecqa.eval.data import load_rows
+from ecqa.eval.gate import format_gate, load_floors
 from ecqa.training.merge import merge
 from ecqa.training.train import load_train_config, train
 
-FLOORS = yaml.safe_load((REPO / "tests/regression/floors.yaml").read_text())
+FLOORS = REPO / "tests/regression/floors.yaml"
 REGRESSION = REPO / "data/eval/regression.jsonl"
 HUMAN = REPO / "data/eval/human.jsonl"  # human_dev and human_test: how the model parses people's questions
-ENTRY = "smollm2-135m-lora-cpu-short"
+CONFIG = REPO / "configs/train/smollm2-135m-lora-cpu.yaml"
+# The shipped config, short: 106 steps on 1,200 examples. One thread: half the speed of two on an
+# idle 2-core machine, but when anything else competes for the cores two OpenMP threads spin-wait
+# on each other (measured: 25 s a step instead of 2.3).
+OVERRIDES = ["train.max_steps=106", "data.parse_examples=1200", "data.perceive_examples=100",
+             "data.perceive_from_questions=400", "train.save_steps=1000", "train.threads=1"]
 
 
 @pytest.fixture(scope="module")
 def short_run(smollm2_dir, dataset_dir, tmp_path_factory) -> Path:
-    entry = FLOORS[ENTRY]
-    out = tmp_path_factory.mktemp("regression") / ENTRY
-    cfg = load_train_config(REPO / entry["config"],
-                            [*entry["overrides"], f"data.dir={dataset_dir}", f"train.output_dir={out}"])
+    out = tmp_path_factory.mktemp("regression") / "smollm2-135m-lora-cpu-short"
+    cfg = load_train_config(CONFIG, [*OVERRIDES, f"data.dir={dataset_dir}", f"train.output_dir={out}"])
     return train(cfg, progress=False)
 
 
 @pytest.fixture(scope="module")
-def results(short_run) -> dict:
-    parse_rows, perc_rows, _ = load_rows([REGRESSION, HUMAN])
-    adapter = evaluate(HFGenerator(short_run, batch_size=48), parse_rows, perc_rows, progress=False)
-    merged = evaluate(HFGenerator(merge(short_run), batch_size=48), parse_rows, perc_rows, progress=False)
-    return {"adapter": adapter, "merged": merged}
-
-
-def _numbers(result: dict) -> dict[str, float]:
-    parse, perc = result["parse"], result["perception"]
-    out = {"exact_match": parse["overall"]["exact_match"], "valid": parse["overall"]["valid"],
-           "target_accuracy": parse["overall"]["target_accuracy"], "step_f1": parse["overall"]["step_f1"],
-           "perception": perc["accuracy"]}
-    out.update({f"exact_match.{split}": m["exact_match"] for split, m in parse["by_split"].items()})
-    return out
+def results(short_run, tmp_path_factory) -> dict:
+    """`ecqa eval` of the adapter (with the floors and a JUnit file) and of the merged model."""
+    out = tmp_path_factory.mktemp("gate")
+    codes, reports = {}, {}
+    for name, model in (("adapter", short_run), ("merged", merge(short_run))):
+        codes[name] = main(["eval", "--model", str(model), "--data", str(REGRESSION), str(HUMAN),
+                            "--floors", str(FLOORS), "--junit", str(out / f"{name}.xml"),
+                            "--out", str(out / name), "--batch-size", "48", "--quiet"])
+        reports[name] = json.loads((out / name / "eval.json").read_text())
+    return {"codes": codes, "out": out, **reports}
 
 
 @pytest.mark.slow
 def test_accuracy_stays_above_the_recorded_floors(results):
-    got = _numbers(results["adapter"])
-    floors = FLOORS[ENTRY]["floors"]
-    print({k: round(v, 4) for k, v in got.items()})
-    assert all(v > 0 for v in floors.values()), "a floor of 0 gates nothing"
-    below = {k: (round(got[k], 4), floor) for k, floor in floors.items() if got[k] < floor}
-    assert not below, f"under the floor (measured, floor): {below}"
+    gate = results["adapter"]["gate"]
+    print({r["metric"]: round(r["measured"], 4) for r in gate["floors"]})
+    assert all(v > 0 for v in load_floors(FLOORS).values()), "a floor of 0 gates nothing"
+    assert results["codes"]["adapter"] == (0 if gate["passed"] else 1)
+    assert gate["passed"], format_gate(gate)
 
 
 @pytest.mark.slow
@@ -66,6 +67,8 @@ def test_merged_model_answers_exactly_like_the_adapter(results):
     a, m = results["adapter"]["predictions"], results["merged"]["predictions"]
     assert a["parse"] == m["parse"]
     assert a["perception"] == m["perception"]
+    out = results["out"]
+    assert main(["eval", "diff", str(out / "adapter"), str(out / "merged"), "--max-regressed", "0"]) == 0
 
 
 def _gguf_parse(path: Path, rows: list[dict], lora: Path | None = None) -> tuple[list[str], list[str]]:

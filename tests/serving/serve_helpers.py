@@ -124,6 +124,36 @@ class Server:
         self.terminate()
 
 
+class LlamaServer:
+    """llama-cpp-python's own OpenAI-compatible server (``python -m llama_cpp.server``) on loopback."""
+
+    def __init__(self, model: Path, log: Path):
+        self.port = free_port()
+        self.url = f"http://127.0.0.1:{self.port}"
+        self.log = open(log, "w+")  # noqa: SIM115
+        self.proc = subprocess.Popen([sys.executable, "-m", "llama_cpp.server", "--model", str(model),
+                                      "--host", "127.0.0.1", "--port", str(self.port), "--n_threads", "1",
+                                      "--n_threads_batch", "1", "--n_ctx", "512"],
+                                     stdout=self.log, stderr=subprocess.STDOUT)
+
+    def __enter__(self) -> LlamaServer:
+        t_end = time.monotonic() + 60
+        while True:
+            if self.proc.poll() is not None or time.monotonic() > t_end:
+                self.log.seek(0)
+                raise RuntimeError(f"llama_cpp.server did not come up:\n{self.log.read()}")
+            try:
+                if httpx.get(f"{self.url}/v1/models", timeout=1).status_code == 200:
+                    return self
+            except httpx.HTTPError:
+                time.sleep(0.2)
+
+    def __exit__(self, *exc) -> None:
+        self.proc.terminate()
+        self.proc.wait(30)
+        self.log.close()
+
+
 # -- fixtures (imported by the test modules: a conftest.py here would shadow tests/conftest.py) --
 @functools.cache
 def _tiny_chat_gguf_once(base: Path, template_dir: Path) -> Path:

@@ -1,0 +1,153 @@
+"""Where the answers come from. Every source has a ``name`` and two calls, one per task:
+
+    source.parse(questions, progress) -> list of pattern texts
+    source.perceive([(attribute, object), ...], progress) -> list of class texts
+
+- :class:`ChatSource` (HFGenerator, LlamaCppGenerator, OpenAISource): a model asked with our
+  chat prompts (``ecqa.prompts``); subclasses give ``generate(conversations, progress, task)``.
+- :class:`ServerSource`: a running ``ecqa serve``, through ``/v1/parse/batch`` and ``/v1/perceive``,
+  so the model is judged exactly as served (its grammar, its engine, its quantization).
+- :class:`OpenAISource`: any OpenAI-compatible server (llama.cpp's, vLLM), asked as ``ecqa serve``'s
+  ``openai`` engine asks it: our prompts, our grammar.
+
+A source that cannot be reached, or refuses the key, raises :class:`SourceError` before anything
+is scored (the CLI exits 2).
+"""
+
+from __future__ import annotations
+
+import time
+from urllib.parse import urlsplit
+
+from ecqa.prompts import parse_messages, perceive_messages
+
+SERVER_BATCH = 16  # questions per /v1/parse/batch request: under every server's max_batch (default 64)
+
+
+class SourceError(RuntimeError):
+    """The model source failed: unreachable, wrong API key, or an answer the API does not promise."""
+
+
+def _chunks(items: list, size: int):
+    for start in range(0, len(items), size):
+        yield items[start:start + size]
+
+
+class ChatSource:
+    """A model asked with our chat prompts: one conversation per question or pair."""
+
+    name: str
+
+    def generate(self, conversations: list[list[dict]], progress=None, task: str = "parse") -> list[str]:
+        raise NotImplementedError
+
+    def parse(self, questions: list[str], progress=None) -> list[str]:
+        return self.generate([parse_messages(q) for q in questions], progress, task="parse")
+
+    def perceive(self, pairs: list[tuple[str, str | None]], progress=None) -> list[str]:
+        return self.generate([perceive_messages(a, o) for a, o in pairs], progress, task="perceive")
+
+    def close(self) -> None:
+        pass
+
+
+class ServerSource:
+    """A running ``ecqa serve`` at ``url``. ``api_key``: sent as the bearer key (``ECQA_API_KEY``)."""
+
+    def __init__(self, url: str, api_key: str | None = None, timeout: float = 600.0):
+        from ecqa.client import ClientError, ECQAClient
+
+        self.url = url
+        # retries=0 for the first call: an unreachable URL is an error now, not after backing off
+        probe = ECQAClient(url, api_key=api_key, timeout=10.0, retries=0)
+        try:
+            models = probe.models()
+        except ClientError as e:
+            raise SourceError(f"--server {url}: {e.message}") from None
+        finally:
+            probe.close()
+        if not models:
+            raise SourceError(f"--server {url}: /v1/models lists no model")
+        self.name = models[0]["id"]
+        self.engine = models[0].get("engine", "ecqa serve")
+        self.client = ECQAClient(url, api_key=api_key, timeout=timeout)
+
+    def parse(self, questions: list[str], progress=None) -> list[str]:
+        from ecqa.client import ClientError
+
+        out = []
+        for chunk in _chunks(questions, SERVER_BATCH):
+            try:
+                items = self.client.parse_many(chunk)
+            except ClientError as e:
+                raise SourceError(f"--server {self.url}: /v1/parse/batch: {e.message}") from None
+            # An unparseable answer is scored as what the model wrote (the server sends it back).
+            out += [item.to_text() if not isinstance(item, ClientError) else str((item.detail or {}).get("output", ""))
+                    for item in items]
+            if progress is not None:
+                progress.update(len(chunk))
+        return out
+
+    def perceive(self, pairs: list[tuple[str, str | None]], progress=None) -> list[str]:
+        from ecqa.client import ClientError, ModelError
+
+        out = []
+        for attribute, obj in pairs:
+            try:
+                out.append(self.client.perceive(attribute, obj))
+            except ModelError as e:  # not a class: scored as "other"
+                out.append(str((e.detail or {}).get("output", "")))
+            except ClientError as e:
+                raise SourceError(f"--server {self.url}: /v1/perceive: {e.message}") from None
+            if progress is not None:
+                progress.update(1)
+        return out
+
+    def close(self) -> None:
+        self.client.close()
+
+
+class OpenAISource(ChatSource):
+    """An OpenAI-compatible server at ``url`` serving ``model``, asked by ``ecqa serve``'s openai
+    engine (``ecqa.serving.engine.OpenAIEngine``): with ``chat_template`` (a GGUF) the prompt is
+    rendered here and sent to /v1/completions, without it the messages go to /v1/chat/completions
+    and the server applies its own template. ``api_key``: the upstream's (``OPENAI_API_KEY``)."""
+
+    def __init__(self, url: str, model: str, chat_template: str | None = None, names: str = "question",
+                 constraint: str = "grammar", api_key: str | None = None, timeout: float = 120.0):
+        import httpx
+
+        from ecqa.serving.engine import OpenAIEngine
+        from ecqa.serving.settings import ServeSettings
+
+        settings = ServeSettings(engine="openai", model=model, base_url=url, chat_template=chat_template,
+                                 names=names, constraint=constraint, upstream_api_key=api_key,
+                                 deadline_s=timeout, perception_cache=0)
+        settings.validate()
+        headers = {"Authorization": f"Bearer {api_key}"} if api_key else {}
+        try:
+            r = httpx.get(url.rstrip("/") + "/v1/models", headers=headers, timeout=10.0)
+        except httpx.HTTPError as e:
+            raise SourceError(f"--openai {url}: cannot reach it: {type(e).__name__}: {e}") from None
+        if r.status_code != 200:
+            raise SourceError(f"--openai {url}: /v1/models answered {r.status_code}: {r.text[:200]}")
+        self.url, self.timeout = url, timeout
+        self.engine = OpenAIEngine(settings)
+        host = urlsplit(url).netloc or url
+        self.name = f"{model}@{host}"
+
+    def generate(self, conversations: list[list[dict]], progress=None, task: str = "parse") -> list[str]:
+        from ecqa.serving.engine import DeadlineExceeded, UpstreamError
+
+        out = []
+        for messages in conversations:
+            try:
+                out.append(self.engine.complete(task, messages, time.monotonic() + self.timeout).text)
+            except (UpstreamError, DeadlineExceeded) as e:
+                raise SourceError(f"--openai {self.url}: {e}") from None
+            if progress is not None:
+                progress.update(1)
+        return out
+
+    def close(self) -> None:
+        self.engine.close()
