@@ -91,6 +91,21 @@ class GreedyGrammar:
             self.smpl = None
 
 
+# The llama-cpp-python whose internals this module uses (``llm._ctx``, ``_batch``, ``_model``,
+# ``_internals.LlamaContext``, the sampler C API): pyproject.toml and the Makefile pin the same one.
+LLAMA_CPP_VERSION = "0.3.36"
+
+
+def check_llama_cpp() -> None:
+    """A clear error, not a crash deep in ctypes, on a llama-cpp-python other than the pinned one."""
+    import llama_cpp
+
+    if llama_cpp.__version__ != LLAMA_CPP_VERSION:
+        raise RuntimeError(f"llama-cpp-python {llama_cpp.__version__} is installed; ecqa's decoding uses the "
+                           f"internals of {LLAMA_CPP_VERSION}: pip install 'llama-cpp-python=={LLAMA_CPP_VERSION}' "
+                           "(make setup builds it for this CPU)")
+
+
 def perceive_gbnf() -> str:
     """The perception answer's grammar: one of the classes."""
     from ecqa.prompts import PERCEPTION_CLASSES
@@ -179,6 +194,7 @@ class KVSlot:
     @classmethod
     def of(cls, llm) -> KVSlot:
         """The ``Llama``'s own context. From now on only the slot may evaluate with it."""
+        check_llama_cpp()
         llm.reset()
         return cls(llm._ctx, llm._batch, llm.context_params.n_ctx, llm.n_batch, llm.n_vocab(), owned=False)
 

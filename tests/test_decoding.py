@@ -8,9 +8,11 @@ import pytest
 
 from ecqa.decoding import (
     DRAFT_YIELD,
+    LLAMA_CPP_VERSION,
     Drafter,
     Greedy,
     KVSlot,
+    check_llama_cpp,
     choose_draft,
     end_of_generation,
     greedy_decode,
@@ -18,6 +20,22 @@ from ecqa.decoding import (
     misplaced_level,
 )
 from ecqa.prompts import parse_messages
+
+
+def test_the_llama_cpp_whose_internals_we_use_is_pinned_everywhere(monkeypatch):
+    import re
+
+    import llama_cpp
+    from conftest import REPO
+
+    makefile = re.search(r"^LLAMA_CPP_VERSION := (\S+)$", (REPO / "Makefile").read_text(), re.M).group(1)
+    pinned = re.search(r'"llama-cpp-python\[server\]==([^"]+)"', (REPO / "pyproject.toml").read_text()).group(1)
+    assert makefile == pinned == LLAMA_CPP_VERSION == llama_cpp.__version__
+    check_llama_cpp()
+    monkeypatch.setattr(llama_cpp, "__version__", "0.3.99")
+    with pytest.raises(RuntimeError, match=r"llama-cpp-python 0.3.99 is installed; .* internals of 0.3.36"):
+        check_llama_cpp()
+
 
 QUESTIONS = ["What color is the sofa in the living room?", "Where are my scissors?", "How many cups are on the table?",
              "Is the laptop on the desk closed?", "what's the title of the red book"]
