@@ -1,4 +1,4 @@
-"""Greedy decoding on llama.cpp, shared by the evaluation (``ecqa.eval.gguf``) and the server
+"""Greedy decoding on llama.cpp, shared by the evaluation and the server through ``ecqa.inference.llama``
 (``ecqa.serving.engine``), so a GGUF is scored with the very loop that serves it.
 
 llama-cpp-python's ``create_completion`` is not used: it keeps one prompt per ``Llama``, and its

@@ -17,7 +17,7 @@ them outside it: rule 4 keeps such a name whole ("chest of drawers"). So is a qu
 of several words ("faux leather"), and the lexicon's plurals are left out (names are singular).
 
 Our reading of "obvious misspelling" (also in docs/pattern-readings.md): a word of four or more letters
-that is not in the lexicon (its nouns, poses and attribute values, ``ecqa/datagen/lexicon.yaml``),
+that is not in the lexicon (its nouns, poses and attribute values, ``ecqa/lexicon/lexicon.yaml``),
 nor the plural of a word that is, and that is one edit (a dropped, added, changed or swapped
 letter) from a lexicon word. Its corrections join the allowed words. The word itself stays
 allowed too when it is a real word (``is_known``: the engine's tokenizer holds it whole; a BPE
@@ -40,6 +40,8 @@ import re
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
+
+from ecqa.lexicon import load_lexicon
 
 _WORD = re.compile(r"[a-z0-9][a-z0-9'-]*")  # a pattern word (ecqa.pattern's WORD_FIRST / WORD_REST)
 _PHRASE = re.compile(r"[a-z0-9][a-z0-9'-]*( [a-z0-9][a-z0-9'-]*)*")  # words of a name
@@ -149,8 +151,6 @@ def _kinds(lexicon):
 
 @functools.lru_cache(maxsize=1)
 def default_vocabulary() -> Vocabulary:
-    from ecqa.datagen.lexicon import load_lexicon
-
     return Vocabulary.from_lexicon(load_lexicon())
 
 

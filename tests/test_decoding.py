@@ -64,7 +64,7 @@ def test_choose_draft_weighs_the_pass_cost_against_the_tokens_it_writes():
 
 
 def test_misplaced_level_finds_the_first_known_name_at_another_level():
-    from ecqa.datagen.lexicon import load_lexicon
+    from ecqa.lexicon import load_lexicon
 
     level_of = load_lexicon().level_of
     assert level_of("speaker") == 4 and level_of("lamp") == 3 and level_of("basement") == 1 and level_of("zorp") is None
@@ -112,11 +112,11 @@ class Guesser(Drafter):
 def test_verification_keeps_the_greedy_output_whatever_the_drafts(tiny_chat_gguf):
     from llama_cpp import Llama
 
-    from ecqa.eval.gguf import LlamaCppGenerator
+    from ecqa.inference.llama import LlamaModel
 
-    gen = LlamaCppGenerator(tiny_chat_gguf, n_threads=1, max_tokens=24, n_draft=0)
+    gen = LlamaModel(tiny_chat_gguf, n_threads=1, max_tokens=24, draft=0, grammar="none", levels="model")
     llm: Llama = gen.llm
-    slot: KVSlot = gen.slot
+    slot: KVSlot = gen.slots["parse"]
     evals = []
     real_eval = slot.eval
     slot.eval = lambda tokens, n_logits=1: evals.append(len(tokens)) or real_eval(tokens, n_logits)
@@ -154,16 +154,16 @@ def test_verification_keeps_the_greedy_output_whatever_the_drafts(tiny_chat_gguf
 def test_prompts_longer_than_a_batch_and_the_context_guard(tiny_chat_gguf):
     from llama_cpp import Llama
 
-    from ecqa.eval.gguf import LlamaCppGenerator
+    from ecqa.inference.llama import LlamaModel
 
-    gen = LlamaCppGenerator(tiny_chat_gguf, n_threads=1, max_tokens=12, n_draft=0)
+    gen = LlamaModel(tiny_chat_gguf, n_threads=1, max_tokens=12, draft=0, grammar="none", levels="model")
     small = Llama(model_path=str(tiny_chat_gguf), n_ctx=64, n_batch=8, n_threads=1, n_threads_batch=1, verbose=False)
     try:
         slot = KVSlot.of(small)
         stop = end_of_generation(small)
         prompt = gen.prompt_tokens(parse_messages(QUESTIONS[0]))
         assert 8 < len(prompt) < 64 - 12
-        want = greedy_decode(gen.slot, prompt, Greedy(), gen.is_stop, 12, math.inf)
+        want = greedy_decode(gen.slots["parse"], prompt, Greedy(), gen.is_stop, 12, math.inf)
         assert greedy_decode(slot, prompt, Greedy(), stop, 12, math.inf, Drafter(3)) == want
         with pytest.raises(ValueError, match="the context holds 64"):
             greedy_decode(slot, prompt * 3, Greedy(), stop, 12, math.inf)

@@ -15,8 +15,8 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
-from ecqa.datagen.lexicon import load_lexicon
 from ecqa.io import read_jsonl
+from ecqa.lexicon import load_lexicon
 from ecqa.pattern import Attribute, Pattern, Query, parse
 
 MIN_PHRASINGS = 5

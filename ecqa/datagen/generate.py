@@ -30,9 +30,9 @@ import yaml
 
 from ecqa.config import load_config, to_dict
 from ecqa.datagen.homes import Home, HomeBuilder
-from ecqa.datagen.lexicon import load_lexicon
 from ecqa.datagen.questions import FAMILIES, NoiseRates, Writer, add_noise, respell
 from ecqa.io import atomic_dir, atomic_write_text, check_output_dir, dumps_jsonl, sha256_file
+from ecqa.lexicon import load_lexicon
 from ecqa.pattern import parse
 
 PARSE_SPLITS = ("train", "val", "test", "test_unseen_phrasing", "test_unseen_vocab")

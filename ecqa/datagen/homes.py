@@ -19,7 +19,7 @@ import random
 from dataclasses import dataclass, field
 from typing import Any
 
-from ecqa.datagen.lexicon import Lexicon
+from ecqa.lexicon import Lexicon
 
 HOME_FORMAT = "ecqa-home/1"
 PARENT_RELATIONS = ("in", "on", "under", "held by", "part of")

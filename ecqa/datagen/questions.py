@@ -19,7 +19,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from ecqa.datagen.homes import Home, HomeNode
-from ecqa.datagen.lexicon import Lexicon, Noun
+from ecqa.lexicon import Lexicon, Noun
 from ecqa.pattern import Attribute, Node, Pattern, Query
 from ecqa.words import real_words
 

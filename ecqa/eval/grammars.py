@@ -20,8 +20,9 @@ import os
 from pathlib import Path
 
 from ecqa.eval.data import load_rows
-from ecqa.eval.gguf import GRAMMARS, LlamaCppGenerator
 from ecqa.eval.run import evaluate
+from ecqa.eval.sources import ChatSource
+from ecqa.inference.llama import GRAMMARS, LlamaModel
 
 DEFAULT_OUT = Path("benchmarks/results/grammar_accuracy.json")
 # row name -> (grammar, levels)
@@ -33,7 +34,7 @@ def compare(model: str | Path, data: str | Path, lora: str | Path | None = None,
     parse_rows, perc_rows, _ = load_rows(data, limit)
     rows, preds = {}, {}
     for name, (grammar, levels) in DECODINGS.items():
-        gen = LlamaCppGenerator(model, n_threads=threads, lora_path=lora, grammar=grammar, levels=levels)
+        gen = ChatSource(LlamaModel(model, n_threads=threads, lora=lora, grammar=grammar, levels=levels))
         try:
             result = evaluate(gen, parse_rows, perc_rows, progress)
         finally:

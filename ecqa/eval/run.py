@@ -11,66 +11,12 @@ also gates perception: every attribute target gives an (attribute, object) pair 
 
 from __future__ import annotations
 
-import json
 import time
 from pathlib import Path
 
 from ecqa.eval.data import data_name, load_rows
 from ecqa.eval.sources import ChatSource
 from ecqa.training.merge import adapter_dir_of
-
-
-class HFGenerator(ChatSource):
-    """Greedy generation with transformers: left-padded batches of similar length."""
-
-    def __init__(self, path: str | Path, dtype: str = "float32", batch_size: int = 32, max_new_tokens: int = 64,
-                 device: str | None = None):
-        import torch
-        from transformers import AutoModelForCausalLM, AutoTokenizer
-
-        path = Path(path)
-        self.name = str(path)
-        adapter = adapter_dir_of(path)
-        base = _base_of(adapter) if adapter else path
-        if not (Path(base) / "config.json").exists():
-            raise FileNotFoundError(f"{path}: not a model, adapter or run directory (no config.json)")
-        self.device = device or ("cuda" if torch.cuda.is_available() else "cpu")
-        self.tokenizer = AutoTokenizer.from_pretrained(adapter or base)
-        self.tokenizer.padding_side = "left"
-        model = AutoModelForCausalLM.from_pretrained(base, dtype=getattr(torch, dtype))
-        if adapter:
-            from peft import PeftModel
-
-            model = PeftModel.from_pretrained(model, adapter)
-        self.model = model.to(self.device).eval()
-        self.batch_size, self.max_new_tokens = batch_size, max_new_tokens
-
-    def generate(self, conversations: list[list[dict]], progress=None, task: str = "parse") -> list[str]:
-        import torch
-
-        tok = self.tokenizer
-        prompts = [tok.apply_chat_template(c, add_generation_prompt=True, tokenize=False) for c in conversations]
-        # Longest first, so a batch holds prompts of about one length and the first batch
-        # shows at once whether memory suffices.
-        order = sorted(range(len(prompts)), key=lambda i: -len(prompts[i]))
-        out: list[str] = [""] * len(prompts)
-        for start in range(0, len(order), self.batch_size):
-            idx = order[start:start + self.batch_size]
-            enc = tok([prompts[i] for i in idx], return_tensors="pt", padding=True, add_special_tokens=False)
-            enc = enc.to(self.device)
-            with torch.no_grad():
-                gen = self.model.generate(**enc, do_sample=False, max_new_tokens=self.max_new_tokens,
-                                          eos_token_id=tok.eos_token_id, pad_token_id=tok.pad_token_id)
-            texts = tok.batch_decode(gen[:, enc["input_ids"].shape[1]:], skip_special_tokens=True)
-            for i, text in zip(idx, texts):
-                out[i] = text.strip()
-            if progress is not None:
-                progress.update(len(idx))
-        return out
-
-
-def _base_of(adapter: Path) -> str:
-    return json.loads((adapter / "adapter_config.json").read_text())["base_model_name_or_path"]
 
 
 def evaluate(source, parse_rows: list[dict], perc_rows: list[dict], progress: bool = True) -> dict:
@@ -118,17 +64,17 @@ def _source(model, server, openai, chat_template, lora, grammar, levels, dtype, 
         source = ServerSource(server, api_key=os.environ.get("ECQA_API_KEY") or None)
         return source, f"ecqa serve at {server} ({source.engine})", "", Path("eval") / source.name
     if openai:
-        from ecqa.eval.sources import OpenAISource
+        from ecqa.eval.sources import OpenAIModel
 
         if model is None:
             raise ConfigError("--openai URL needs --model NAME: the model's name on that server")
         if lora or levels != "model":
             raise ConfigError("--openai: --lora and --levels apply to a GGUF evaluated here")
         grammar = grammar or "question"
-        source = OpenAISource(openai, str(model), chat_template=chat_template,
-                              names="free" if grammar == "free" else "question",
-                              constraint="none" if grammar == "none" else constraint,
-                              api_key=os.environ.get("OPENAI_API_KEY") or None)
+        source = ChatSource(OpenAIModel(openai, str(model), chat_template=chat_template,
+                                        names="free" if grammar == "free" else "question",
+                                        constraint="none" if grammar == "none" else constraint,
+                                        api_key=os.environ.get("OPENAI_API_KEY") or None))
         suffix = "" if grammar == "none" else f".{grammar}"
         return source, f"openai at {openai}, grammar {grammar} ({constraint})", suffix, Path("eval") / str(model)
     if model is None:
@@ -142,17 +88,19 @@ def _source(model, server, openai, chat_template, lora, grammar, levels, dtype, 
         if value and not gguf:
             raise ConfigError(f"{flag} {needs}: evaluate a GGUF (ecqa export), not {model}")
     if gguf:  # the edge engine: llama.cpp over the exported file, reports beside it (MODEL.eval/DATA)
-        from ecqa.eval.gguf import LlamaCppGenerator
+        from ecqa.inference.llama import LlamaModel
 
         grammar = grammar or "none"
-        source = LlamaCppGenerator(model, n_threads=threads, lora_path=lora, grammar=grammar, levels=levels)
+        source = ChatSource(LlamaModel(model, n_threads=threads, lora=lora, grammar=grammar, levels=levels))
         engine = "llama.cpp" + ("" if grammar == "none" else f", grammar {grammar}") + \
             ("" if levels == "model" else f", levels {levels}")
         suffix = ("" if grammar == "none" else f".{grammar}") + ("" if levels == "model" else f".{levels}")
         return source, engine, suffix, model.with_name(model.stem + (f"+{Path(lora).stem}" if lora else "") + ".eval")
     if adapter_dir_of(model) is None and not (model / "config.json").exists():
         raise FileNotFoundError(f"{model}: not a model, adapter or run directory, nor a GGUF file")
-    return HFGenerator(model, dtype=dtype, batch_size=batch_size), "transformers", "", model / "eval"
+    from ecqa.inference.hf import HFGenerator
+
+    return ChatSource(HFGenerator(model, dtype=dtype, batch_size=batch_size)), "transformers", "", model / "eval"
 
 
 def run_eval(model: str | Path | None, data, out: str | Path | None = None, batch_size: int = 32,
@@ -190,8 +138,8 @@ def run_eval(model: str | Path | None, data, out: str | Path | None = None, batc
         source.close()
     result["meta"].update({"data": str(data) if isinstance(data, (str, Path)) else [str(d) for d in data],
                            "perception_source": source_of_perception, "engine": engine})
-    if getattr(source, "n_draft", None) is not None:  # llama.cpp: lookup drafts per pass (auto: this host's pick)
-        result["meta"]["draft_tokens"] = source.n_draft
+    if getattr(getattr(source, "model", None), "draft_tokens", None) is not None:  # llama.cpp: lookup drafts per pass (auto: this host's pick)
+        result["meta"]["draft_tokens"] = source.model.draft_tokens
     if floors is not None:
         result["gate"] = gate(result, floors)
     out = Path(out) if out is not None else default_out / (data_name(data) + suffix)

@@ -3,11 +3,12 @@
     source.parse(questions, progress) -> list of pattern texts
     source.perceive([(attribute, object), ...], progress) -> list of class texts
 
-- :class:`ChatSource` (HFGenerator, LlamaCppGenerator, OpenAISource): a model asked with our
-  chat prompts (``ecqa.prompts``); subclasses give ``generate(conversations, progress, task)``.
+- :class:`ChatSource`: a model asked with our chat prompts (``ecqa.prompts``): anything with a
+  ``name`` and ``generate(conversations, progress, task)``, that is ``ecqa.inference``'s
+  ``LlamaModel`` (a GGUF) and ``HFGenerator`` (a HF directory), and :class:`OpenAIModel`.
 - :class:`ServerSource`: a running ``ecqa serve``, through ``/v1/parse/batch`` and ``/v1/perceive``,
   so the model is judged exactly as served (its grammar, its engine, its quantization).
-- :class:`OpenAISource`: any OpenAI-compatible server (llama.cpp's, vLLM), asked as ``ecqa serve``'s
+- :class:`OpenAIModel`: any OpenAI-compatible server (llama.cpp's, vLLM), asked as ``ecqa serve``'s
   ``openai`` engine asks it: our prompts, our grammar.
 
 A source that cannot be reached, or refuses the key, raises :class:`SourceError` before anything
@@ -36,19 +37,19 @@ def _chunks(items: list, size: int):
 class ChatSource:
     """A model asked with our chat prompts: one conversation per question or pair."""
 
-    name: str
-
-    def generate(self, conversations: list[list[dict]], progress=None, task: str = "parse") -> list[str]:
-        raise NotImplementedError
+    def __init__(self, model):
+        self.model, self.name = model, model.name
 
     def parse(self, questions: list[str], progress=None) -> list[str]:
-        return self.generate([parse_messages(q) for q in questions], progress, task="parse")
+        return self.model.generate([parse_messages(q) for q in questions], progress, task="parse")
 
     def perceive(self, pairs: list[tuple[str, str | None]], progress=None) -> list[str]:
-        return self.generate([perceive_messages(a, o) for a, o in pairs], progress, task="perceive")
+        return self.model.generate([perceive_messages(a, o) for a, o in pairs], progress, task="perceive")
 
     def close(self) -> None:
-        pass
+        close = getattr(self.model, "close", None)
+        if close is not None:
+            close()
 
 
 class ServerSource:
@@ -107,7 +108,7 @@ class ServerSource:
         self.client.close()
 
 
-class OpenAISource(ChatSource):
+class OpenAIModel:
     """An OpenAI-compatible server at ``url`` serving ``model``, asked by ``ecqa serve``'s openai
     engine (``ecqa.serving.engine.OpenAIEngine``): with ``chat_template`` (a GGUF) the prompt is
     rendered here and sent to /v1/completions, without it the messages go to /v1/chat/completions

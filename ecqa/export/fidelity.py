@@ -35,9 +35,9 @@ def compare(model_dir: str | Path, ggufs: dict[str, Path | tuple[Path, Path]], r
     score each; count agreement with HF."""
     from tqdm import tqdm
 
-    from ecqa.eval.gguf import LlamaCppGenerator
-    from ecqa.eval.run import HFGenerator
     from ecqa.eval.score import score_parse
+    from ecqa.inference.hf import HFGenerator
+    from ecqa.inference.llama import LlamaModel
     from ecqa.prompts import parse_messages
 
     convs = [parse_messages(r["question"]) for r in rows]
@@ -50,7 +50,7 @@ def compare(model_dir: str | Path, ggufs: dict[str, Path | tuple[Path, Path]], r
     for label, path in ggufs.items():
         path, lora = path if isinstance(path, tuple) else (path, None)
         t0 = time.perf_counter()
-        gen = LlamaCppGenerator(path, n_threads=n_threads, lora_path=lora)
+        gen = LlamaModel(path, n_threads=n_threads, lora=lora, grammar="none", levels="model")
         try:
             with tqdm(total=len(rows), desc=label, unit="q", disable=not progress) as bar:
                 pred = gen.generate(convs, bar)

@@ -19,6 +19,7 @@ from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import Any, Protocol, runtime_checkable
 
+from ecqa.lexicon import load_lexicon
 from ecqa.pattern import Attribute, Pattern, from_json, parse
 
 
@@ -55,8 +56,6 @@ def client_errors() -> tuple[type[BaseException], ...]:
 
 @functools.lru_cache(maxsize=1)
 def _table() -> dict[str, str]:
-    from ecqa.datagen.lexicon import load_lexicon
-
     return dict(load_lexicon().perception)
 
 

@@ -23,6 +23,7 @@ import functools
 from dataclasses import dataclass, field
 from typing import Any
 
+from ecqa.lexicon import load_lexicon
 from ecqa.pattern import Attribute, Node, Pattern, Query
 from ecqa.planner.answers import format_count, format_names, format_yesno, none_in, not_found
 from ecqa.planner.observe import Observation, Seen, View
@@ -108,9 +109,7 @@ class _OutOfBudget(Exception):
 @functools.lru_cache(maxsize=1)
 def _hosting_kinds() -> frozenset[str]:
     """Big-object kinds that can hold small things or seat a person or pet (the lexicon's prior)."""
-    from ecqa.planner.scene import _lexicon
-
-    lex = _lexicon()
+    lex = load_lexicon()
     seats = {k for b in lex.beings.values() for hosts in b.poses.values() for k in hosts if k}
     return frozenset({k for k, b in lex.big.items() if b.holds} | seats)
 
@@ -119,9 +118,7 @@ def _hosting_kinds() -> frozenset[str]:
 def _likely_hosts(name: str) -> frozenset[str]:
     """Big-object kinds where a thing of this name is usually found: the commonsense prior an
     LLM brings to a search, read from the lexicon (empty for a name it does not know)."""
-    from ecqa.planner.scene import _lexicon
-
-    lex = _lexicon()
+    lex = load_lexicon()
     hit = lex.kind_of(name)
     if hit is None:
         return frozenset()
@@ -134,17 +131,13 @@ def _likely_hosts(name: str) -> frozenset[str]:
 
 
 def _known_kind(kind: str) -> bool:
-    from ecqa.planner.scene import _lexicon
-
-    return kind in _lexicon().big
+    return kind in load_lexicon().big
 
 
 @functools.cache
 def _names_a_part(name: str) -> bool:
     """A name of the lexicon's part kinds (knob, handle, drawer): what is counted is parts."""
-    from ecqa.planner.scene import _lexicon
-
-    hit = _lexicon().kind_of(name)
+    hit = load_lexicon().kind_of(name)
     return hit is not None and hit[0] == "parts"
 
 

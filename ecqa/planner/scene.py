@@ -12,12 +12,13 @@ listed as known in advance. Each error is a :class:`SceneError` that names the n
 
 from __future__ import annotations
 
-import functools
 import json
 from collections.abc import Iterable
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
+
+from ecqa.lexicon import load_lexicon
 
 HOME_FORMAT = "ecqa-home/1"  # the same string as ecqa.datagen.homes.HOME_FORMAT
 NODE_KEYS = ("id", "level", "name", "kind", "parent", "relation", "known", "attributes")
@@ -43,20 +44,13 @@ class SceneNode:
                 "relation": self.relation, "known": self.known, "attributes": dict(self.attributes)}
 
 
-@functools.lru_cache(maxsize=1)
-def _lexicon():
-    from ecqa.datagen.lexicon import load_lexicon
-
-    return load_lexicon()
-
-
 def kind_of_name(name: str) -> str | None:
     """The lexicon kind a name says (``couch`` -> ``sofa``, ``cushions`` -> ``pillow``...), or None.
 
-    The synonyms live in the lexicon (``ecqa/datagen/lexicon.yaml``); this reads them, it does
+    The synonyms live in the lexicon (``ecqa/lexicon/lexicon.yaml``); this reads them, it does
     not copy them.
     """
-    hit = _lexicon().kind_of(name)
+    hit = load_lexicon().kind_of(name)
     return hit[1] if hit else None
 
 

@@ -22,6 +22,7 @@ from __future__ import annotations
 import functools
 import random
 
+from ecqa.lexicon import load_lexicon
 from ecqa.planner.answers import format_count, format_names, format_yesno, normalise_answer  # noqa: F401
 from ecqa.planner.observe import Seen, View
 from ecqa.planner.parsers import table_perception
@@ -119,6 +120,4 @@ class SimulatedHome:
 
 @functools.lru_cache(maxsize=1)
 def _being_kinds() -> frozenset[str]:
-    from ecqa.datagen.lexicon import load_lexicon
-
     return frozenset(load_lexicon().beings)

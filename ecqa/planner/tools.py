@@ -17,6 +17,7 @@ import functools
 import re
 from dataclasses import dataclass
 
+from ecqa.lexicon import load_lexicon
 from ecqa.pattern import Attribute, Pattern, Query
 
 COLLECTIVE = ("count", "existence")  # targets about every node of a kind, not about one node
@@ -69,9 +70,7 @@ def observation_rule(pattern: Pattern, perception: str | None = None) -> Observa
 # The LLM-based Plan's final question, and reading a yes/no question's tested value
 # ---------------------------------------------------------------------------------------------
 def _plural(name: str) -> str:
-    from ecqa.planner.scene import _lexicon
-
-    lex = _lexicon()
+    lex = load_lexicon()
     hit = lex.kind_of(name)
     if hit:
         for noun in getattr(lex, hit[0])[hit[1]].nouns:
@@ -105,9 +104,7 @@ def simplified_question(pattern: Pattern) -> str:
 @functools.cache
 def attribute_values(attribute: str) -> tuple[str, ...]:
     """Every value the lexicon gives the attribute, longest first (for reading a question)."""
-    from ecqa.planner.scene import _lexicon
-
-    lex = _lexicon()
+    lex = load_lexicon()
     values: set[str] = set()
     for section in (lex.parts, lex.big, lex.items, lex.beings):
         for kind in section.values():
@@ -118,9 +115,7 @@ def attribute_values(attribute: str) -> tuple[str, ...]:
 @functools.cache
 def qualifier_attributes(value: str) -> frozenset[str]:
     """The attributes a qualifier may be a value of ("brass": color or material)."""
-    from ecqa.planner.scene import _lexicon
-
-    lex = _lexicon()
+    lex = load_lexicon()
     out = set()
     for section in (lex.parts, lex.big, lex.items, lex.beings):
         for kind in section.values():
@@ -166,9 +161,7 @@ def said_values(question: str, pattern: Pattern, attribute: str, observed: str |
 @functools.cache
 def canonical_attribute(name: str) -> str:
     """The home's word for one the question spells its own way ("colour" -> "color", "grey" -> "gray")."""
-    from ecqa.planner.scene import _lexicon
-
-    return {brit: us for us, brit in _lexicon().spellings.items()}.get(name, name)
+    return {brit: us for us, brit in load_lexicon().spellings.items()}.get(name, name)
 
 
 def is_attribute(pattern: Pattern, *names: str) -> bool:

@@ -1,4 +1,4 @@
-"""`ecqa eval` over a GGUF under llama.cpp (what it reads: test_data.py; generation at scale runs in tests/regression)."""
+"""`ecqa eval` over a GGUF under llama.cpp (what it reads: test_question_files.py; generation at scale runs in tests/regression)."""
 
 from __future__ import annotations
 

@@ -88,14 +88,14 @@ def test_ecqa_eval_applies_an_adapter_to_a_gguf(tmp_path_factory, tmp_path, tiny
     assert both["model"] == f"{base}+{tmp_path / 'lora' / name}" and plain["model"] == str(base)
     assert json.loads((tmp_path / "both" / "eval.json").read_text())["model"] == both["model"]
     # and the generator it names computes with the adapter (the random model answers "" either way)
-    from ecqa.eval.gguf import LlamaCppGenerator
+    from ecqa.inference.llama import LlamaModel
     from ecqa.prompts import parse_messages
 
     logits = []
     for lora in (None, tmp_path / "lora" / name):
-        gen = LlamaCppGenerator(base, n_threads=1, lora_path=lora)
+        gen = LlamaModel(base, n_threads=1, lora=lora, grammar="none", levels="model")
         try:
-            logits.append(gen.slot.eval(gen.prompt_tokens(parse_messages("What color is the cup?")))[0])
+            logits.append(gen.slots["parse"].eval(gen.prompt_tokens(parse_messages("What color is the cup?")))[0])
         finally:
             gen.close()
     assert rel_l2(logits[1], logits[0]) > 1e-2

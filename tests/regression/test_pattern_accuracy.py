@@ -72,10 +72,10 @@ def test_merged_model_answers_exactly_like_the_adapter(results):
 
 
 def _gguf_parse(path: Path, rows: list[dict], lora: Path | None = None) -> tuple[list[str], list[str]]:
-    from ecqa.eval.gguf import LlamaCppGenerator
+    from ecqa.inference.llama import LlamaModel
     from ecqa.prompts import parse_messages
 
-    gen = LlamaCppGenerator(path, n_threads=1, lora_path=lora)
+    gen = LlamaModel(path, n_threads=1, lora=lora, grammar="none", levels="model")
     try:
         return gen.generate([parse_messages(r["question"]) for r in rows]), gen.finish_reasons
     finally:

@@ -2,7 +2,7 @@
 # its level (PATTERNS.md rule 7: V3 stands in its place, V4 is carried about), the names people
 # use (British and American, one word or two), and the public category lists that hold it.
 #
-# Read by ecqa/datagen/lexicon.py (add_household): each kind is placed in homes like the
+# Read by ecqa/lexicon/__init__.py (add_household): each kind is placed in homes like the
 # lexicon.yaml kind it names in `like` (its rooms and holds for V3, its hosts for V4, and its
 # attributes), less often than the hand-written kinds (lexicon.HOUSEHOLD_WEIGHT). Its names are
 # lexicon nouns everywhere: the generator writes them, the served grammar holds each to its
@@ -17,7 +17,7 @@
 #   objects365  Objects365 v1/v2 categories (Shao et al., ICCV 2019)
 #   coco        COCO's 80 categories (Lin et al., ECCV 2014)
 #   common      in none of the lists checked; a thing people commonly name at home
-# Written by hand with the help of those lists, checked by tests/datagen/test_lexicon.py.
+# Written by hand with the help of those lists, checked by tests/test_lexicon.py.
 # Nouns are 'singular/plural' (one form alone: plural-only or mass), as in lexicon.yaml.
 
 kinds:

@@ -10,7 +10,7 @@ import pytest
 import yaml
 from conftest import REPO
 
-from ecqa.datagen.lexicon import (
+from ecqa.lexicon import (
     HOUSEHOLD_PATH,
     HOUSEHOLD_SOURCES,
     LEXICON_PATH,

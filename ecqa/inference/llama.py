@@ -1,0 +1,191 @@
+"""A GGUF under llama.cpp (llama-cpp-python): what the edge device runs, what ``ecqa serve``
+serves and what ``ecqa eval --model FILE.gguf`` scores, all through :class:`LlamaModel`.
+
+    model = LlamaModel("exports/ecqa-Q8_0.gguf")            # the served defaults
+    model.complete("parse", parse_messages("Is the door open?")).text   # 'V3 door > A state'
+
+The prompt is the chat template stored in the GGUF, rendered as transformers renders it
+(``ecqa.inference.chat``); the template's own text is tokenized with special tokens parsed and
+the user's text without, so a question that contains "<|im_end|>" cannot close its own turn (for
+ordinary questions the ids are exactly those of ``apply_chat_template``). Decoding is
+``ecqa.decoding.greedy_decode``: greedy, stopping at an end-of-generation token, one KV slot per
+task so each task's instruction stays cached, speculative lookup drafts where this host's passes
+make them pay (the output is the greedy output). ``grammar``: the pattern grammar (PATTERNS.md)
+with names, qualifiers and relations from the question (``names: question``) or free;
+``levels: lexicon``: a node whose name the lexicon knows at another level is redone from that
+level (``ecqa.decoding.relevel``).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import time
+from pathlib import Path
+from typing import Literal
+
+from ecqa.decoding import (
+    DEFAULT_DRAFT,
+    Drafter,
+    Greedy,
+    GreedyGrammar,
+    KVSlot,
+    auto_draft,
+    digit_tokens,
+    end_of_generation,
+    greedy_decode,
+    parse_grammar,
+    perceive_gbnf,
+    redecoder,
+    relevel,
+    tokenizer_words,
+)
+from ecqa.inference import PERCEIVE_MAX_TOKENS, Generation, PromptTooLong, Task
+from ecqa.inference.chat import ChatTemplate
+from ecqa.lexicon import load_lexicon
+from ecqa.prompts import PERCEPTION_CLASSES, parse_messages
+
+PERCEIVE_GBNF = perceive_gbnf()
+_USER_SLOT = "\x00ecqa-user-text\x00"  # stands for the user's text while the template renders
+CONTEXT_MARGIN = 8  # tokens the answer needs at least after the prompt
+
+
+GRAMMARS = ("none", "free", "question")  # the model alone; the pattern grammar; over the question's words
+LEVELS = ("model", "lexicon")
+
+
+class LlamaModel:
+    """A GGUF and its decoding. The defaults are the served ones: ``grammar="question"``,
+    ``levels="lexicon"``, drafts where they pay (``draft="auto"``, at most ``draft_max``)."""
+
+    def __init__(self, path: str | Path, *, n_ctx: int = 512, n_threads: int | None = None,
+                 n_threads_batch: int | None = None, n_gpu_layers: int = 0, lora: str | Path | None = None,
+                 grammar: Literal["none", "free", "question"] = "question",
+                 levels: Literal["model", "lexicon"] = "lexicon", draft: int | Literal["auto"] = "auto",
+                 draft_max: int = DEFAULT_DRAFT, max_tokens: int = 64):
+        from llama_cpp import Llama
+
+        if grammar not in GRAMMARS:
+            raise ValueError(f"grammar: {grammar!r}; one of {', '.join(GRAMMARS)}")
+        if levels not in LEVELS:
+            raise ValueError(f"levels: {levels!r}; one of {', '.join(LEVELS)}")
+        path = Path(path)
+        if not path.is_file():
+            raise FileNotFoundError(f"{path}: no such GGUF file")
+        if lora is not None and not Path(lora).is_file():
+            raise FileNotFoundError(f"{lora}: no such GGUF LoRA file")
+        self.name = str(path) if lora is None else f"{path}+{lora}"
+        self.path, self.n_ctx, self.max_tokens, self.grammar, self.levels = path, n_ctx, max_tokens, grammar, levels
+        # Default half the cores, for the prompt too (llama-cpp-python would take all of them
+        # there). More threads than free cores is far slower, not faster: llama.cpp's threads
+        # spin while they wait, and on a busy 2-core machine 2 threads were 40x slower than 1.
+        n_threads = n_threads or max(1, (os.cpu_count() or 2) // 2)
+        self.llm = Llama(model_path=str(path), n_ctx=n_ctx, n_batch=n_ctx, n_threads=n_threads,
+                         n_threads_batch=n_threads_batch or n_threads, n_gpu_layers=n_gpu_layers,
+                         lora_path=str(lora) if lora else None, seed=0, verbose=False)
+        self.chat = self._chat_of(self.llm, path)
+        self.is_stop = end_of_generation(self.llm)
+        # the real words of the tokenizer, for telling a misspelling (ecqa.words)
+        self.known_words = tokenizer_words(self.llm) if grammar == "question" else frozenset()
+        self.slots = {"parse": KVSlot.of(self.llm), "perceive": KVSlot.new(self.llm, n_ctx)}
+        self.digits = digit_tokens(self.llm)  # levels: lexicon redoes a node from its level digit
+        self.level_of = load_lexicon().level_of
+        self._buffers: dict = {}
+        warm = self.prompt_tokens(parse_messages("What color is the vase?"))  # fails now if the template hides the user text
+        if grammar != "none":
+            self._parse_grammar("What color is the vase?")  # loads the lexicon now, not in a request
+        self.pass_ms: dict[int, float] = {}  # draft "auto": what a pass over n tokens took here
+        self.draft_tokens = self._draft_tokens(draft, draft_max, warm)
+        self.drafters = {task: Drafter(self.draft_tokens) if self.draft_tokens else None for task in self.slots}
+        self.finish_reasons: list[str] = []  # generate(): "stop" or "length", one per conversation of the last call
+
+    @staticmethod
+    def _chat_of(llm, path: Path) -> ChatTemplate:
+        meta = llm.metadata
+
+        def text(token_id: str | None) -> str | None:
+            return None if token_id is None else llm.detokenize([int(token_id)], special=True).decode("utf-8", "replace")
+
+        return ChatTemplate.of(meta.get("tokenizer.chat_template"), text(meta.get("tokenizer.ggml.bos_token_id")),
+                               text(meta.get("tokenizer.ggml.eos_token_id")), str(path))
+
+    def _draft_tokens(self, draft: int | str, draft_max: int, context: list[int]) -> int:
+        """Draft tokens per pass: ``draft``, or with "auto" what :func:`auto_draft` picks, up to
+        ``draft_max``, from passes timed on this host now (kernels and cores decide it more than
+        the model: drafting paid on the AVX-512 hosts and lost on an AVX2 one)."""
+        if draft != "auto":
+            return int(draft)
+        n, costs = auto_draft(self.slots["parse"], context, draft_max)
+        self.pass_ms = {k: round(c * 1000, 2) for k, c in costs.items()}
+        return n
+
+    def render(self, messages: list[dict]) -> str:
+        return self.chat.render(messages)
+
+    def prompt_tokens(self, messages: list[dict]) -> list[int]:
+        *head_msgs, user = messages
+        text = self.render([*head_msgs, {**user, "content": _USER_SLOT}])
+        if text.count(_USER_SLOT) != 1:
+            raise ValueError("the chat template does not place the user's text verbatim once")
+        head, tail = text.split(_USER_SLOT)
+
+        def tok(s: str, special: bool) -> list[int]:
+            return self.llm.tokenize(s.encode("utf-8"), add_bos=False, special=special) if s else []
+
+        return tok(head, True) + tok(user["content"], False) + tok(tail, True)
+
+    def complete(self, task: Task, messages: list[dict], deadline: float = math.inf,
+                 max_tokens: int | None = None) -> Generation:
+        """The answer to one conversation of ``task`` ("parse" or "perceive")."""
+        t0 = time.perf_counter()
+        tokens = self.prompt_tokens(messages)
+        if len(tokens) >= self.n_ctx - CONTEXT_MARGIN:
+            raise PromptTooLong(f"the text makes a prompt of {len(tokens)} tokens; the context (n_ctx) holds "
+                                f"{self.n_ctx}, with room for the answer under {self.n_ctx - CONTEXT_MARGIN}")
+        limit = max_tokens or (self.max_tokens if task == "parse" else PERCEIVE_MAX_TOKENS)
+        # the parse grammar is the question's own: its words are the names a pattern may use
+        grammar = None if self.grammar == "none" else (self._parse_grammar(messages[-1]["content"])
+                                                       if task == "parse" else PERCEIVE_GBNF)
+
+        def new_chooser():
+            return Greedy() if grammar is None else GreedyGrammar(self.llm._model.vocab, grammar, self._buffers)
+
+        # under its grammar a perception answer ends with its class: no pass for the end of turn
+        done = self._is_class if task == "perceive" and grammar is not None else None
+        chooser = new_chooser()
+        try:
+            out, reason = greedy_decode(self.slots[task], tokens, chooser, self.is_stop, limit, deadline,
+                                        self.drafters[task], done)
+        finally:
+            chooser.close()
+        if task == "parse" and self.levels == "lexicon":
+            out, reason, _ = relevel(out, reason, self._text, self.digits.get, self.level_of,
+                                     redecoder(self.slots[task], tokens, new_chooser, self.is_stop, limit, deadline,
+                                               self.drafters[task]))
+        return Generation(self._text(out).strip(), reason, len(tokens), len(out), time.perf_counter() - t0)
+
+    def generate(self, conversations: list[list[dict]], progress=None, task: Task = "parse") -> list[str]:
+        """One answer per conversation (the interface ``HFGenerator`` shares); their finish
+        reasons in ``finish_reasons``."""
+        out, self.finish_reasons = [], []
+        for messages in conversations:
+            gen = self.complete(task, messages)
+            out.append(gen.text)
+            self.finish_reasons.append(gen.finish_reason)
+            if progress is not None:
+                progress.update(1)
+        return out
+
+    def _parse_grammar(self, question: str) -> str:
+        return parse_grammar(question, self.grammar, self.known_words)
+
+    def _text(self, ids: list[int]) -> str:
+        return self.llm.detokenize(ids).decode("utf-8", errors="replace")
+
+    def _is_class(self, out: list[int]) -> bool:
+        return self._text(out) in PERCEPTION_CLASSES
+
+    def close(self) -> None:
+        for slot in self.slots.values():
+            slot.close()
+        self.llm.close()
