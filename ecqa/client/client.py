@@ -52,6 +52,20 @@ class _Core:
     def _retryable(response: httpx.Response) -> bool:
         return response.status_code == 503
 
+    def _decide(self, attempt: int, response: httpx.Response | None, error: httpx.TransportError | None) -> dict | float:
+        """The retry policy, one for both clients: after attempt ``attempt`` (from 0) gave
+        ``response`` or ``error``, the call's result (a dict), or the seconds to wait before the
+        next attempt; or it raises the call's error."""
+        if isinstance(error, httpx.TimeoutException):  # the server may still be working on it
+            raise Timeout(f"no answer within {self.timeout} s: {type(error).__name__}") from None
+        if error is not None:  # refused, reset: the server may be restarting
+            if attempt == self.retries:
+                raise ServerUnavailable(f"cannot reach {self.base_url}: {type(error).__name__}: {error}") from None
+            return self._wait(attempt, None)
+        if not self._retryable(response) or attempt == self.retries:
+            return self._result(response)
+        return self._wait(attempt, response)
+
     @staticmethod
     def _result(response: httpx.Response) -> dict:
         try:
@@ -100,22 +114,16 @@ class ECQAClient(_Core):
         self._http = httpx.Client(base_url=self.base_url, headers=self.headers, timeout=timeout, transport=transport)
 
     def _request(self, method: str, path: str, json: Any = None) -> dict:
-        last: httpx.Response | None = None
         for attempt in range(self.retries + 1):
             try:
-                response = self._http.request(method, path, json=json)
-            except httpx.TimeoutException as e:
-                raise Timeout(f"no answer within {self.timeout} s: {type(e).__name__}") from None
-            except httpx.TransportError as e:  # refused, reset: the server may be restarting
-                if attempt == self.retries:
-                    raise ServerUnavailable(f"cannot reach {self.base_url}: {type(e).__name__}: {e}") from None
-                time.sleep(self._wait(attempt, None))
-                continue
-            if not self._retryable(response) or attempt == self.retries:
-                return self._result(response)
-            last = response
-            time.sleep(self._wait(attempt, response))
-        return self._result(last)  # not reached
+                response, error = self._http.request(method, path, json=json), None
+            except httpx.TransportError as e:
+                response, error = None, e
+            step = self._decide(attempt, response, error)
+            if isinstance(step, dict):
+                return step
+            time.sleep(step)
+        raise AssertionError("not reached: the last attempt returns or raises")
 
     def parse(self, question: str) -> Pattern:
         return self._pattern(self._request("POST", "/v1/parse", {"question": question}))
@@ -158,18 +166,14 @@ class AsyncECQAClient(_Core):
     async def _request(self, method: str, path: str, json: Any = None) -> dict:
         for attempt in range(self.retries + 1):
             try:
-                response = await self._http.request(method, path, json=json)
-            except httpx.TimeoutException as e:
-                raise Timeout(f"no answer within {self.timeout} s: {type(e).__name__}") from None
+                response, error = await self._http.request(method, path, json=json), None
             except httpx.TransportError as e:
-                if attempt == self.retries:
-                    raise ServerUnavailable(f"cannot reach {self.base_url}: {type(e).__name__}: {e}") from None
-                await asyncio.sleep(self._wait(attempt, None))
-                continue
-            if not self._retryable(response) or attempt == self.retries:
-                return self._result(response)
-            await asyncio.sleep(self._wait(attempt, response))
-        raise AssertionError("not reached")
+                response, error = None, e
+            step = self._decide(attempt, response, error)
+            if isinstance(step, dict):
+                return step
+            await asyncio.sleep(step)
+        raise AssertionError("not reached: the last attempt returns or raises")
 
     async def parse(self, question: str) -> Pattern:
         return self._pattern(await self._request("POST", "/v1/parse", {"question": question}))

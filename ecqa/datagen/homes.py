@@ -16,28 +16,13 @@ attribute must be observed. ``relations`` holds the spatial relations between si
 from __future__ import annotations
 
 import random
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any
 
+from ecqa.home import HOME_FORMAT, HomeNode
 from ecqa.lexicon import Lexicon
 
-HOME_FORMAT = "ecqa-home/1"
 PARENT_RELATIONS = ("in", "on", "under", "held by", "part of")
-
-
-@dataclass
-class HomeNode:
-    id: str
-    level: int
-    name: str
-    kind: str
-    parent: str | None
-    relation: str | None
-    attributes: dict[str, str] = field(default_factory=dict)
-
-    @property
-    def known(self) -> bool:
-        return self.level < 4
 
 
 @dataclass
@@ -78,9 +63,7 @@ class Home:
         return {
             "format": HOME_FORMAT,
             "scene_id": self.scene_id,
-            "nodes": [{"id": n.id, "level": n.level, "name": n.name, "kind": n.kind, "parent": n.parent,
-                       "relation": n.relation, "known": n.known, "attributes": dict(n.attributes)}
-                      for n in self.nodes.values()],
+            "nodes": [n.to_json() for n in self.nodes.values()],
             "relations": [{"subject": s, "relation": r, "object": o} for s, r, o in self.relations],
         }
 

@@ -14,34 +14,16 @@ from __future__ import annotations
 
 import json
 from collections.abc import Iterable
-from dataclasses import dataclass, field, replace
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
+from ecqa.home import HOME_FORMAT, NODE_KEYS, HomeNode
 from ecqa.lexicon import load_lexicon
-
-HOME_FORMAT = "ecqa-home/1"  # the same string as ecqa.datagen.homes.HOME_FORMAT
-NODE_KEYS = ("id", "level", "name", "kind", "parent", "relation", "known", "attributes")
 
 
 class SceneError(ValueError):
     """A home file that breaks the format; the message names the node (and the file)."""
-
-
-@dataclass(frozen=True)
-class SceneNode:
-    id: str
-    level: int
-    name: str
-    kind: str
-    parent: str | None
-    relation: str | None
-    known: bool
-    attributes: dict[str, str] = field(default_factory=dict)
-
-    def to_json(self) -> dict[str, Any]:
-        return {"id": self.id, "level": self.level, "name": self.name, "kind": self.kind, "parent": self.parent,
-                "relation": self.relation, "known": self.known, "attributes": dict(self.attributes)}
 
 
 def kind_of_name(name: str) -> str | None:
@@ -57,13 +39,13 @@ def kind_of_name(name: str) -> str | None:
 class SceneGraph:
     """Nodes by id (file order kept), the sibling relations, and the queries the planner asks."""
 
-    def __init__(self, scene_id: str, nodes: Iterable[SceneNode], relations: Iterable[tuple[str, str, str]] = ()):
+    def __init__(self, scene_id: str, nodes: Iterable[HomeNode], relations: Iterable[tuple[str, str, str]] = ()):
         self.scene_id = scene_id
-        self.nodes: dict[str, SceneNode] = {}
+        self.nodes: dict[str, HomeNode] = {}
         for n in nodes:
             self.nodes[n.id] = n
         self.relations = list(relations)
-        self._children: dict[str | None, list[SceneNode]] = {}
+        self._children: dict[str | None, list[HomeNode]] = {}
         for n in self.nodes.values():
             self._children.setdefault(n.parent, []).append(n)
 
@@ -84,24 +66,24 @@ class SceneGraph:
     def __contains__(self, node_id: object) -> bool:
         return node_id in self.nodes
 
-    def __getitem__(self, node_id: str) -> SceneNode:
+    def __getitem__(self, node_id: str) -> HomeNode:
         return self.nodes[node_id]
 
     def __len__(self) -> int:
         return len(self.nodes)
 
-    def roots(self) -> list[SceneNode]:
+    def roots(self) -> list[HomeNode]:
         return list(self._children.get(None, []))
 
-    def children(self, node_id: str | None, relation: str | None = None) -> list[SceneNode]:
+    def children(self, node_id: str | None, relation: str | None = None) -> list[HomeNode]:
         kids = self._children.get(node_id, [])
         return [n for n in kids if relation is None or n.relation == relation]
 
-    def parent(self, node_id: str) -> SceneNode | None:
+    def parent(self, node_id: str) -> HomeNode | None:
         p = self.nodes[node_id].parent
         return self.nodes[p] if p is not None else None
 
-    def ancestors(self, node_id: str) -> list[SceneNode]:
+    def ancestors(self, node_id: str) -> list[HomeNode]:
         """Fine to coarse, the node itself excluded."""
         out, cur = [], self.parent(node_id)
         while cur is not None:
@@ -109,14 +91,14 @@ class SceneGraph:
             cur = self.parent(cur.id)
         return out
 
-    def ancestor_at(self, node_id: str, level: int) -> SceneNode | None:
+    def ancestor_at(self, node_id: str, level: int) -> HomeNode | None:
         return next((a for a in self.ancestors(node_id) if a.level == level), None)
 
     def is_inside(self, node_id: str, scope: str | None) -> bool:
         """True when ``scope`` is an ancestor of the node (None, the whole home, holds all)."""
         return scope is None or any(a.id == scope for a in self.ancestors(node_id))
 
-    def descendants(self, node_id: str | None) -> list[SceneNode]:
+    def descendants(self, node_id: str | None) -> list[HomeNode]:
         out, stack = [], list(reversed(self.children(node_id)))
         while stack:
             n = stack.pop()
@@ -124,14 +106,14 @@ class SceneGraph:
             stack.extend(reversed(self.children(n.id)))
         return out
 
-    def of_level(self, level: int) -> list[SceneNode]:
+    def of_level(self, level: int) -> list[HomeNode]:
         return [n for n in self.nodes.values() if n.level == level]
 
     def neighbours(self, node_id: str) -> set[str]:
         """The nodes with a recorded spatial relation to ``node_id``, either way."""
         return {s for s, _, o in self.relations if o == node_id} | {o for s, _, o in self.relations if s == node_id}
 
-    def related(self, node_id: str, relation: str) -> list[SceneNode]:
+    def related(self, node_id: str, relation: str) -> list[HomeNode]:
         """Nodes X with "X <relation> node" recorded ("what is next to the bed")."""
         return [self.nodes[s] for s, r, o in self.relations if o == node_id and r == relation]
 
@@ -157,7 +139,7 @@ class SceneGraph:
         return i + j
 
     # -- names ---------------------------------------------------------------------------
-    def candidates(self, name: str, level: int | None = None, scope: str | None = None) -> list[SceneNode]:
+    def candidates(self, name: str, level: int | None = None, scope: str | None = None) -> list[HomeNode]:
         """Nodes a pattern name may mean: the same lexicon kind (synonyms, plurals), or the same name.
 
         In file order; ``scope`` keeps only those inside that node.
@@ -202,7 +184,7 @@ def validate(doc: Any, source: str = "home") -> SceneGraph:
             raise _fail(source, f"missing key {key!r}")
     if not isinstance(doc["nodes"], list):
         raise _fail(source, "'nodes' must be a list")
-    nodes: list[SceneNode] = []
+    nodes: list[HomeNode] = []
     seen: set[str] = set()
     for i, raw in enumerate(doc["nodes"]):
         where = f"node {raw.get('id', f'#{i}')!r}" if isinstance(raw, dict) else f"node #{i}"
@@ -229,8 +211,7 @@ def validate(doc: Any, source: str = "home") -> SceneGraph:
         attrs = raw["attributes"]
         if not isinstance(attrs, dict) or not all(isinstance(k, str) and isinstance(v, str) for k, v in attrs.items()):
             raise _fail(source, f"{where}: attributes must map names to string values")
-        nodes.append(SceneNode(nid, level, raw["name"], str(raw["kind"]), raw["parent"], raw["relation"],
-                               raw["known"], dict(attrs)))
+        nodes.append(HomeNode(nid, level, raw["name"], str(raw["kind"]), raw["parent"], raw["relation"], dict(attrs)))
     by_id = {n.id: n for n in nodes}
     for n in nodes:
         where = f"node {n.id!r} ({n.name})"

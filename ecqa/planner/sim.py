@@ -26,7 +26,7 @@ from ecqa.lexicon import load_lexicon
 from ecqa.planner.answers import format_count, format_names, format_yesno, normalise_answer  # noqa: F401
 from ecqa.planner.observe import Seen, View
 from ecqa.planner.parsers import table_perception
-from ecqa.planner.scene import SceneGraph, SceneNode
+from ecqa.planner.scene import HomeNode, SceneGraph
 
 DEFAULT_VISIBILITY = 0.7
 
@@ -84,7 +84,7 @@ class SimulatedHome:
         rng = random.Random(f"{self.seed}|{self.scene.scene_id}|{node_id}|{viewpoint}")
         return rng.random() < self.visibility
 
-    def seen(self, node: SceneNode, close: bool = False) -> Seen:
+    def seen(self, node: HomeNode, close: bool = False) -> Seen:
         attrs = dict(node.attributes) if close else \
             {k: v for k, v in node.attributes.items() if perception_class(k) == "remote"}
         return Seen(node.id, node.level, node.name, node.kind, node.parent, node.relation, attrs, close)

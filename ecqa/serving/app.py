@@ -17,7 +17,7 @@ from contextlib import asynccontextmanager
 
 from fastapi import APIRouter, Depends, FastAPI, Request
 from fastapi.openapi.docs import get_swagger_ui_html
-from fastapi.responses import HTMLResponse, JSONResponse, PlainTextResponse
+from fastapi.responses import HTMLResponse, JSONResponse, PlainTextResponse, Response
 
 from ecqa.serving.engine import (
     DeadlineExceeded,
@@ -29,7 +29,7 @@ from ecqa.serving.engine import (
     perceive,
 )
 from ecqa.serving.errors import ApiError, error_response, install_handlers, log
-from ecqa.serving.metrics import Metrics
+from ecqa.serving.metrics import CONTENT_TYPE, Metrics
 from ecqa.serving.pool import InstancePool, Overloaded
 from ecqa.serving.schemas import (
     BatchItem,
@@ -158,15 +158,15 @@ async def _run(request: Request, fn, deadline: float):
         raise ApiError(503, "overloaded", f"server busy: {e}; retry later",
                        headers={"Retry-After": str(state.settings.retry_after_s)}) from None
     except DeadlineExceeded as e:
-        state.metrics.model_errors["deadline_exceeded"] += 1
+        state.metrics.model_error("deadline_exceeded")
         raise ApiError(504, "deadline_exceeded", f"{e} (deadline {state.settings.deadline_s} s)") from None
     except PromptTooLong as e:
         raise ApiError(422, "invalid_request", str(e)) from None
     except ModelOutputError as e:
-        state.metrics.model_errors["unparseable"] += 1
+        state.metrics.model_error("unparseable")
         raise ApiError(422, "unparseable", str(e), {"output": e.output[:500], **e.detail}) from None
     except UpstreamError as e:
-        state.metrics.model_errors["upstream_error"] += 1
+        state.metrics.model_error("upstream_error")
         raise ApiError(502, "upstream_error", str(e)) from None
     return result, (started.get("t", t_queued) - t_queued) * 1000
 
@@ -209,7 +209,7 @@ async def parse_batch_route(body: BatchParseRequest, request: Request) -> BatchP
                 items.append(BatchItem(error={"code": "invalid_request", "message": str(e), "detail": None}))
                 continue
             except ModelOutputError as e:
-                metrics.model_errors["unparseable"] += 1
+                metrics.model_error("unparseable")
                 items.append(BatchItem(error={"code": "unparseable", "message": str(e),
                                               "detail": {"output": e.output[:500], **e.detail}}))
                 continue
@@ -255,7 +255,7 @@ async def readyz(request: Request):
 @router.get("/metrics", response_class=PlainTextResponse, summary="Prometheus text format")
 async def metrics_route(request: Request):
     st = request.app.state
-    return PlainTextResponse(st.metrics.render(st.pool, st.ready), media_type="text/plain; version=0.0.4")
+    return Response(st.metrics.render(st.pool, st.ready), media_type=CONTENT_TYPE)
 
 
 @router.get("/openapi.json", include_in_schema=False)

@@ -62,7 +62,7 @@ def test_batch_perceive_models_health(server):
     assert 'ecqa_request_duration_seconds_bucket{route="/v1/parse",le="+Inf"}' in metrics
     assert "ecqa_queue_depth 0" in metrics and "ecqa_ready 1" in metrics
     generated = [ln for ln in metrics.splitlines() if ln.startswith('ecqa_tokens_total{kind="generated"}')]
-    assert int(generated[0].split()[-1]) > 0
+    assert float(generated[0].split()[-1]) > 0
 
 
 @pytest.mark.parametrize("path, body, status, message", [
