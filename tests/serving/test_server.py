@@ -57,12 +57,15 @@ def test_batch_perceive_models_health(server):
     spec = httpx.get(server.url + "/openapi.json").json()
     assert {"/v1/parse", "/v1/parse/batch", "/v1/perceive", "/v1/models"} <= set(spec["paths"])
 
-    metrics = httpx.get(server.url + "/metrics").text
-    assert 'ecqa_requests_total{method="POST",route="/v1/parse",status="200"}' in metrics
-    assert 'ecqa_request_duration_seconds_bucket{route="/v1/parse",le="+Inf"}' in metrics
-    assert "ecqa_queue_depth 0" in metrics and "ecqa_ready 1" in metrics
-    generated = [ln for ln in metrics.splitlines() if ln.startswith('ecqa_tokens_total{kind="generated"}')]
-    assert float(generated[0].split()[-1]) > 0
+    from prometheus_client.parser import text_string_to_metric_families
+
+    samples = {(s.name, tuple(sorted(s.labels.items()))): s.value
+               for family in text_string_to_metric_families(httpx.get(server.url + "/metrics").text)
+               for s in family.samples}
+    assert samples[("ecqa_requests_total", (("method", "POST"), ("route", "/v1/parse"), ("status", "200")))] >= 1
+    assert samples[("ecqa_request_duration_seconds_bucket", (("le", "+Inf"), ("route", "/v1/parse")))] >= 1
+    assert samples[("ecqa_queue_depth", ())] == 0 and samples[("ecqa_ready", ())] == 1
+    assert samples[("ecqa_tokens_total", (("kind", "generated"),))] > 0
 
 
 @pytest.mark.parametrize("path, body, status, message", [
