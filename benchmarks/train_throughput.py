@@ -8,10 +8,9 @@ the same examples, and both count only non-padding tokens. What differs is what 
   baseline  every example padded to the longest one in the data, random batches, the model's
             own loss (logits for every position, prompt positions masked);
   ecqa      batches of similar length padded to their own longest (group_by_length), only the
-            answer positions go through the output layer (AnswerLossTrainer), the prompt's
-            shared opening (template + instruction) runs once per batch (train.share_prefix),
-            and each LoRA product is added inside its matmul (train.fused_lora); two more rows
-            turn each of the last two off, to show what it adds.
+            answer positions go through the output layer (AnswerLossTrainer), and the prompt's
+            shared opening (template + instruction) runs once per batch (train.share_prefix);
+            one more row turns the last off, to show what it adds.
 The rows run one after another, so a host whose speed drifts (shared cloud cores do, by 10-30%
 within an hour) would tilt every ratio. With ``--repeats 2`` (the default) they run in order
 and then in reverse order, and each row's tokens/s is its tokens over its mean time: a drift
@@ -79,9 +78,8 @@ def run_baseline(model_dir: Path, examples: list[dict], args) -> dict:
 
 
 ECQA_ROWS = {  # name -> train overrides; the first is what ecqa ships
-    "ecqa: grouped, answer-only head, shared prefix, fused LoRA": {},
+    "ecqa: grouped, answer-only head, shared prefix": {},
     "ecqa without the shared prefix": {"share_prefix": False},
-    "ecqa without the fused LoRA forward": {"fused_lora": False},
 }
 
 

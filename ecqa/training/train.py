@@ -14,7 +14,6 @@ A run directory holds everything about one run:
 
 from __future__ import annotations
 
-import functools
 import json
 import os
 import re
@@ -79,7 +78,6 @@ class TrainSection:
     max_length: int = 256            # no question comes near it; guards against bad data
     group_by_length: bool = True     # batches of similar length: little padding, no wasted work
     share_prefix: bool = True        # the prompt's shared opening runs once per batch (single process or DDP, no checkpointing)
-    fused_lora: bool = True          # each LoRA product is added inside its matmul (single process or DDP; same-dtype adapters)
     gradient_checkpointing: bool = False
     logging_steps: int = 10
     save_steps: int = 100
@@ -120,7 +118,7 @@ def last_checkpoint(run: Path) -> Path | None:
 
 
 # How a run is executed, not what it computes: a resumed run may change these.
-RUNTIME_KEYS = ("threads", "keep_freed_memory", "share_prefix", "fused_lora", "report_to")
+RUNTIME_KEYS = ("threads", "keep_freed_memory", "share_prefix", "report_to")
 
 
 def _identity(cfg: dict) -> dict:
@@ -309,79 +307,6 @@ def keep_freed_memory() -> bool:
     return all([mallopt(M_MMAP_THRESHOLD, 32 << 20),   # glibc's largest: blocks under 32 MB from the heap
                 mallopt(M_TRIM_THRESHOLD, 2**31 - 1),  # shrink the heap only past 2 GB free (a C int)
                 mallopt(M_TOP_PAD, 64 << 20)])        # grow it in 64 MB steps
-
-
-@functools.cache
-def _fused_lora_class():
-    """peft's LoRA linear layer with the adapter's product added inside its last matmul.
-
-    peft computes ``base(x) + lora_B(lora_A(x)) * scaling``: besides the two matmuls that is a
-    scaling and an addition over the layer's full output width, and the scaling again in the
-    backward pass, for every one of the 210 adapted layers of SmolLM2 (7 per layer). Here the
-    base output takes the product in place, ``out.addmm_(h, B.T, alpha=scaling)``, so no
-    full-width tensor is made or read besides the output itself; the scaling falls on the rank-r
-    side. Same weights, same state dict, the same sums in another order (gradients agree to
-    float rounding; a test checks it). Anything else (merged or disabled adapters, several
-    adapters, DoRA and other variants, lora_bias, mixed dtypes or autocast, hooks on ``lora_B``)
-    goes to peft's own forward. A hook on the base layer sees its output before the product is
-    added to it in place."""
-    import torch
-    from peft.tuners.lora.layer import Linear
-
-    class FusedLoraLinear(Linear):
-        def forward(self, x, *args, **kwargs):
-            active = self.active_adapters
-            if (args or kwargs or self.disable_adapters or self.merged or len(active) != 1
-                    or active[0] not in self.lora_A or active[0] in self.lora_variant):
-                return super().forward(x, *args, **kwargs)
-            name = active[0]
-            lora_b = self.lora_B[name]
-            # lora_bias; fp32 adapters on a bf16 base (peft's autocast_adapter_dtype) or autocast,
-            # where the products' dtypes differ; hooks on lora_B, which is never called here
-            if (lora_b.bias is not None or lora_b._forward_hooks or lora_b._forward_pre_hooks
-                    or torch.is_autocast_enabled(x.device.type)
-                    or not x.dtype == self.lora_A[name].weight.dtype == lora_b.weight.dtype == self.base_layer.weight.dtype):
-                return super().forward(x, *args, **kwargs)
-            out = self.base_layer(x)
-            h = self.lora_A[name](self.lora_dropout[name](x))
-            flat = out.view(-1, out.shape[-1])  # a linear layer's output is contiguous
-            flat.addmm_(h.reshape(-1, h.shape[-1]), lora_b.weight.t(), alpha=self.scaling[name])
-            return out
-
-    # named as a module attribute (see __getattr__ below), so that a fused model pickles whole
-    FusedLoraLinear.__module__, FusedLoraLinear.__qualname__ = __name__, "FusedLoraLinear"
-    return FusedLoraLinear
-
-
-def __getattr__(name: str):
-    # FusedLoraLinear is built on first use, because it subclasses peft's layer and this module
-    # imports neither peft nor torch at import time; pickle finds the class by this name
-    if name == "FusedLoraLinear":
-        return _fused_lora_class()
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-
-
-def fuse_lora(model) -> int:
-    """Give every plain LoRA linear layer of ``model`` the fused forward above; returns how many.
-    Only layers over a ``torch.nn.Linear`` whose adapter weights have the base weight's dtype
-    change: not quantized ones, not Conv1D-style fan_in_fan_out, not fp32 adapters on a bf16 base
-    (peft's default on GPUs, so there this does nothing; it pays where the elementwise work is
-    slow, on CPUs). The class swap keeps every parameter, buffer and hook. Not under FSDP or
-    DeepSpeed, whose per-module hooks gather the sharded ``lora_B`` weight that this forward
-    reads directly."""
-    import torch
-    from peft.tuners.lora.layer import Linear
-
-    fused = _fused_lora_class()
-    n = 0
-    for module in model.modules():
-        if (type(module) is Linear and type(module.get_base_layer()) is torch.nn.Linear
-                and not module.fan_in_fan_out
-                and all(w.dtype == module.get_base_layer().weight.dtype
-                        for w in [*module.lora_A.parameters(), *module.lora_B.parameters()])):
-            module.__class__ = fused
-            n += 1
-    return n
 
 
 def shared_prefix_length(input_ids, attention_mask, labels, position_ids=None, minimum: int = 4) -> int:
@@ -611,7 +536,6 @@ def train(cfg: TrainConfig, force: bool = False, progress: bool = True) -> Path:
     # their own forward, which the prefix pass goes around.
     sharded = trainer.is_fsdp_enabled or trainer.is_deepspeed_enabled
     trainer.share_prefix = t.share_prefix and not t.gradient_checkpointing and not sharded
-    fused = fuse_lora(trainer.model) if t.fused_lora and not sharded else 0
     resume = last_checkpoint(run)
     if resume is not None and trainer.is_world_process_zero():
         print(f"resuming from {resume}")
@@ -632,7 +556,6 @@ def train(cfg: TrainConfig, force: bool = False, progress: bool = True) -> Path:
             "tokens_per_second": round((tokens - log.tokens_at_begin) / max(seconds, 1e-9), 1),
             "world_size": trainer.args.world_size,
             "trainable_parameters": sum(p.numel() for p in trainer.model.parameters() if p.requires_grad),
-            "fused_lora_layers": fused,
         }
         atomic_write_text(run / "train.json", json.dumps(summary, indent=2) + "\n")
         plot_loss(run)

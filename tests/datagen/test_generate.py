@@ -13,8 +13,8 @@ import pytest
 
 from ecqa.config import ConfigError
 from ecqa.datagen.generate import PARSE_SPLITS, generate, heldout_household_nouns, load_data_config, stats
-from ecqa.home import HOME_FORMAT
 from ecqa.datagen.questions import FAMILIES
+from ecqa.home import HOME_FORMAT
 from ecqa.io import OutputExistsError, read_jsonl
 from ecqa.lexicon import load_lexicon
 from ecqa.pattern import from_json, parse

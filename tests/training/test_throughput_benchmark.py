@@ -25,6 +25,6 @@ def test_throughput_benchmark_runs_every_row_each_repeat(tiny_qwen2_dir, dataset
         assert row["tokens_per_second"] == pytest.approx(row["tokens_non_padding"] / row["seconds"], rel=0.01)
     # ecqa's rows train on the same batches (the baseline's random ones hold other examples)
     assert len({r["tokens_non_padding"] for r in result["runs"][1:]}) == 1
-    assert set(result["gains"]) == {"shared prefix", "fused LoRA forward"}
+    assert set(result["gains"]) == {"shared prefix"}
     assert result["speedup"] > 0
     assert "speedup over the baseline" in proc.stdout
