@@ -16,6 +16,10 @@ import time
 
 import numpy as np
 
+from ecqa.pattern import SEPARATOR, Node, PatternError, gbnf, parse, rule_violation
+from ecqa.prompts import PERCEPTION_CLASSES
+from ecqa.words import question_words, said_relations, whole_words
+
 # Draft tokens per pass at most. Whether drafting pays depends on the host: on the AVX-512 hosts
 # a pass over 2-4 tokens of SmolLM2 Q4_K_M cost about what a pass over one did (22-29 ms against
 # 22); on an AVX2 host a pass over 2 tokens cost 1.4x a pass over one and over 4 tokens 2-3x, and
@@ -108,16 +112,12 @@ def check_llama_cpp() -> None:
 
 def perceive_gbnf() -> str:
     """The perception answer's grammar: one of the classes."""
-    from ecqa.prompts import PERCEPTION_CLASSES
-
     return "root ::= " + " | ".join(f'"{c}"' for c in PERCEPTION_CLASSES) + "\n"
 
 
 def tokenizer_words(llm) -> frozenset[str]:
     """The words the ``Llama``'s tokenizer holds whole (``ecqa.words.whole_words``): what
     ``ecqa.words.question_words`` takes for real words."""
-    from ecqa.words import whole_words
-
     model = llm._model
     return whole_words(model.token_get_text(i) for i in range(llm.n_vocab()))
 
@@ -126,8 +126,6 @@ def parse_words(question: str, names: str, known: frozenset[str] = frozenset()) 
     """The words the answer to ``question`` may use in names and qualifiers. ``names``:
     "question" (``ecqa.words.question_words``, with ``known`` as the real words; the served
     default) or "free" (None: any words, the grammar of PATTERNS.md alone)."""
-    from ecqa.words import question_words
-
     if names == "free":
         return None
     if names != "question":
@@ -139,8 +137,6 @@ def parse_relations(question: str, names: str) -> frozenset[str] | None:
     """The relations the answer to ``question`` may use: with ``names: question`` those the
     question says (``ecqa.words.said_relations``; None, all of them, when it says none), with
     ``names: free`` all of them (None)."""
-    from ecqa.words import said_relations
-
     if names == "free":
         return None
     return said_relations(question) or None
@@ -149,8 +145,6 @@ def parse_relations(question: str, names: str) -> frozenset[str] | None:
 def parse_grammar(question: str, names: str, known: frozenset[str] = frozenset()) -> str:
     """The GBNF that constrains the answer to ``question`` (see :func:`parse_words` and
     :func:`parse_relations`)."""
-    from ecqa.pattern import gbnf
-
     return gbnf(parse_words(question, names, known), parse_relations(question, names))
 
 
@@ -308,8 +302,6 @@ def misplaced_level(text: str, level_of) -> tuple[int, int] | None:
     (the index in ``text`` of the node's level digit, the level its name has). None when every
     known name sits at its level, when ``text`` is no valid pattern, or when that level would
     break rule 2 after the nodes before it (a pattern must stay valid)."""
-    from ecqa.pattern import SEPARATOR, Node, PatternError, parse, rule_violation
-
     lead = len(text) - len(text.lstrip())
     try:
         pattern = parse(text.strip())

@@ -22,6 +22,7 @@ from pathlib import Path
 
 from ecqa.config import load_config
 from ecqa.eval import DEFAULT_DATA
+from ecqa.io import atomic_write_text, read_jsonl
 
 
 @dataclass
@@ -180,8 +181,6 @@ class _TimedParser:
 
 def sample_questions(data_dir: Path, scene: str, n: int) -> list[dict]:
     """Up to ``n`` test questions about ``scene``, one per family first, in file order."""
-    from ecqa.io import read_jsonl
-
     rows = [r for r in read_jsonl(data_dir / "test.jsonl") if r["scene_id"] == scene]
     if not rows:
         raise ValueError(f"{data_dir / 'test.jsonl'}: no question about {scene}")
@@ -363,8 +362,6 @@ def format_summary(record: dict) -> str:
 
 
 def _save(path: Path, record: dict) -> None:
-    from ecqa.io import atomic_write_text
-
     atomic_write_text(path, json.dumps(record, indent=2) + "\n")
 
 

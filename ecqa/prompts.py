@@ -10,6 +10,8 @@ from __future__ import annotations
 import re
 import unicodedata
 
+from ecqa.words import default_speller
+
 PARSE_INSTRUCTION = "Parse the question into a standard pattern."
 PERCEIVE_INSTRUCTION = "Is the attribute seen from afar (remote) or only up close (close)?"
 PERCEPTION_CLASSES = ("remote", "close")
@@ -36,8 +38,6 @@ def normalize_question(question: str) -> str:
     the word, and the 135M model often guessed wrong: correcting the typos of the regression set
     raised the same model's exact match on test from 91.7% to 93.5% (docs/training.md).
     """
-    from ecqa.words import default_speller
-
     text = _SPACE.sub(" ", unicodedata.normalize("NFKC", question).translate(_QUOTES)).strip().lower()
     return default_speller()(text)
 

@@ -31,7 +31,7 @@ import yaml
 from ecqa.config import load_config, to_dict
 from ecqa.datagen.homes import Home, HomeBuilder
 from ecqa.datagen.questions import FAMILIES, NoiseRates, Writer, add_noise, respell
-from ecqa.io import atomic_dir, atomic_write_text, check_output_dir, dumps_jsonl, sha256_file
+from ecqa.io import atomic_dir, atomic_write_text, check_output_dir, dumps_jsonl, read_jsonl, sha256_file
 from ecqa.lexicon import load_lexicon
 from ecqa.pattern import parse
 
@@ -327,8 +327,6 @@ def make_regression_set(data_dir: str | Path, out: str | Path, per_family: int =
 
 
 def _read(path: Path) -> list[dict]:
-    from ecqa.io import read_jsonl
-
     return read_jsonl(path)
 
 

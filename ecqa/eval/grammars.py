@@ -23,6 +23,7 @@ from ecqa.eval.data import load_rows
 from ecqa.eval.run import evaluate
 from ecqa.eval.sources import ChatSource
 from ecqa.inference.llama import GRAMMARS, LlamaModel
+from ecqa.io import atomic_write_text
 
 DEFAULT_OUT = Path("benchmarks/results/grammar_accuracy.json")
 # row name -> (grammar, levels)
@@ -67,8 +68,6 @@ def format_table(result: dict) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from ecqa.io import atomic_write_text
-
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--model", required=True, help="a GGUF file")
     p.add_argument("--lora", help="a GGUF LoRA adapter on top of --model")

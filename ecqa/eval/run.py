@@ -14,6 +14,7 @@ from __future__ import annotations
 import time
 from pathlib import Path
 
+from ecqa.config import ConfigError
 from ecqa.eval.data import data_name, load_rows
 from ecqa.eval.sources import ChatSource
 from ecqa.training.merge import adapter_dir_of
@@ -48,8 +49,6 @@ def _source(model, server, openai, chat_template, lora, grammar, levels, dtype, 
     """(source, engine description, report name, default report directory) for the arguments
     of ``run_eval``; a combination that makes no sense is a ConfigError."""
     import os
-
-    from ecqa.config import ConfigError  # a wrong combination of arguments: the CLI prints it, no traceback
 
     remote = [flag for flag, value in (("--server", server), ("--openai", openai)) if value]
     if len(remote) > 1:

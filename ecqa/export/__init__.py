@@ -20,6 +20,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Literal
 
+from ecqa.config import ConfigError, load_config
+from ecqa.io import OutputExistsError
+
 
 @dataclass
 class TargetConfig:
@@ -68,7 +71,6 @@ def add_export_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentPa
 
 
 def load_export_config(args) -> ExportConfig:
-    from ecqa.config import load_config
     from ecqa.export.quantize import parse_quants
 
     cfg = load_config(ExportConfig, args.config, getattr(args, "override", None) or ())
@@ -87,10 +89,8 @@ def load_export_config(args) -> ExportConfig:
 
 def export_main(args) -> int:
     """``ecqa export``: returns the exit status (2 for bad input, with the reason on stderr)."""
-    from ecqa.config import ConfigError
     from ecqa.export.convert import ExportError, dry_run, export, format_dry_run
     from ecqa.export.lora import export_lora
-    from ecqa.io import OutputExistsError
     from ecqa.training.merge import adapter_dir_of
 
     try:

@@ -37,6 +37,7 @@ from gguf import GGML_QUANT_SIZES, GGML_QUANT_VERSION, GGMLQuantizationType, GGU
 from ecqa.export import tensor_map
 from ecqa.export.tokenizer import TokenizerError, Vocab, build_vocab, load_tokenizer
 from ecqa.io import OutputExistsError, atomic_write_text, sha256_file
+from ecqa.prompts import parse_messages
 
 CONVERTER_VERSION = "1"
 Q = GGMLQuantizationType
@@ -716,8 +717,6 @@ def export(model_dir: str | Path, out_dir: str | Path, outtype: str = "f16", qua
 
 def _tokenizer_probe_texts() -> list[str]:
     from ecqa.export.tokenizer import REFERENCE_TEXT
-    from ecqa.prompts import parse_messages
-
     # the reference text, and a chat turn with its special tokens (parsed as specials)
     return [REFERENCE_TEXT, "<|im_start|>system\n" + parse_messages("Where is the red mug?")[0]["content"] + "<|im_end|>\n"]
 

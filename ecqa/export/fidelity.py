@@ -24,6 +24,9 @@ import tempfile
 import time
 from pathlib import Path
 
+from ecqa.io import atomic_write_text
+from ecqa.prompts import parse_messages
+
 # The largest drop in exact match (points) each type may show against HF fp32.
 GATES = {"Q8_0": 0.5, "Q4_K_M": 2.0}
 DEFAULT_OUT = Path("benchmarks/results/export_fidelity.json")
@@ -38,8 +41,6 @@ def compare(model_dir: str | Path, ggufs: dict[str, Path | tuple[Path, Path]], r
     from ecqa.eval.score import score_parse
     from ecqa.inference.hf import HFGenerator
     from ecqa.inference.llama import LlamaModel
-    from ecqa.prompts import parse_messages
-
     convs = [parse_messages(r["question"]) for r in rows]
     t0 = time.perf_counter()
     with tqdm(total=len(rows), desc="hf", unit="q", disable=not progress) as bar:
@@ -126,8 +127,6 @@ def _base_and_adapter(run: Path, out: Path, types: list[str], progress: bool) ->
 
 def main(argv: list[str] | None = None) -> int:
     from ecqa.eval.data import load_rows
-    from ecqa.io import atomic_write_text
-
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--model", default="checkpoints/runs/smollm2-135m-lora-cpu/merged", help="the HF model (merged)")
     p.add_argument("--gguf-dir", help="an export of --model to use, made there first when it has no manifest.json "

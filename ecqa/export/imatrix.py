@@ -22,6 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from ecqa.export.tensor_map import gguf_name
+from ecqa.io import atomic_write_bytes
 
 
 def compute_imatrix(model_dir: str | Path, examples: list[dict], batch_size: int = 16,
@@ -97,8 +98,6 @@ class ImatrixParam:
 def save_imatrix(path: str | Path, imatrix: dict[str, np.ndarray]) -> None:
     """An .npz beside the exports, so a requantization reuses it (written atomically)."""
     import io
-
-    from ecqa.io import atomic_write_bytes
 
     buf = io.BytesIO()
     np.savez(buf, **imatrix)

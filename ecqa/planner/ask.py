@@ -12,6 +12,8 @@ import argparse
 import json
 import sys
 
+from ecqa.pattern import PatternError
+
 
 def _budget(text: str) -> int:
     n = int(text)
@@ -51,7 +53,6 @@ def _make_parser(args):
 
 
 def ask_main(args) -> int:
-    from ecqa.pattern import PatternError
     from ecqa.planner.parsers import client_errors
     from ecqa.planner.plan import run_question
     from ecqa.planner.scene import SceneError, load_scene

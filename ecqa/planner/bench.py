@@ -26,6 +26,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from ecqa.config import ConfigError, load_config, to_dict
+from ecqa.io import atomic_savefig, atomic_write_text, read_jsonl
 from ecqa.planner.answers import answers_match
 
 GROUPS = ("eqa", "template", "multi_step", "small_object", "people", "floor")
@@ -190,8 +192,6 @@ def _summary(records: list[dict]) -> dict[str, Any]:
 
 def run_e2e(cfg: E2EConfig, progress: bool = False, write: bool = True) -> dict[str, Any]:
     """Run the benchmark; returns (and writes) the results."""
-    from ecqa.config import to_dict
-    from ecqa.io import read_jsonl
     from ecqa.planner.plan import PLANNERS
     from ecqa.planner.scene import load_scene
     from ecqa.planner.sim import SimulatedHome
@@ -298,8 +298,6 @@ def plot(out: dict[str, Any], path: Path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from ecqa.io import atomic_savefig
-
     series = [(f"{p}/{q}", res) for p, by in out["results"].items() for q, res in by.items()]
     groups = [g for g in GROUPS if any(g in res["groups"] for _, res in series)]
     fig, ax = plt.subplots(figsize=(1.6 * len(groups) + 2, 4))
@@ -318,8 +316,6 @@ def plot(out: dict[str, Any], path: Path) -> None:
 
 
 def write_outputs(out: dict[str, Any], directory: Path) -> None:
-    from ecqa.io import atomic_write_text
-
     directory.mkdir(parents=True, exist_ok=True)
     atomic_write_text(directory / "e2e.json", json.dumps(out, indent=2) + "\n")
     plot(out, directory / "e2e.png")
@@ -341,8 +337,6 @@ def add_bench_e2e_arguments(parser: argparse.ArgumentParser) -> argparse.Argumen
 
 
 def load_e2e_config(args) -> E2EConfig:
-    from ecqa.config import load_config
-
     cfg = load_config(E2EConfig, args.config, getattr(args, "override", None) or ())
     if getattr(args, "server", None):
         cfg.server = args.server
@@ -356,8 +350,6 @@ def load_e2e_config(args) -> E2EConfig:
 
 def bench_e2e_main(args) -> int:
     """``ecqa bench e2e``: 0 when the run finished, 2 for bad input (the reason on stderr)."""
-    from ecqa.config import ConfigError
-
     try:
         cfg = load_e2e_config(args)
         out = run_e2e(cfg, progress=not getattr(args, "quiet", False))

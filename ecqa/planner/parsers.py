@@ -19,6 +19,7 @@ from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import Any, Protocol, runtime_checkable
 
+from ecqa.io import read_jsonl
 from ecqa.lexicon import load_lexicon
 from ecqa.pattern import Attribute, Pattern, from_json, parse
 
@@ -90,8 +91,6 @@ class GoldParser:
 
     @classmethod
     def from_dataset(cls, directory: str | Path, splits: Iterable[str] = ("test",)) -> GoldParser:
-        from ecqa.io import read_jsonl
-
         return cls.from_rows([r for s in splits for r in read_jsonl(Path(directory) / f"{s}.jsonl")])
 
     def parse(self, question: str) -> Pattern:

@@ -16,6 +16,8 @@ from __future__ import annotations
 import argparse
 import sys
 
+from ecqa.config import ConfigError
+
 
 def add_serve_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentParser:
     parser.add_argument("--config", help="configs/serve/NAME.yaml (defaults < this file < ECQA_* env < flags)")
@@ -34,7 +36,6 @@ def serve_main(args: argparse.Namespace) -> int:
 
     import uvicorn
 
-    from ecqa.config import ConfigError
     from ecqa.serving.app import create_app
     from ecqa.serving.settings import load_settings
 

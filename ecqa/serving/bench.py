@@ -37,6 +37,9 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
+from ecqa.io import atomic_write_text, read_jsonl
+from ecqa.prompts import parse_messages
+
 DEFAULT_OUT = Path("benchmarks/results/serve.json")
 DEFAULT_CONFIG = Path("configs/serve/demo.yaml")
 
@@ -57,8 +60,6 @@ def add_bench_serve_arguments(parser: argparse.ArgumentParser) -> argparse.Argum
 
 
 def _questions(path: str, n: int) -> list[str]:
-    from ecqa.io import read_jsonl
-
     rows = [r["question"] for r in read_jsonl(path) if "question" in r]
     return (rows * (n // max(len(rows), 1) + 1))[:n]
 
@@ -153,7 +154,6 @@ def _measure(model: str, config: str, overrides: list[str], questions: list[str]
 def floor_ms(model: str, questions: list[str], threads: int, lora: str | None = None) -> dict:
     """Median time of one pass over prompt + pattern tokens, on an emptied KV cache (and the
     times of every pass, to pool over repeats)."""
-    from ecqa.prompts import parse_messages
     from ecqa.serving.engine import LlamaCppEngine
     from ecqa.serving.settings import load_settings
 
@@ -175,7 +175,6 @@ def floor_ms(model: str, questions: list[str], threads: int, lora: str | None = 
 
 
 def bench_serve(args: argparse.Namespace) -> dict:
-    from ecqa.io import atomic_write_text
     from ecqa.serving.settings import load_settings
 
     model = args.model or load_settings(args.config, environ={}).model

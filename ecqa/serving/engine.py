@@ -29,7 +29,7 @@ from ecqa.inference.llama import PERCEIVE_GBNF, LlamaModel
 from ecqa.pattern import Attribute, Pattern, PatternError, parse, regex
 from ecqa.prompts import PERCEPTION_CLASSES, parse_messages, perceive_messages
 from ecqa.serving.settings import ServeSettings
-from ecqa.words import whole_words
+from ecqa.words import default_speller, whole_words
 
 
 class DeadlineExceeded(Exception):
@@ -180,8 +180,6 @@ ENGINES = {"llama-cpp": LlamaCppEngine, "transformers": TransformersEngine, "ope
 
 
 def load_engine(settings: ServeSettings):
-    from ecqa.words import default_speller
-
     default_speller()  # the speller's index (under a second to build) at start-up, not in the first request
     return ENGINES[settings.engine](settings)
 

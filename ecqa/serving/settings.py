@@ -16,6 +16,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Literal
 
+from ecqa.config import ConfigError, load_config
 from ecqa.decoding import DEFAULT_DRAFT
 
 ENV_PREFIX = "ECQA_"
@@ -116,8 +117,6 @@ def _env_overrides(environ: Mapping[str, str]) -> list[str]:
             continue
         name = key[len(ENV_PREFIX):].lower()
         if name not in fields:
-            from ecqa.config import ConfigError
-
             raise ConfigError(f"environment variable {key}: no such setting; known: "
                               f"{', '.join(ENV_PREFIX + n.upper() for n in sorted(fields))}")
         is_text = "str" in str(fields[name].type) and "Literal" not in str(fields[name].type)
@@ -128,8 +127,6 @@ def _env_overrides(environ: Mapping[str, str]) -> list[str]:
 def load_settings(path: str | Path | None = None, overrides: Sequence[str] = (),
                   environ: Mapping[str, str] | None = None, **flags) -> ServeSettings:
     """Defaults < YAML < environment < overrides and flags (``model=..., port=...``; None: not given)."""
-    from ecqa.config import load_config
-
     env = _env_overrides(os.environ if environ is None else environ)
     given = [f"{k}={json.dumps(v)}" for k, v in flags.items() if v is not None]
     return load_config(ServeSettings, path, [*env, *overrides, *given])
