@@ -129,8 +129,14 @@ def _eval_diff(args) -> int:
 
     d = diff(load_report(args.old), load_report(args.new))
     print(json.dumps(summary_json(d), indent=2) if args.json else format_diff(d))
-    if args.max_regressed is not None and len(d["regressed"]) > args.max_regressed:
+    if args.max_regressed is None:
+        return 0
+    if len(d["regressed"]) > args.max_regressed:
         print(f"{len(d['regressed'])} questions regressed; at most {args.max_regressed} allowed", file=sys.stderr)
+        return 1
+    if d["only_old"] and not args.allow_missing:  # a candidate scored on part of the questions proves nothing
+        print(f"{len(d['only_old'])} questions of {args.old} are not in {args.new} (--allow-missing to accept)",
+              file=sys.stderr)
         return 1
     return 0
 
@@ -140,6 +146,13 @@ def _demo(args) -> int:
 
     run_demo(load_demo_config(args.config, args.override), force=args.force)
     return 0
+
+
+def _count(text: str) -> int:
+    n = int(text)
+    if n < 0:
+        raise argparse.ArgumentTypeError(f"{n}: not a count (0 or more)")
+    return n
 
 
 def make_parser() -> argparse.ArgumentParser:
@@ -225,7 +238,7 @@ def make_parser() -> argparse.ArgumentParser:
                    "exit 1 when one is not held")
     p.add_argument("--junit", metavar="FILE", help="also write JUnit XML: one test case per question")
     p.add_argument("--batch-size", type=int, default=32)
-    p.add_argument("--limit", type=int, help="only the first N questions (and N perception pairs)")
+    p.add_argument("--limit", type=_count, help="only the first N questions (and N perception pairs); not with --floors")
     p.add_argument("--dtype", choices=["float32", "bfloat16", "float16"], default="float32")
     p.add_argument("--threads", type=int, help="llama.cpp threads for a GGUF (default: half the cores)")
     p.add_argument("--lora", help="a GGUF LoRA adapter to apply on top of a GGUF --model")
@@ -247,7 +260,10 @@ def make_parser() -> argparse.ArgumentParser:
     d.add_argument("old", help="an eval.json or its report directory")
     d.add_argument("new")
     d.add_argument("--json", action="store_true", help='print {"regressed": [ids], "fixed": [ids], ...}')
-    d.add_argument("--max-regressed", type=int, metavar="N", help="exit 1 when more than N questions regressed")
+    d.add_argument("--max-regressed", type=_count, metavar="N",
+                   help="exit 1 when more than N questions regressed, or when NEW lacks questions OLD has")
+    d.add_argument("--allow-missing", action="store_true", help="with --max-regressed: accept questions of OLD "
+                   "that NEW lacks")
     d.set_defaults(func=_eval_diff)
 
     from ecqa.export import add_export_arguments, export_main

@@ -79,36 +79,49 @@ def _check_perception_row(row: dict, where: str, split: str) -> dict:
         raise DataError(f"{where}: field 'attribute' must be non-empty text")
     if row.get("perception") not in PERCEPTIONS:
         raise DataError(f"{where}: field 'perception' is {row.get('perception')!r}, not one of {list(PERCEPTIONS)}")
-    if not isinstance(row.get("object"), (str, type(None))):
-        raise DataError(f"{where}: field 'object' must be text or null")
+    for key in ("object", "id", "split"):
+        if key in row and not isinstance(row[key], str if key != "object" else (str, type(None))):
+            raise DataError(f"{where}: field {key!r} has the wrong type ({type(row[key]).__name__}): {row[key]!r}")
     return {**row, "object": row.get("object"), "split": row.get("split", split),
             "id": row.get("id", f"{row['attribute']} of {row.get('object')}")}
 
 
+def _lines(path: Path):
+    """(line number, text) of the non-blank lines; text that is not UTF-8 is a DataError."""
+    for lineno, raw in enumerate(path.read_bytes().splitlines(), 1):
+        try:
+            line = raw.decode("utf-8-sig" if lineno == 1 else "utf-8")
+        except UnicodeDecodeError as e:
+            raise DataError(f"{path}:{lineno}: not UTF-8 text ({e.reason} at byte {e.start})") from None
+        if line.strip():
+            yield lineno, line
+
+
 def read_questions(path: str | Path) -> tuple[list[dict], list[dict]]:
-    """(question rows, perception rows) of one JSONL file, every line checked (see the module doc)."""
+    """(question rows, perception rows) of one JSONL file, every line checked (see the module doc).
+    A row with ``attribute`` and no ``question`` is a perception question as the dataset's
+    perception files hold them: ``{"attribute", "object", "perception"}`` (optional id, split)."""
     path = Path(path)
     question_rows, perception_rows, lines = [], [], {}
-    with open(path, encoding="utf-8") as f:
-        for lineno, line in enumerate(f, 1):
-            if not line.strip():
-                continue
-            where = f"{path}:{lineno}"
-            try:
-                row = json.loads(line)
-            except json.JSONDecodeError as e:
-                raise DataError(f"{where}: not a JSON object: {e.msg} (column {e.colno})") from None
-            if not isinstance(row, dict):
-                raise DataError(f"{where}: a {type(row).__name__}, not a JSON object")
-            if "question" not in row and "attribute" in row:  # a perception question (dataset files)
-                perception_rows.append(_check_perception_row(row, where, path.stem))
-                continue
-            row = _check_question_row(row, where, path.stem)
-            if row["id"] in lines:
-                what = "id" if "id" in row and row["id"] != row["question"] else "question (the row has no id)"
-                raise DataError(f"{where}: the same {what} as line {lines[row['id']]}: {row['id']!r}")
-            lines[row["id"]] = lineno
-            question_rows.append(row)
+    for lineno, line in _lines(path):
+        where = f"{path}:{lineno}"
+        try:
+            row = json.loads(line)
+        except json.JSONDecodeError as e:
+            raise DataError(f"{where}: not a JSON object: {e.msg} (column {e.colno})") from None
+        if not isinstance(row, dict):
+            raise DataError(f"{where}: a {type(row).__name__}, not a JSON object")
+        if "question" not in row and "attribute" in row:
+            row, kind, rows = _check_perception_row(row, where, path.stem), "perception", perception_rows
+        else:
+            row, kind, rows = _check_question_row(row, where, path.stem), "question", question_rows
+        key = (kind, row["id"])
+        if key in lines:
+            what = f"{kind} id" if "id" in row and (kind == "perception" or row["id"] != row["question"]) \
+                else "question (the row has no id)"
+            raise DataError(f"{where}: the same {what} as line {lines[key]}: {row['id']!r}")
+        lines[key] = lineno
+        rows.append(row)
     if not question_rows and not perception_rows:
         raise DataError(f"{path}: no question rows")
     return question_rows, perception_rows
@@ -128,9 +141,10 @@ def load_rows(data, limit: int | None = None) -> tuple[list[dict], list[dict], s
             source = f"{path}/perception"
         elif path.exists():
             p_rows, c_rows = read_questions(path)
-            source = str(path)
-            if not c_rows:
-                c_rows, source = perception_pairs_from_patterns(p_rows), f"the attribute targets of {path}"
+            derived = perception_pairs_from_patterns(p_rows)  # every attribute target with a gold class
+            source = str(path) if not derived else f"{path} and the attribute targets of its questions" if c_rows \
+                else f"the attribute targets of {path}"
+            c_rows = c_rows + derived
         else:
             raise FileNotFoundError(f"{path}: no such file or directory")
         parse_rows += p_rows

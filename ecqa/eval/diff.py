@@ -5,7 +5,7 @@ its gold and both answers.
 OLD and NEW are eval.json files or the report directories that hold them. Rows are matched by
 id (a row of a question file without an id is known by its question text, see
 ``ecqa.eval.data``); a row in one report only is listed as such, never dropped, and a row whose
-gold changed between the two is listed apart (it is compared all the same).
+gold changed between the two is listed apart (relabelled, it is neither regressed nor fixed).
 """
 
 from __future__ import annotations
@@ -28,7 +28,7 @@ def load_report(path: str | Path) -> dict[str, Any]:
         raise FileNotFoundError(f"{path}: no eval.json (an `ecqa eval` report directory or its eval.json)")
     try:
         report = json.loads(file.read_text(encoding="utf-8"))
-    except json.JSONDecodeError as e:
+    except (json.JSONDecodeError, UnicodeDecodeError) as e:
         raise DataError(f"{file}: not JSON: {e}") from None
     if not isinstance(report, dict) or not any(isinstance(report.get(t), dict) for t, _, _ in TASKS):
         raise DataError(f"{file}: not an `ecqa eval` report (no parse or perception section)")
@@ -64,9 +64,9 @@ def diff(old: dict[str, Any], new: dict[str, Any]) -> dict[str, Any]:
         for rid in a.keys() & b.keys():
             compared += 1
             ra, rb = a[rid], b[rid]
-            if ra["gold"] != rb["gold"]:
+            if ra["gold"] != rb["gold"]:  # relabelled: not the model's change, so neither regressed nor fixed
                 out["gold_changed"].append({**_entry(task, ra, rb), "old_gold": ra["gold"]})
-            if ra[ok] and not rb[ok]:
+            elif ra[ok] and not rb[ok]:
                 out["regressed"].append(_entry(task, ra, rb))
             elif rb[ok] and not ra[ok]:
                 out["fixed"].append(_entry(task, ra, rb))
@@ -112,7 +112,7 @@ def format_diff(d: dict[str, Any]) -> str:
             lines.append(f"{kind} by family: " + ", ".join(f"{k} {n}" for k, n in c["by_family"].items()))
     titles = {"regressed": "Regressed (right -> wrong)", "fixed": "Fixed (wrong -> right)",
               "only_old": "Only in the old report", "only_new": "Only in the new report",
-              "gold_changed": "Gold changed (compared with the new gold)"}
+              "gold_changed": "Gold changed (relabelled: neither regressed nor fixed)"}
     for kind, title in titles.items():
         if not d[kind]:
             continue

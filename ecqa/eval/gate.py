@@ -30,13 +30,17 @@ def load_floors(path: str | Path) -> dict[str, float]:
     """The floors of a YAML file, checked for shape and range (not yet against the data)."""
     import yaml
 
+    from ecqa.config import StrictLoader
+
     path = Path(path)
     if not path.is_file():
         raise FileNotFoundError(f"{path}: no such floors file")
     try:
-        floors = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except yaml.YAMLError as e:
-        raise DataError(f"{path}: not YAML: {e}") from None
+        floors = yaml.load(path.read_text(encoding="utf-8"), Loader=StrictLoader)  # noqa: S506 - a SafeLoader
+    except UnicodeDecodeError as e:
+        raise DataError(f"{path}: not UTF-8 text ({e.reason} at byte {e.start})") from None
+    except yaml.YAMLError as e:  # a duplicate key too
+        raise DataError(f"{path}: not a floors file: {' '.join(str(e).split())}") from None
     if not isinstance(floors, dict) or not floors:
         raise DataError(f"{path}: a mapping of metric to floor (exact_match: 0.9), not {type(floors).__name__}")
     for key, floor in floors.items():

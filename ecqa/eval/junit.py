@@ -9,12 +9,20 @@ failures = those not exactly right.
 
 from __future__ import annotations
 
+import re
 import xml.etree.ElementTree as ET
 from collections import defaultdict
 from pathlib import Path
 from typing import Any
 
 from ecqa.io import atomic_write_text
+
+# What XML 1.0 cannot hold in text or attributes (model output may have anything): shown as U+FFFD.
+_NOT_XML = re.compile("[^\t\n\r\x20-\ud7ff\ue000-\ufffd\U00010000-\U0010ffff]")
+
+
+def _x(text) -> str:
+    return _NOT_XML.sub("\ufffd", str(text))
 
 
 def _suites(result: dict[str, Any]) -> dict[str, list[tuple[str, str, str | None, str]]]:
@@ -38,16 +46,16 @@ def junit_xml(result: dict[str, Any]) -> str:
     suites = _suites(result)
     total = sum(len(cases) for cases in suites.values())
     failed = sum(f is not None for cases in suites.values() for _, _, f, _ in cases)
-    root = ET.Element("testsuites", name=f"ecqa eval {result.get('model', '')}", tests=str(total),
+    root = ET.Element("testsuites", name=_x(f"ecqa eval {result.get('model', '')}"), tests=str(total),
                       failures=str(failed), errors="0")
     for name in sorted(suites):
         cases = suites[name]
-        suite = ET.SubElement(root, "testsuite", name=name, tests=str(len(cases)),
+        suite = ET.SubElement(root, "testsuite", name=_x(name), tests=str(len(cases)),
                               failures=str(sum(f is not None for _, _, f, _ in cases)), errors="0", skipped="0")
         for classname, case_name, failure, text in cases:
-            case = ET.SubElement(suite, "testcase", classname=classname, name=str(case_name))
+            case = ET.SubElement(suite, "testcase", classname=_x(classname), name=_x(case_name))
             if failure is not None:
-                ET.SubElement(case, "failure", message=failure, type="wrong answer").text = f"{text}\n{failure}"
+                ET.SubElement(case, "failure", message=_x(failure), type="wrong answer").text = _x(f"{text}\n{failure}")
     ET.indent(root)
     return '<?xml version="1.0" encoding="utf-8"?>\n' + ET.tostring(root, encoding="unicode") + "\n"
 

@@ -61,7 +61,7 @@ def _source(model, server, openai, chat_template, lora, grammar, levels, dtype, 
             raise ConfigError("--server judges the model as that server serves it: --model, --lora, --grammar, "
                               "--levels and --chat-template are the server's settings, not eval's")
         source = ServerSource(server, api_key=os.environ.get("ECQA_API_KEY") or None)
-        return source, f"ecqa serve at {server} ({source.engine})", "", Path("eval") / source.name
+        return source, f"ecqa serve at {server} ({source.engine})", "", Path("eval") / _dir_name(source.name)
     if openai:
         from ecqa.eval.sources import OpenAIModel
 
@@ -75,7 +75,7 @@ def _source(model, server, openai, chat_template, lora, grammar, levels, dtype, 
                                         constraint="none" if grammar == "none" else constraint,
                                         api_key=os.environ.get("OPENAI_API_KEY") or None))
         suffix = "" if grammar == "none" else f".{grammar}"
-        return source, f"openai at {openai}, grammar {grammar} ({constraint})", suffix, Path("eval") / str(model)
+        return source, f"openai at {openai}, grammar {grammar} ({constraint})", suffix, Path("eval") / _dir_name(str(model))
     if model is None:
         raise ConfigError("say what to evaluate: --model (a directory or GGUF), --server URL or --openai URL")
     model = Path(model)
@@ -102,6 +102,11 @@ def _source(model, server, openai, chat_template, lora, grammar, levels, dtype, 
     return ChatSource(HFGenerator(model, dtype=dtype, batch_size=batch_size)), "transformers", "", model / "eval"
 
 
+def _dir_name(name: str) -> str:
+    """A served model's name as one directory name (llama.cpp's server names a model by its path)."""
+    return "".join(c if c.isalnum() or c in "-_.+@" else "_" for c in Path(name).name or name) or "model"
+
+
 def run_eval(model: str | Path | None, data, out: str | Path | None = None, batch_size: int = 32,
              limit: int | None = None, progress: bool = True, dtype: str = "float32",
              threads: int | None = None, lora: str | Path | None = None, grammar: str | None = None,
@@ -126,6 +131,8 @@ def run_eval(model: str | Path | None, data, out: str | Path | None = None, batc
     from ecqa.eval.gate import check_floors, gate
     from ecqa.eval.report import write_report
 
+    if floors is not None and limit:
+        raise ConfigError("--floors with --limit: a gate holds on the whole question set, not on its first rows")
     parse_rows, perc_rows, source_of_perception = load_rows(data, limit)
     if floors is not None:
         check_floors(floors, parse_rows, perc_rows, "--floors")

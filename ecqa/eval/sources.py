@@ -29,11 +29,6 @@ class SourceError(RuntimeError):
     """The model source failed: unreachable, wrong API key, or an answer the API does not promise."""
 
 
-def _chunks(items: list, size: int):
-    for start in range(0, len(items), size):
-        yield items[start:start + size]
-
-
 class ChatSource:
     """A model asked with our chat prompts: one conversation per question or pair."""
 
@@ -67,24 +62,39 @@ class ServerSource:
             raise SourceError(f"--server {url}: {e.message}") from None
         finally:
             probe.close()
-        if not models:
-            raise SourceError(f"--server {url}: /v1/models lists no model")
+        if not isinstance(models, list) or not models or not isinstance(models[0], dict) or \
+                not isinstance(models[0].get("id"), str):
+            raise SourceError(f"--server {url}: /v1/models does not list a model as ecqa serve does: {models!r:.200}")
         self.name = models[0]["id"]
         self.engine = models[0].get("engine", "ecqa serve")
         self.client = ECQAClient(url, api_key=api_key, timeout=timeout)
+        self.batch = SERVER_BATCH
 
     def parse(self, questions: list[str], progress=None) -> list[str]:
-        from ecqa.client import ClientError
+        from ecqa.client import ClientError, InvalidRequest
 
-        out = []
-        for chunk in _chunks(questions, SERVER_BATCH):
+        out: list[str] = []
+        while len(out) < len(questions):
+            chunk = questions[len(out):len(out) + self.batch]
             try:
                 items = self.client.parse_many(chunk)
-            except ClientError as e:
+            except InvalidRequest as e:
+                if "at most" in e.message and self.batch > 1:  # this server's max_batch is smaller
+                    self.batch = max(1, self.batch // 2)
+                    continue
                 raise SourceError(f"--server {self.url}: /v1/parse/batch: {e.message}") from None
-            # An unparseable answer is scored as what the model wrote (the server sends it back).
-            out += [item.to_text() if not isinstance(item, ClientError) else str((item.detail or {}).get("output", ""))
-                    for item in items]
+            except (ClientError, KeyError, TypeError) as e:
+                raise SourceError(f"--server {self.url}: /v1/parse/batch: {getattr(e, 'message', repr(e))}") from None
+            if len(items) != len(chunk):
+                raise SourceError(f"--server {self.url}: /v1/parse/batch answered {len(items)} results "
+                                  f"for {len(chunk)} questions")
+            for question, item in zip(chunk, items):
+                if not isinstance(item, ClientError):
+                    out.append(item.to_text())
+                elif item.code == "unparseable":  # scored as what the model wrote (the server sends it back)
+                    out.append(str((item.detail or {}).get("output", "")))
+                else:  # the question's fault, not the model's (too long for the context)
+                    raise SourceError(f"--server {self.url}: the server refused {question[:60]!r}: {item.message}")
             if progress is not None:
                 progress.update(len(chunk))
         return out
@@ -124,11 +134,14 @@ class OpenAIModel:
         settings = ServeSettings(engine="openai", model=model, base_url=url, chat_template=chat_template,
                                  names=names, constraint=constraint, upstream_api_key=api_key,
                                  deadline_s=timeout, perception_cache=0)
-        settings.validate()
+        try:
+            settings.validate()
+        except ValueError as e:
+            raise SourceError(f"--openai {url}: {e}") from None
         headers = {"Authorization": f"Bearer {api_key}"} if api_key else {}
         try:
             r = httpx.get(url.rstrip("/") + "/v1/models", headers=headers, timeout=10.0)
-        except httpx.HTTPError as e:
+        except (httpx.HTTPError, httpx.InvalidURL) as e:
             raise SourceError(f"--openai {url}: cannot reach it: {type(e).__name__}: {e}") from None
         if r.status_code != 200:
             raise SourceError(f"--openai {url}: /v1/models answered {r.status_code}: {r.text[:200]}")

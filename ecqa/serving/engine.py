@@ -162,10 +162,13 @@ class OpenAIEngine:
             raise UpstreamError(f"the upstream server failed: {type(e).__name__}") from None
         if r.status_code != 200:
             raise UpstreamError(f"the upstream server answered {r.status_code}")
-        out = r.json()
-        choice, usage = out["choices"][0], out.get("usage") or {}
-        text = choice["text"] if self.chat is not None else (choice.get("message") or {}).get("content") or ""
-        return Generation(text.strip(), choice.get("finish_reason") or "stop",
+        try:
+            out = r.json()
+            choice, usage = out["choices"][0], out.get("usage") or {}
+            text = choice["text"] if self.chat is not None else (choice.get("message") or {}).get("content") or ""
+        except (ValueError, KeyError, IndexError, TypeError, AttributeError):
+            raise UpstreamError(f"the upstream server's answer is not a completion: {r.text[:200]!r}") from None
+        return Generation(str(text).strip(), choice.get("finish_reason") or "stop",
                           usage.get("prompt_tokens", 0), usage.get("completion_tokens", 0), time.perf_counter() - t0)
 
     def close(self) -> None:

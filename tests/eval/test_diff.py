@@ -48,6 +48,9 @@ def test_the_cli_prints_json_and_exits_1_over_the_limit(tmp_path, capsys):
     assert main(["eval", "diff", str(old), str(new), "--max-regressed", "1"]) == 1
     assert main(["eval", "diff", str(new), str(old), "--max-regressed", "0"]) == 0  # only fixes
     assert main(["eval", "diff", str(old), str(tmp_path / "missing")]) == 2
+    half = _write(tmp_path, "half", report(wrong=set(), n=20))  # a candidate scored on half the questions
+    assert main(["eval", "diff", str(old), str(half), "--max-regressed", "0"]) == 1
+    assert main(["eval", "diff", str(old), str(half), "--max-regressed", "0", "--allow-missing"]) == 0
 
 
 def test_a_report_that_cannot_be_compared_is_an_error(tmp_path):

@@ -15,13 +15,21 @@ from ecqa.eval.gate import check_floors, format_gate, gate, load_floors, measure
     ("exact_match: yes\n", r"not a number in \[0, 1\]"),
     ("- exact_match\n", "a mapping of metric to floor"),
     ("", "a mapping of metric to floor"),
-    ("exact_match: [\n", "not YAML"),
+    ("exact_match: [\n", "not a floors file"),
+    ("exact_match: 0.1\nexact_match: 0.9\n", "not a floors file: .*duplicate key 'exact_match'"),
 ])
 def test_a_bad_floors_file_is_an_error(tmp_path, text, message):
     f = tmp_path / "floors.yaml"
     f.write_text(text)
     with pytest.raises(DataError, match=message):
         load_floors(f)
+
+
+def test_a_floors_file_gates_the_whole_question_set(tmp_path):
+    from ecqa.cli import main
+
+    (tmp_path / "f.yaml").write_text("exact_match: 0.5\n")
+    assert main(["eval", "--model", "unused", "--limit", "5", "--floors", str(tmp_path / "f.yaml"), "--quiet"]) == 2
 
 
 def test_floor_keys_are_checked_against_the_data():

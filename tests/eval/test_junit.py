@@ -25,3 +25,14 @@ def test_the_junit_file_counts_what_the_report_counts(tmp_path):
     failure = root.find(f".//testcase[@name='{parse['rows'][1]['id']}']/failure")
     assert failure.get("message") == f"invalid pattern: gold {parse['rows'][1]['gold']!r}, answer 'no pattern'"
     assert parse["rows"][1]["question"] in failure.text
+
+
+def test_text_xml_cannot_hold_is_replaced_not_written(tmp_path):
+    result = report(wrong={0})
+    result["parse"]["rows"][0]["predicted"] = "V3 \x01\x1b[31mred\x00 > A color"
+    result["parse"]["rows"][0]["question"] = "what's on the \x0ctable? \U0001f600"
+    result["parse"]["rows"][0]["id"] = "q\x02"
+    root = ET.parse(write_junit(result, tmp_path / "junit.xml")).getroot()  # parses: well-formed
+    failure = root.find(".//failure")
+    assert failure.text.startswith("what's on the \ufffdtable? \U0001f600")
+    assert root.find(".//testcase[@name='q\ufffd']") is not None

@@ -84,6 +84,41 @@ def test_a_bad_line_is_an_error_that_names_file_line_and_field(tmp_path, line, m
     assert main(["eval", "--model", "unused", "--data", str(bad), "--quiet"]) == 2  # before any model loads
 
 
+@pytest.mark.parametrize(("line", "message"), [
+    ('{"attribute": "colour", "perception": "far"}', r"bad.jsonl:2: field 'perception' is 'far'"),
+    ('{"attribute": "", "perception": "remote"}', r"bad.jsonl:2: field 'attribute' must be non-empty text"),
+    ('{"attribute": "colour", "perception": "remote", "id": [1]}', r"bad.jsonl:2: field 'id' has the wrong type"),
+    ('{"attribute": "colour", "perception": "remote", "split": 3}', r"bad.jsonl:2: field 'split' has the wrong type"),
+    ('{"attribute": "colour", "object": 4, "perception": "remote"}', r"bad.jsonl:2: field 'object' has the wrong type"),
+    ('{"attribute": "size", "object": "cup", "perception": "remote", "id": "p1"}', r"bad.jsonl:2: the same perception id as line 1"),
+])
+def test_a_bad_perception_line_is_an_error_too(tmp_path, line, message):
+    bad = tmp_path / "bad.jsonl"
+    bad.write_text('{"attribute": "size", "object": "cup", "perception": "remote", "id": "p1"}\n' + line + "\n")
+    with pytest.raises(DataError, match=message):
+        load_rows(bad)
+
+
+def test_text_that_is_not_utf8_is_an_error_and_a_bom_is_not(tmp_path):
+    row = '{"question": "Is the door open?", "pattern": "V3 door > A state"}\n'
+    (tmp_path / "bom.jsonl").write_bytes(b"\xef\xbb\xbf" + row.encode())
+    assert len(load_rows(tmp_path / "bom.jsonl")[0]) == 1
+    (tmp_path / "latin1.jsonl").write_bytes(row.encode() + '{"question": "caf\xe9?", "pattern": "V3 door > A state"}'
+                                            .encode("latin-1"))
+    with pytest.raises(DataError, match=r"latin1.jsonl:2: not UTF-8 text"):
+        load_rows(tmp_path / "latin1.jsonl")
+
+
+def test_a_file_with_both_kinds_of_perception_question_keeps_both(tmp_path):
+    f = tmp_path / "both.jsonl"
+    f.write_text(dumps_jsonl([
+        {"id": "q1", "question": "What colour is the sofa?", "pattern": "V3 sofa > A colour", "perception": "remote"},
+        {"id": "p1", "attribute": "texture", "object": "towel", "perception": "close"}]))
+    parse_rows, perc_rows, source = load_rows(f)
+    assert [r["id"] for r in parse_rows] == ["q1"]
+    assert sorted(r["id"] for r in perc_rows) == ["p1", "q1-perceive"] and "attribute targets" in source
+
+
 def test_repeated_ids_across_files_and_missing_inputs(tmp_path):
     a, b = tmp_path / "a.jsonl", tmp_path / "b.jsonl"
     for f in (a, b):
