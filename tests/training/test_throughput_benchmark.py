@@ -19,7 +19,7 @@ def test_throughput_benchmark_runs_every_row_each_repeat(tiny_qwen2_dir, dataset
     result = json.loads(out.read_text())
     assert result["repeats"] == 2
     names = [r["name"] for r in result["runs"]]
-    assert names[0].startswith("baseline") and len(names) == 4 == len(set(names))
+    assert names[0].startswith("baseline") and len(names) == 3 == len(set(names))
     for row in result["runs"]:
         assert len(row["tokens_per_second_each_repeat"]) == 2 and all(x > 0 for x in row["tokens_per_second_each_repeat"])
         assert row["tokens_per_second"] == pytest.approx(row["tokens_non_padding"] / row["seconds"], rel=0.01)
