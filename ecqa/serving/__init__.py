@@ -32,7 +32,6 @@ def add_serve_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentPar
 def serve_main(args: argparse.Namespace) -> int:
     """Load the settings, then run uvicorn until SIGINT/SIGTERM (requests in flight finish)."""
     import logging
-    from pathlib import Path
 
     import uvicorn
 
@@ -45,8 +44,9 @@ def serve_main(args: argparse.Namespace) -> int:
     except ConfigError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
-    if settings.engine == "llama-cpp" and not Path(settings.model).is_file():
-        print(f"error: {settings.model}: no such GGUF file", file=sys.stderr)
+    problem = _startup_problem(settings)
+    if problem:  # an expected failure is one line, before anything starts (not a lifespan traceback)
+        print(f"error: {problem}", file=sys.stderr)
         return 2
     logging.basicConfig(level=args.log_level.upper(), format="%(asctime)s %(levelname)s %(name)s: %(message)s")
     app = create_app(settings)
@@ -68,6 +68,29 @@ def serve_main(args: argparse.Namespace) -> int:
         print(f"error: {e}", file=sys.stderr)
         return 2
     return 0 if server.started else 1
+
+
+def _startup_problem(settings) -> str | None:
+    """What would make the server fail to start, found before it starts: a model file that is
+    missing or not a GGUF, or a port another process holds."""
+    import socket
+    from pathlib import Path
+
+    files = [("model", settings.model)] if settings.engine == "llama-cpp" else []
+    files += [("lora", settings.lora)] if settings.lora else []
+    for what, name in files:
+        path = Path(name)
+        if not path.is_file():
+            return f"{path}: no such GGUF file ({what})"
+        with open(path, "rb") as f:
+            if f.read(4) != b"GGUF":
+                return f"{path}: not a GGUF file (it does not start with 'GGUF'); `ecqa export` writes one"
+    with socket.socket(socket.AF_INET6 if ":" in settings.host else socket.AF_INET) as s:
+        try:
+            s.bind((settings.host, settings.port))
+        except OSError as e:
+            return f"cannot listen on {settings.host}:{settings.port}: {e.strerror} (another server there? --port)"
+    return None
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -7,6 +7,7 @@ import json
 import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
 
 import httpx
 import pytest
@@ -187,3 +188,17 @@ def test_a_missing_model_fails_fast(tmp_path):
     assert s.proc.wait(30) == 2
     assert "no such GGUF file" in s.output()
     s.terminate()
+
+
+def test_a_file_that_is_not_a_gguf_and_a_port_in_use_are_one_error_line(tmp_path, server):
+    (tmp_path / "notes.gguf").write_text("not a model")
+    s = Server(tmp_path / "notes.gguf")
+    assert s.proc.wait(30) == 2
+    assert s.output().strip().splitlines() == [f"error: {tmp_path / 'notes.gguf'}: not a GGUF file (it does not "
+                                               "start with 'GGUF'); `ecqa export` writes one"]
+    s.terminate()
+    held = Server(Path(server.proc.args[server.proc.args.index("--model") + 1]), "--port", str(server.port))
+    assert held.proc.wait(30) == 2
+    out = held.output().strip().splitlines()
+    assert len(out) == 1 and out[0].startswith(f"error: cannot listen on 127.0.0.1:{server.port}"), out
+    held.terminate()
