@@ -3,10 +3,11 @@
     ecqa demo --config configs/demo/smollm2-135m-cpu.yaml [--force]
 
 Stages, each a call to the function behind its own ``ecqa`` command, in this order: prepare the
-base model, generate the dataset, LoRA-train, merge, evaluate the merged model on the
-regression set, export GGUF and quantize, evaluate each GGUF on the regression set (the served
-one as it is served: under the grammar over each question's words), serve the ``serve_quant`` file on
-loopback, plan answers for a few questions of a sample home through the server,
+base model, generate the dataset, LoRA-train, merge, export GGUF and quantize, evaluate the
+served GGUF as it is served (under the grammar over each question's words, lexicon levels) on
+the generated and the human-written questions and each other GGUF alone on the human-written
+ones, serve the ``serve_quant`` file on loopback, plan answers for a few questions of a sample
+home through the server,
 then print one summary table and stop the server. A stage whose output is already there is
 skipped, so a second run takes seconds; ``--force`` redoes every stage. What each stage took
 goes to ``OUT/demo.json`` next to its outputs.
@@ -35,6 +36,9 @@ class DemoConfig:
     train_config: Path = Path("configs/train/smollm2-135m-lora-cpu.yaml")
     train_overrides: list[str] = field(default_factory=list)  # output_dir and data.dir are set by the demo
     regression: list[Path] = field(default_factory=lambda: [Path(p) for p in DEFAULT_DATA])  # generated + human
+    # the other quantizations are scored on the questions people wrote only: what fewer bits cost
+    # where it matters, in a minute and a half instead of five (`ecqa eval` scores them on all)
+    quant_data: list[Path] = field(default_factory=lambda: [Path(DEFAULT_DATA[1])])
     eval_limit: int | None = None                              # only the first N regression questions (CI)
     outtype: str = "f16"                                       # the converter's type, the quantizer's input
     quants: list[str] = field(default_factory=lambda: ["Q8_0", "Q4_K_M"])
@@ -128,11 +132,11 @@ def _merge(cfg: DemoConfig, p: Paths, force: bool) -> dict:
     return {"path": str(merge(p.run, out=p.merged, force=force))}
 
 
-def _eval(model: Path, out: Path, cfg: DemoConfig, grammar: str = "none", levels: str = "model") -> dict:
+def _eval(model: Path, out: Path, cfg: DemoConfig, data: list[Path], grammar: str = "none",
+          levels: str = "model") -> dict:
     from ecqa.eval.run import run_eval
 
-    result = run_eval(model, cfg.regression, out=out, limit=cfg.eval_limit, threads=cfg.threads, grammar=grammar,
-                      levels=levels)
+    result = run_eval(model, data, out=out, limit=cfg.eval_limit, threads=cfg.threads, grammar=grammar, levels=levels)
     return _scores(result)
 
 
@@ -279,13 +283,14 @@ def run_demo(cfg: DemoConfig, force: bool = False, log: Callable[[str], None] = 
         ("data", lambda: (cfg.data_dir / "manifest.json").exists(), lambda f: _data(cfg, p, f)),
         ("train", lambda: (p.run / "adapter" / "adapter_config.json").exists(), lambda f: _train(cfg, p, f)),
         ("merge", lambda: (p.merged / "merge.json").exists(), lambda f: _merge(cfg, p, f)),
-        ("eval hf", lambda: _evaluated(p.eval("hf")), lambda f: _eval(p.merged, p.eval("hf"), cfg)),
         ("export", lambda: _exported(cfg, p), lambda f: _export(cfg, p, f)),
-        # each GGUF alone (how much the quantization costs), but the served one as it is served:
-        # under the grammar over each question's own words, known names at the lexicon's level
-        # (one evaluation each keeps the demo short)
+        # the served file as it is served (under the grammar over each question's own words, known
+        # names at the lexicon's level) on every question; each other file alone (how much the
+        # quantization costs) on the human-written ones. The merged HF model is not scored here:
+        # `python -m ecqa.export.fidelity` compares it with its GGUFs.
         *[(f"eval {p.report(cfg, q)}", (lambda q=q: _evaluated(p.eval(p.report(cfg, q)))),
            (lambda f, q=q: _eval(p.gguf(q), p.eval(p.report(cfg, q)), cfg,
+                                 cfg.regression if q == cfg.serve_quant else cfg.quant_data,
                                  grammar="question" if q == cfg.serve_quant else "none",
                                  levels="lexicon" if q == cfg.serve_quant else "model")))
           for q in cfg.quants],
@@ -322,7 +327,7 @@ def run_demo(cfg: DemoConfig, force: bool = False, log: Callable[[str], None] = 
 def summary(cfg: DemoConfig, p: Paths, record: dict) -> dict:
     """Accuracy per stage (from the reports on disk, so skipped stages count too) and sizes."""
     rows = {}
-    for name in ["hf", *(p.report(cfg, q) for q in cfg.quants)]:
+    for name in [p.report(cfg, q) for q in cfg.quants]:
         path = p.eval(name) / "eval.json"
         if path.exists():
             rows[name] = _scores(json.loads(path.read_text()))
@@ -341,8 +346,8 @@ def format_summary(record: dict) -> str:
     s = record["summary"]
     # Human-written questions first: they say how the model parses speech; the generated test
     # split says how well it learned the generator.
-    lines = ["", "| model | human dev | human test | generated test | all | valid | target | perception "
-             "| size (MiB) | eval (s) |", "|---|---|---|---|---|---|---|---|---|---|"]
+    lines = ["", "| model | human dev | human test | generated test | all scored | questions | valid | target "
+             "| perception | size (MiB) | eval (s) |", "|---|---|---|---|---|---|---|---|---|---|---|"]
 
     def pct(x):
         return f"{x:.1%}" if x is not None else "-"
@@ -351,7 +356,7 @@ def format_summary(record: dict) -> str:
         size = s["size_mib"].get(name.removesuffix("+grammar"), "")
         split = r.get("by_split", {})
         lines.append(f"| {name} | {pct(split.get('human_dev'))} | {pct(split.get('human_test'))} | "
-                     f"{pct(split.get('test'))} | {pct(r['exact_match'])} | {pct(r['valid'])} | "
+                     f"{pct(split.get('test'))} | {pct(r['exact_match'])} | {r['questions']} | {pct(r['valid'])} | "
                      f"{pct(r['target_accuracy'])} | {pct(r['perception'])} | {size} | {r['seconds']} |")
     if s.get("answer_accuracy") is not None:
         lines.append(f"\nplanner through the {s['served']} server: {s['answer_accuracy']:.0%} of "

@@ -16,8 +16,8 @@ def test_demo_runs_every_stage_then_skips_them(tiny_qwen2_dir, tmp_path):
     lines: list[str] = []
     record = run_demo(cfg, log=lines.append)
     stages = record["stages"]
-    assert list(stages) == ["prepare", "data", "train", "merge", "eval hf", "export", "eval Q8_0",
-                            "eval Q4_K_M+grammar", "serve + plan"]
+    assert list(stages) == ["prepare", "data", "train", "merge", "export", "eval Q8_0", "eval Q4_K_M+grammar",
+                            "serve + plan"]
     assert all(not s["skipped"] and s["seconds"] >= 0 for name, s in stages.items() if name != "prepare")
     # the server answered every sample question: a random model's pattern sends the robot astray,
     # or is cut off at max_tokens (ModelError), but the server is up and every question answered
@@ -28,11 +28,11 @@ def test_demo_runs_every_stage_then_skips_them(tiny_qwen2_dir, tmp_path):
     assert plan["parse_ms_p50"] > 0 and any(line.startswith("question: ") for line in lines)
     out = tmp_path / "demo"
     for path in ["run/adapter/adapter_config.json", "merged/merge.json", "export/manifest.json",
-                 "export/ecqa-Q8_0.gguf", "export/ecqa-Q4_K_M.gguf", "eval/hf/eval.json", "eval/hf/eval.md",
+                 "export/ecqa-Q8_0.gguf", "export/ecqa-Q4_K_M.gguf", "eval/Q8_0/eval.json", "eval/Q8_0/eval.md",
                  "eval/Q4_K_M+grammar/family_accuracy.png", "demo.json"]:
         assert (out / path).is_file(), path
     acc = record["summary"]["accuracy"]
-    assert set(acc) == {"hf", "Q8_0", "Q4_K_M+grammar"} and all(r["questions"] == 24 for r in acc.values())
+    assert set(acc) == {"Q8_0", "Q4_K_M+grammar"} and all(r["questions"] == 24 for r in acc.values())
     served = json.loads((out / "eval/Q4_K_M+grammar/eval.json").read_text())
     assert served["meta"]["engine"] == "llama.cpp, grammar question, levels lexicon"
     assert set(served["predictions"]["perception"].values()) <= {"remote", "close"}  # the grammar held

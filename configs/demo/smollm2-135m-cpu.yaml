@@ -7,7 +7,8 @@ base_model: smollm2-135m
 data_config: configs/data/ecqa.yaml
 data_dir: data/ecqa
 train_config: configs/train/smollm2-135m-lora-cpu.yaml
-regression: [data/eval/regression.jsonl, data/eval/human.jsonl]   # generated + human-written questions
+regression: [data/eval/regression.jsonl, data/eval/human.jsonl]   # the served file: generated + human-written questions
+quant_data: [data/eval/human.jsonl]   # the other files: what fewer bits cost on the questions people wrote
 outtype: f16              # the quantizer's input; also what the fidelity gate compares against
 quants: [Q8_0, Q4_K_M]    # the Jetson Orin profile (configs/export/orin.yaml)
 # Q8_0 is served: SmolLM2's Q4_K_M loses 5.5 points as served (85.9 vs 91.4%) and on the AVX2 host it

@@ -11,6 +11,7 @@ train_config: configs/train/tiny-qwen2-cpu.yaml
 train_overrides: [train.max_steps=20, train.save_steps=1000, data.parse_examples=300, data.perceive_examples=20,
                   train.threads=1]
 regression: [data/eval/regression.jsonl]
+quant_data: [data/eval/regression.jsonl]
 eval_limit: 24
 outtype: f32
 quants: [Q8_0, Q4_K_M]

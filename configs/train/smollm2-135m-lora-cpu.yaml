@@ -1,4 +1,4 @@
-# SmolLM2-135M-Instruct + LoRA on 2 CPU cores: the embedded default (about 14 minutes here, idle).
+# SmolLM2-135M-Instruct + LoRA on 2 CPU cores: the embedded default (20-40 minutes by host).
 #   ecqa model prepare smollm2-135m
 #   ecqa data generate --config configs/data/ecqa.yaml --out data/ecqa
 #   ecqa train --config configs/train/smollm2-135m-lora-cpu.yaml
@@ -9,11 +9,12 @@ model:
 
 data:
   dir: data/ecqa
-  # The 15-minute budget: measured 269 non-padding tokens/s on this idle 2-core machine, so about
-  # 240k tokens; a parse example is about 50 tokens, a perception pair about 37. These give 220k
-  # (294 steps of 16), leaving a margin. 4400 + 700 + 900 (278k tokens) took 17.3 minutes and
-  # reached 88.7% exact match on the regression set.
-  parse_examples: 3600    # of 24,000: a 135M model that already reads English learns the patterns from a few thousand
+  # 5,400 questions (1.5x the 3,600 of before), 2026-12-18 on the AMD host, served Q8_0 (grammar
+  # and lexicon levels): human_dev 77.8% (72.2 and 73.3% for two trainings of 3,600), human_test
+  # 72.1% (66.3, 71.2), generated test 96.1% (92.9, 91.7), at 316k non-padding tokens instead of
+  # 224k (+41% training time). `make demo` pays for it with shorter evaluations (ecqa/demo.py).
+  # A parse example is about 50 tokens, a perception pair about 37.
+  parse_examples: 5400    # of 24,000: still rising at 5,400 on the human-written questions
   perceive_examples: 500  # perception table pairs: every attribute (80 of them) about equally often
   perceive_from_questions: 600  # pairs from the questions' attribute targets: as often as people ask
   val_parse_examples: 200
