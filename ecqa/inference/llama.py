@@ -50,6 +50,18 @@ _USER_SLOT = "\x00ecqa-user-text\x00"  # stands for the user's text while the te
 CONTEXT_MARGIN = 8  # tokens the answer needs at least after the prompt
 
 
+def check_gguf(path: str | Path, what: str = "model") -> Path:
+    """``path`` if it is a GGUF file; else a FileNotFoundError that says what it is instead
+    (llama.cpp's own error for a file it cannot read is a bare "Failed to load model")."""
+    path = Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(f"{path}: no such GGUF file ({what})")
+    with open(path, "rb") as f:
+        if f.read(4) != b"GGUF":
+            raise FileNotFoundError(f"{path}: not a GGUF file (it does not start with 'GGUF'); `ecqa export` writes one")
+    return path
+
+
 GRAMMARS = ("none", "free", "question")  # the model alone; the pattern grammar; over the question's words
 LEVELS = ("model", "lexicon")
 
@@ -69,11 +81,9 @@ class LlamaModel:
             raise ValueError(f"grammar: {grammar!r}; one of {', '.join(GRAMMARS)}")
         if levels not in LEVELS:
             raise ValueError(f"levels: {levels!r}; one of {', '.join(LEVELS)}")
-        path = Path(path)
-        if not path.is_file():
-            raise FileNotFoundError(f"{path}: no such GGUF file")
-        if lora is not None and not Path(lora).is_file():
-            raise FileNotFoundError(f"{lora}: no such GGUF LoRA file")
+        path = check_gguf(path)
+        if lora is not None:
+            check_gguf(lora, "LoRA adapter")
         self.name = str(path) if lora is None else f"{path}+{lora}"
         self.path, self.n_ctx, self.max_tokens, self.grammar, self.levels = path, n_ctx, max_tokens, grammar, levels
         # Default half the cores, for the prompt too (llama-cpp-python would take all of them

@@ -74,17 +74,16 @@ def _startup_problem(settings) -> str | None:
     """What would make the server fail to start, found before it starts: a model file that is
     missing or not a GGUF, or a port another process holds."""
     import socket
-    from pathlib import Path
+
+    from ecqa.inference.llama import check_gguf
 
     files = [("model", settings.model)] if settings.engine == "llama-cpp" else []
-    files += [("lora", settings.lora)] if settings.lora else []
+    files += [("LoRA adapter", settings.lora)] if settings.lora else []
     for what, name in files:
-        path = Path(name)
-        if not path.is_file():
-            return f"{path}: no such GGUF file ({what})"
-        with open(path, "rb") as f:
-            if f.read(4) != b"GGUF":
-                return f"{path}: not a GGUF file (it does not start with 'GGUF'); `ecqa export` writes one"
+        try:
+            check_gguf(name, what)
+        except FileNotFoundError as e:
+            return str(e)
     with socket.socket(socket.AF_INET6 if ":" in settings.host else socket.AF_INET) as s:
         try:
             s.bind((settings.host, settings.port))

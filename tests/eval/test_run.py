@@ -56,3 +56,12 @@ def test_the_grammar_benchmark_compares_four_decodings(tiny_chat_gguf, tmp_path)
     assert none["fixed"] == none["broken"] == 0  # the baseline against itself
     assert all(set(r["by_split"]) == {"test"} for r in result["rows"].values())
     assert "| question |" in format_table(result)
+
+
+def test_a_file_that_is_not_a_gguf_is_one_error_line(tmp_path, capsys):
+    from ecqa.cli import main
+
+    (tmp_path / "notes.gguf").write_text("not a model")
+    assert main(["eval", "--model", str(tmp_path / "notes.gguf"), "--data", str(REGRESSION), "--quiet"]) == 2
+    assert capsys.readouterr().err.strip() == f"error: {tmp_path / 'notes.gguf'}: not a GGUF file (it does not " \
+        "start with 'GGUF'); `ecqa export` writes one"

@@ -79,7 +79,7 @@ def test_a_lora_adapter_is_applied(engine, tiny_chat_gguf, tmp_path):
         assert parse(parse_question(adapted, "What color is the cup?", time.monotonic() + 30).pattern.to_text())
     finally:
         adapted.close()
-    with pytest.raises(FileNotFoundError, match="no such GGUF LoRA file"):
+    with pytest.raises(FileNotFoundError, match=r"no such GGUF file \(LoRA adapter\)"):
         _engine(tiny_chat_gguf, f"lora={tmp_path / 'gone.gguf'}")
 
 
