@@ -10,10 +10,10 @@ the user's text without, so a question that contains "<|im_end|>" cannot close i
 ordinary questions the ids are exactly those of ``apply_chat_template``). Decoding is
 ``ecqa.decoding.greedy_decode``: greedy, stopping at an end-of-generation token, one KV slot per
 task so each task's instruction stays cached, speculative lookup drafts where this host's passes
-make them pay (the output is the greedy output). ``grammar``: the pattern grammar (PATTERNS.md)
-with names, qualifiers and relations from the question (``names: question``) or free;
-``levels: lexicon``: a node whose name the lexicon knows at another level is redone from that
-level (``ecqa.decoding.relevel``).
+make them pay (the output is the greedy output). ``grammar``: "question" (the pattern grammar of
+PATTERNS.md with names, qualifiers and relations from the question: served), "free" (the grammar
+alone) or "none" (the model alone); ``levels``: "lexicon" (a node whose name the lexicon knows
+at another level is redone from that level, ``ecqa.decoding.relevel``: served) or "model".
 """
 
 from __future__ import annotations
