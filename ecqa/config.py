@@ -149,6 +149,14 @@ def to_dict(obj: Any) -> Any:
     return obj
 
 
+def yaml_problem(e: yaml.YAMLError) -> str:
+    """A YAML error on one line: where (line, column) and what, not PyYAML's multi-line rendering."""
+    mark, problem = getattr(e, "problem_mark", None), getattr(e, "problem", None)
+    if mark is None or not problem:
+        return " ".join(str(e).split())
+    return f"line {mark.line + 1}, column {mark.column + 1}: {problem}"
+
+
 def _apply_override(data: dict, override: str) -> None:
     if "=" not in override:
         raise ConfigError(f"override {override!r}: expected key=value (e.g. seed=3)")
@@ -159,7 +167,11 @@ def _apply_override(data: dict, override: str) -> None:
         node = node.setdefault(part, {})
         if not isinstance(node, dict):
             raise ConfigError(f"override {override!r}: {part} is not a section")
-    node[parts[-1]] = yaml.safe_load(raw)  # "3" -> 3, "[a, b]" -> list, "true" -> True
+    try:
+        node[parts[-1]] = yaml.safe_load(raw)  # "3" -> 3, "[a, b]" -> list, "true" -> True
+    except yaml.YAMLError as e:
+        raise ConfigError(f"override {override!r}: the value is not valid YAML: {yaml_problem(e)} "
+                          "(quote it, or write a list as [a, b])") from None
 
 
 def load_config(cls: type[T], path: str | Path | None = None, overrides: typing.Sequence[str] = ()) -> T:
@@ -173,8 +185,12 @@ def load_config(cls: type[T], path: str | Path | None = None, overrides: typing.
                 data = yaml.load(f, Loader=StrictLoader) or {}  # noqa: S506 - a SafeLoader
         except FileNotFoundError:
             raise ConfigError(f"{path}: no such config file") from None
+        except IsADirectoryError:
+            raise ConfigError(f"{path}: a directory, not a YAML config file") from None
+        except UnicodeDecodeError as e:
+            raise ConfigError(f"{path}: not UTF-8 text ({e.reason} at byte {e.start}); a config is a YAML file") from None
         except yaml.YAMLError as e:
-            raise ConfigError(f"{path}: not valid YAML: {e}") from None
+            raise ConfigError(f"{path}: not valid YAML: {yaml_problem(e)}") from None
         if not isinstance(data, dict):
             raise ConfigError(f"{path}: expected a mapping at the top level")
     for override in overrides:

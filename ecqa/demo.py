@@ -21,7 +21,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from ecqa.config import load_config
+from ecqa.config import ConfigError, load_config
 from ecqa.eval import DEFAULT_DATA
 from ecqa.io import atomic_write_text, read_jsonl
 
@@ -273,10 +273,30 @@ def _ready(client) -> bool:
 # The driver
 
 
+def _check_inputs(cfg: DemoConfig, p: Paths) -> None:
+    """The configs and files the later stages read, read now: a typo in the serve config is an
+    error before the hour of training, not after it."""
+    from ecqa.datagen.generate import load_data_config
+    from ecqa.serving.settings import load_settings
+    from ecqa.training.models import REGISTRY, PrepareError
+
+    if cfg.base_model not in REGISTRY:
+        raise PrepareError(f"base_model {cfg.base_model!r}: not a base model; known: {', '.join(REGISTRY)}")
+    load_data_config(cfg.data_config, cfg.data_overrides)
+    _train_config(cfg, p)
+    load_settings(cfg.serve_config, [f"n_threads={cfg.threads}"], model=str(p.gguf(cfg.serve_quant)))
+    for path in (*cfg.regression, *cfg.quant_data):
+        if not Path(path).is_file():
+            raise FileNotFoundError(f"{path}: no such question file (regression / quant_data)")
+    if cfg.out.exists() and not cfg.out.is_dir():
+        raise ConfigError(f"out: {cfg.out} is a file, not a directory")
+
+
 def run_demo(cfg: DemoConfig, force: bool = False, log: Callable[[str], None] = print) -> dict:
     """Run every stage (skipping those already done unless ``force``); return the summary."""
     cfg.validate()
     p = Paths(cfg.out)
+    _check_inputs(cfg, p)
     cfg.out.mkdir(parents=True, exist_ok=True)
     stages: list[tuple[str, Callable[[], bool], Callable[[bool], dict]]] = [
         ("prepare", lambda: _prepared(cfg, p), lambda f: _prepare(cfg, p)),

@@ -8,7 +8,7 @@ import json
 import os
 import shutil
 import tempfile
-from collections.abc import Iterable, Iterator
+from collections.abc import Iterable, Iterator, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -69,16 +69,33 @@ def dumps_jsonl(rows: Iterable[dict[str, Any]]) -> str:
     return "".join(json.dumps(r, ensure_ascii=True, separators=(", ", ": ")) + "\n" for r in rows)
 
 
-def read_jsonl(path: str | Path) -> list[dict[str, Any]]:
+def read_jsonl(path: str | Path, required: Sequence[str] = ()) -> list[dict[str, Any]]:
+    """The rows of a JSONL file (blank lines skipped). A line that is not JSON, or with
+    ``required`` not an object with those fields, is a DataError that names the file and the line."""
+    from ecqa.eval.data import DataError  # here, not above: ecqa.io stays light to import
+
     rows = []
-    with open(path, encoding="utf-8") as f:
-        for lineno, line in enumerate(f, 1):
-            if not line.strip():
-                continue
-            try:
-                rows.append(json.loads(line))
-            except json.JSONDecodeError as e:
-                raise ValueError(f"{path}:{lineno}: not a JSON line: {e}") from None
+    try:
+        with open(path, encoding="utf-8") as f:
+            for lineno, line in enumerate(f, 1):
+                if not line.strip():
+                    continue
+                try:
+                    row = json.loads(line)
+                except json.JSONDecodeError as e:
+                    raise DataError(f"{path}:{lineno}: not a JSON line: {e}") from None
+                if required:
+                    if not isinstance(row, dict):
+                        raise DataError(f"{path}:{lineno}: not a JSON object")
+                    missing = [k for k in required if k not in row]
+                    if missing:
+                        raise DataError(f"{path}:{lineno}: no {missing[0]!r} field (a row here needs "
+                                        f"{', '.join(map(repr, required))})")
+                rows.append(row)
+    except IsADirectoryError:
+        raise DataError(f"{path}: a directory, not a JSONL file") from None
+    except UnicodeDecodeError as e:
+        raise DataError(f"{path}: not UTF-8 text ({e.reason} at byte {e.start})") from None
     return rows
 
 

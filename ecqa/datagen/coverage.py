@@ -15,9 +15,10 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
+from ecqa.eval.data import DataError
 from ecqa.io import read_jsonl
 from ecqa.lexicon import load_lexicon
-from ecqa.pattern import Attribute, Pattern, Query, parse
+from ecqa.pattern import Attribute, Pattern, PatternError, Query, parse
 
 MIN_PHRASINGS = 5
 
@@ -141,8 +142,17 @@ def _constructions() -> list[tuple[str, str, Callable[[Row], bool]]]:
 def coverage(data_dir: str | Path, splits: tuple[str, ...] = ("train",)) -> list[dict]:
     """One entry per construction: its rule, the families and phrasings (templates) that produce
     it, and how many questions of ``splits`` show it."""
-    rows = [Row(r["question"].lower(), parse(r["pattern"]), r["template"])
-            for s in splits for r in read_jsonl(Path(data_dir) / f"{s}.jsonl")]
+    rows = []
+    for s in splits:
+        path = Path(data_dir) / f"{s}.jsonl"
+        if not path.exists():
+            raise FileNotFoundError(f"{path}: no such split; is {data_dir} an `ecqa data generate` output?")
+        for r in read_jsonl(path, required=("question", "pattern", "template")):
+            try:
+                rows.append(Row(r["question"].lower(), parse(r["pattern"]), r["template"]))
+            except (PatternError, AttributeError) as e:
+                raise DataError(f"{path}: row {r.get('id', r['question'])!r}: not a question and a valid pattern: "
+                                f"{' '.join(str(e).split())}") from None
     out = []
     for name, rule, test in _constructions():
         hits = [r for r in rows if test(r)]

@@ -31,7 +31,15 @@ import yaml
 from ecqa.config import load_config, to_dict
 from ecqa.datagen.homes import Home, HomeBuilder
 from ecqa.datagen.questions import FAMILIES, NoiseRates, Writer, add_noise, respell
-from ecqa.io import atomic_dir, atomic_write_text, check_output_dir, dumps_jsonl, read_jsonl, sha256_file
+from ecqa.io import (
+    OutputExistsError,
+    atomic_dir,
+    atomic_write_text,
+    check_output_dir,
+    dumps_jsonl,
+    read_jsonl,
+    sha256_file,
+)
 from ecqa.lexicon import load_lexicon
 from ecqa.pattern import parse
 
@@ -314,6 +322,8 @@ def make_regression_set(data_dir: str | Path, out: str | Path, per_family: int =
     function of the dataset).
     """
     data_dir = Path(data_dir)
+    if Path(out).is_dir():
+        raise OutputExistsError(f"{out} is a directory; --out takes the file to write (data/eval/regression.jsonl)")
     rows = []
     for split, n in (("test", per_family), ("test_unseen_phrasing", per_family_heldout),
                      ("test_unseen_vocab", per_family_heldout)):
@@ -327,7 +337,10 @@ def make_regression_set(data_dir: str | Path, out: str | Path, per_family: int =
 
 
 def _read(path: Path) -> list[dict]:
-    return read_jsonl(path)
+    """A split of a generated dataset: a missing one says how to make it, a bad line names itself."""
+    if not path.exists():
+        raise FileNotFoundError(f"{path}: no such split; is {path.parent} an `ecqa data generate` output?")
+    return read_jsonl(path, required=("question", "pattern", "family"))
 
 
 def stats(data_dir: str | Path, tokenizer: str | Path | None = None) -> dict:
@@ -344,10 +357,17 @@ def stats(data_dir: str | Path, tokenizer: str | Path | None = None) -> dict:
             table[split] = Counter(r["family"] for r in rows_by_split[split])
     result: dict = {"counts": {s: dict(sorted(c.items())) for s, c in table.items()},
                     "totals": {s: sum(c.values()) for s, c in table.items()}}
-    if tokenizer is not None and Path(tokenizer).exists():
+    if tokenizer is not None:
         from transformers import AutoTokenizer
 
-        tok = AutoTokenizer.from_pretrained(str(tokenizer))
+        if not Path(tokenizer).is_dir():
+            raise FileNotFoundError(f"{tokenizer}: no such tokenizer directory (--tokenizer takes a Hugging Face "
+                                    "tokenizer directory, e.g. checkpoints/base/qwen2-tokenizer)")
+        try:
+            tok = AutoTokenizer.from_pretrained(str(tokenizer))
+        except (OSError, ValueError) as e:  # transformers' message runs over lines; the file is what matters
+            raise FileNotFoundError(f"{tokenizer}: not a Hugging Face tokenizer directory (transformers cannot "
+                                    f"load it: {type(e).__name__}); pass --tokenizer checkpoints/base/qwen2-tokenizer") from None
         lengths = {}
         for split, rows in rows_by_split.items():
             ql = [len(tok(r["question"])["input_ids"]) for r in rows]

@@ -36,6 +36,10 @@ def load_report(path: str | Path) -> dict[str, Any]:
         if isinstance(report.get(task), dict) and "rows" not in report[task]:
             raise DataError(f"{file}: its {task} section has no per-question rows (written before ecqa eval "
                             "kept them): evaluate the model again")
+        rows = report[task].get("rows") if isinstance(report.get(task), dict) else []
+        if not isinstance(rows, list) or not all(isinstance(r, dict) and "id" in r for r in rows):
+            raise DataError(f"{file}: its {task} rows are not a list of per-question objects with an 'id'; "
+                            "not an `ecqa eval` report")
     report["_file"] = str(file)
     return report
 

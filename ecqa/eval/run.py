@@ -133,6 +133,11 @@ def run_eval(model: str | Path | None, data, out: str | Path | None = None, batc
 
     if floors is not None and limit:
         raise ConfigError("--floors with --limit: a gate holds on the whole question set, not on its first rows")
+    # where the results go, checked before the model answers: a wrong path must not cost the run
+    for flag, path, is_dir in (("--out", out, True), ("--junit", junit, False)):
+        if path is not None and Path(path).exists() and Path(path).is_dir() != is_dir:
+            raise ConfigError(f"{flag} {path}: a {'file' if is_dir else 'directory'}, but {flag} takes a "
+                              f"{'directory' if is_dir else 'file path (e.g. eval.xml)'}")
     parse_rows, perc_rows, source_of_perception = load_rows(data, limit)
     if floors is not None:
         check_floors(floors, parse_rows, perc_rows, "--floors")

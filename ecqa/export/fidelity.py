@@ -113,12 +113,12 @@ def _exported(model: str | Path, out: Path, types: list[str], progress: bool) ->
 def _base_and_adapter(run: Path, out: Path, types: list[str], progress: bool) -> dict[str, tuple[Path, Path]]:
     """Export the run's base model at ``types`` and its adapter (f16 GGUF LoRA) into ``out``."""
     from ecqa.export.lora import export_lora
-    from ecqa.training.merge import adapter_dir_of
+    from ecqa.training.merge import adapter_base, adapter_dir_of
 
     adapter = adapter_dir_of(run)
     if adapter is None:
         raise FileNotFoundError(f"{run}: not a run or adapter directory (no adapter_config.json)")
-    base = json.loads((adapter / "adapter_config.json").read_text())["base_model_name_or_path"]
+    base = adapter_base(adapter)
     lora = export_lora(adapter, out / "lora", "f16", progress=progress)
     (lora_file,) = [out / "lora" / n for n, rec in lora["files"].items() if rec["kind"] == "lora"]
     by_type = _exported(base, out / "base", types, progress)

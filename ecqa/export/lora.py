@@ -13,7 +13,6 @@ base weight's rows (Llama's q/k rope reordering), and any per-module scale that 
 
 from __future__ import annotations
 
-import json
 import math
 import re
 import time
@@ -57,11 +56,9 @@ UNSUPPORTED = {
 
 
 def read_adapter(adapter: Path) -> tuple[dict, dict[str, np.ndarray]]:
-    import torch
-    from safetensors import SafetensorError
-    from safetensors.torch import load_file
+    from ecqa.training.merge import read_adapter_config
 
-    cfg = json.loads((adapter / "adapter_config.json").read_text())
+    cfg = read_adapter_config(adapter)
     if cfg.get("peft_type") != "LORA":
         raise ExportError(f"{adapter}: peft_type {cfg.get('peft_type')!r}; only LORA adapters can be exported")
     for key, what in UNSUPPORTED.items():
@@ -72,6 +69,10 @@ def read_adapter(adapter: Path) -> tuple[dict, dict[str, np.ndarray]]:
     path = adapter / "adapter_model.safetensors"
     if not path.exists():
         raise ExportError(f"{adapter}: no adapter_model.safetensors")
+    import torch
+    from safetensors import SafetensorError
+    from safetensors.torch import load_file
+
     try:
         tensors = {k: v.to(torch.float32).numpy() for k, v in load_file(str(path)).items()}
     except (SafetensorError, OSError) as e:
@@ -104,6 +105,8 @@ def export_lora(adapter_path: str | Path, out_dir: str | Path, outtype: str = "f
         raise ExportError(f"unknown outtype {outtype!r}; known: {', '.join(LORA_TYPES)}")
     t0 = time.perf_counter()
     cfg, tensors = read_adapter(adapter)
+    if not (base or cfg.get("base_model_name_or_path")):
+        raise ExportError(f"{adapter}: adapter_config.json names no base model (pass --base the base model directory)")
     base_dir = Path(base or cfg["base_model_name_or_path"])
     if not (base_dir / "config.json").exists():
         raise ExportError(f"{adapter}: its base model {base_dir} is not here (pass base=/--base the base model directory)")

@@ -5,10 +5,19 @@ engine=transformers``; ``generate(conversations, progress, task)`` is the interf
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
-from ecqa.training.merge import adapter_dir_of
+from ecqa.training.merge import adapter_base, adapter_dir_of
+
+
+def check_hf_model(path: Path) -> tuple[Path | None, Path]:
+    """(adapter or None, base model directory) of a run, adapter or model directory; else a
+    FileNotFoundError (or a ConfigError for a broken adapter_config.json) that names it."""
+    adapter = adapter_dir_of(path)
+    base = Path(adapter_base(adapter)) if adapter else path
+    if not (base / "config.json").exists():
+        raise FileNotFoundError(f"{path}: not a model, adapter or run directory (no config.json)")
+    return adapter, base
 
 
 class HFGenerator:
@@ -16,15 +25,12 @@ class HFGenerator:
 
     def __init__(self, path: str | Path, dtype: str = "float32", batch_size: int = 32, max_new_tokens: int = 64,
                  device: str | None = None):
+        path = Path(path)
+        self.name = str(path)
+        adapter, base = check_hf_model(path)
         import torch
         from transformers import AutoModelForCausalLM, AutoTokenizer
 
-        path = Path(path)
-        self.name = str(path)
-        adapter = adapter_dir_of(path)
-        base = _base_of(adapter) if adapter else path
-        if not (Path(base) / "config.json").exists():
-            raise FileNotFoundError(f"{path}: not a model, adapter or run directory (no config.json)")
         self.device = device or ("cuda" if torch.cuda.is_available() else "cpu")
         self.tokenizer = AutoTokenizer.from_pretrained(adapter or base)
         self.tokenizer.padding_side = "left"
@@ -58,7 +64,3 @@ class HFGenerator:
             if progress is not None:
                 progress.update(len(idx))
         return out
-
-
-def _base_of(adapter: Path) -> str:
-    return json.loads((adapter / "adapter_config.json").read_text())["base_model_name_or_path"]

@@ -44,7 +44,11 @@ def _make_parser(args):
     from ecqa.planner.parsers import FixedParser
 
     if args.gold:
-        return FixedParser(args.gold)
+        try:
+            return FixedParser(args.gold)
+        except PatternError as e:  # one line: the pattern and where it breaks, not the caret drawing
+            raise ValueError(f"column {e.position + 1}: {e.message} (in --gold {args.gold!r}; "
+                             "see PATTERNS.md)") from None
     try:
         from ecqa.client import ECQAClient
     except ImportError as e:

@@ -169,8 +169,17 @@ def _parsers(cfg: E2EConfig, rows: list[dict]) -> dict[str, Any]:
 
     parsers: dict[str, Any] = {"gold": GoldParser.from_rows(rows)}
     if cfg.server:
-        from ecqa.client import ECQAClient  # only with a server: the planner stays light without it
+        from ecqa.client import ClientError, ECQAClient  # only with a server: the planner stays light without it
 
+        # one quick call first: a server that is not there is an error now, not after the gold runs
+        probe = ECQAClient(cfg.server, timeout=10.0, retries=0)
+        try:
+            probe.models()
+        except ClientError as e:
+            raise BenchAborted(f"the ECQA server at {cfg.server}: {e.message}; start it (ecqa serve) "
+                               "or leave server out") from None
+        finally:
+            probe.close()
         parsers["server"] = ECQAClient(cfg.server)
     return parsers
 
@@ -202,7 +211,8 @@ def run_e2e(cfg: E2EConfig, progress: bool = False, write: bool = True) -> dict[
         path = Path(cfg.data) / f"{split}.jsonl"
         if not path.exists():
             raise FileNotFoundError(f"{path}: no such split (generate the dataset: ecqa data generate)")
-        part = read_jsonl(path)
+        part = read_jsonl(path, required=("id", "question", "pattern", "answer", "scene_id", "family",
+                                         "group", "split"))
         rows += part[:cfg.limit] if cfg.limit else part
     scenes = {s: load_scene(Path(cfg.data) / "homes" / f"{s}.json") for s in sorted({r["scene_id"] for r in rows})}
     maps = {s: g.known() for s, g in scenes.items()}
@@ -213,7 +223,14 @@ def run_e2e(cfg: E2EConfig, progress: bool = False, write: bool = True) -> dict[
     judge_streak = _ErrorStreak(f"the judge ({judge.label})")
     records: dict[str, dict[str, list[dict]]] = defaultdict(lambda: defaultdict(list))
     examples: dict[str, list[dict]] = {}
-    for parser_name, parser in _parsers(cfg, rows).items():
+    from ecqa.pattern import PatternError
+
+    try:
+        parsers = _parsers(cfg, rows)
+    except PatternError as e:  # one line that says where, not the caret drawing
+        where = f"{e.text!r}: column {e.position + 1}" if e.text is not None else f"(JSON) {e.where}"
+        raise ConfigError(f"{cfg.data}: the gold pattern {where} of a question there is not valid: {e.message}") from None
+    for parser_name, parser in parsers.items():
         server_streak = _ErrorStreak(f"the ECQA server at {cfg.server}")
         for planner_name in cfg.planners:
             for i, r in enumerate(rows):

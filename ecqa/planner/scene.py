@@ -251,6 +251,8 @@ def load_scene(path: str | Path) -> SceneGraph:
         doc = json.loads(path.read_text(encoding="utf-8"))
     except FileNotFoundError:
         raise SceneError(f"{path}: no such home file") from None
-    except json.JSONDecodeError as e:
+    except IsADirectoryError:
+        raise SceneError(f"{path}: a directory, not a home file (e.g. data/ecqa/homes/test-00001.json)") from None
+    except (json.JSONDecodeError, UnicodeDecodeError) as e:
         raise SceneError(f"{path}: not JSON: {e}") from None
     return validate(doc, str(path))

@@ -72,7 +72,8 @@ def serve_main(args: argparse.Namespace) -> int:
 
 def _startup_problem(settings) -> str | None:
     """What would make the server fail to start, found before it starts: a model file that is
-    missing or not a GGUF, or a port another process holds."""
+    missing or not a GGUF (a model directory that is not one, for engine=transformers), or a
+    port another process holds."""
     import socket
 
     from ecqa.inference.llama import check_gguf
@@ -83,6 +84,15 @@ def _startup_problem(settings) -> str | None:
         try:
             check_gguf(name, what)
         except FileNotFoundError as e:
+            return str(e)
+    if settings.engine == "transformers":
+        from pathlib import Path
+
+        from ecqa.inference.hf import check_hf_model
+
+        try:
+            check_hf_model(Path(settings.model))
+        except (FileNotFoundError, ConfigError) as e:
             return str(e)
     with socket.socket(socket.AF_INET6 if ":" in settings.host else socket.AF_INET) as s:
         try:

@@ -60,7 +60,13 @@ def add_bench_serve_arguments(parser: argparse.ArgumentParser) -> argparse.Argum
 
 
 def _questions(path: str, n: int) -> list[str]:
-    rows = [r["question"] for r in read_jsonl(path) if "question" in r]
+    from ecqa.eval.data import DataError
+
+    if not Path(path).is_file():
+        raise FileNotFoundError(f"{path}: no such questions file (--data takes a JSONL file of questions)")
+    rows = [r["question"] for r in read_jsonl(path) if isinstance(r, dict) and "question" in r]
+    if not rows:
+        raise DataError(f"{path}: no line has a 'question' field (--data takes a JSONL file of questions)")
     return (rows * (n // max(len(rows), 1) + 1))[:n]
 
 
@@ -175,14 +181,28 @@ def floor_ms(model: str, questions: list[str], threads: int, lora: str | None = 
 
 
 def bench_serve(args: argparse.Namespace) -> dict:
+    from ecqa.config import ConfigError
+    from ecqa.inference.llama import check_gguf
     from ecqa.serving.settings import load_settings
 
     model = args.model or load_settings(args.config, environ={}).model
     if not Path(model).is_file():
         raise FileNotFoundError(f"{model}: no such GGUF file (pass --model)")
+    check_gguf(model)  # before any server starts: the child's error would come back as a traceback
+    if args.lora:
+        check_gguf(args.lora, "--lora")
+    if args.hf_model:
+        from ecqa.inference.hf import check_hf_model
+
+        check_hf_model(Path(args.hf_model))
     if args.repeats < 1:
-        raise ValueError("--repeats must be at least 1")
-    levels = [int(c) for c in args.concurrency.split(",")]
+        raise ConfigError("--repeats must be at least 1")
+    try:
+        levels = [int(c) for c in args.concurrency.split(",")]
+    except ValueError:
+        raise ConfigError(f"--concurrency {args.concurrency!r}: comma-separated numbers (1,4,16)") from None
+    if not levels or min(levels) < 1:
+        raise ConfigError(f"--concurrency {args.concurrency!r}: each level at least 1")
     questions = _questions(args.data, args.requests)
     t = [f"n_threads={args.threads}", f"n_threads_batch={args.threads}"]
     lc = [*t, *([f"lora={args.lora}"] if args.lora else [])]  # the llama.cpp runs

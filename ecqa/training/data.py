@@ -47,13 +47,14 @@ def load_examples(data_dir: str | Path, split: str, parse_n: int | None, perceiv
     if not path.exists():
         raise FileNotFoundError(f"{path}: no such split; generate the dataset with `ecqa data generate`")
     rng = random.Random(f"{seed}:{split}")
-    questions = read_jsonl(path)
+    questions = read_jsonl(path, required=("question", "pattern", "family"))
     examples = [parse_example(r) for r in _take(questions, parse_n, rng)]
     if perceive_n != 0:
         ppath = data_dir / "perception" / f"{split}.jsonl"
         if not ppath.exists():
             raise FileNotFoundError(f"{ppath}: no such perception split")
-        examples += [perceive_example(r) for r in _take(read_jsonl(ppath), perceive_n, rng)]
+        pairs = read_jsonl(ppath, required=("attribute", "object", "perception"))
+        examples += [perceive_example(r) for r in _take(pairs, perceive_n, rng)]
     if perceive_from_questions != 0:
         # its own seeded order, so that adding these pairs leaves the other samples as they were
         own = random.Random(f"{seed}:{split}:perceive-from-questions")

@@ -464,15 +464,31 @@ def _datasets(cfg: TrainConfig):
 # The stage
 
 
+def _check_inputs(cfg: TrainConfig) -> None:
+    """The base model, the training split and the run directory, before the run directory is
+    claimed: a typo is one error line, not a transformers traceback and a run holding that typo."""
+    run = Path(cfg.train.output_dir)
+    if run.exists() and not run.is_dir():
+        raise ConfigError(f"{run} is a file, not a run directory; pick another train.output_dir")
+    if not (Path(cfg.model.base) / "config.json").exists():
+        raise FileNotFoundError(f"{cfg.model.base}: not a prepared model directory (model.base); "
+                                "run `ecqa model prepare NAME` first")
+    split = Path(cfg.data.dir) / "train.jsonl"
+    if not split.is_file():
+        raise FileNotFoundError(f"{split}: no such split (data.dir); generate the dataset with `ecqa data generate`")
+
+
 def train(cfg: TrainConfig, force: bool = False, progress: bool = True) -> Path:
     """Train (or resume, or skip when finished) the run ``cfg.train.output_dir``."""
+    t = cfg.train
+    run = Path(t.output_dir)
+    if force or not (run / "adapter" / "adapter_config.json").exists():
+        _check_inputs(cfg)  # before the imports: a typo is an error at once
     import torch
     from peft import LoraConfig
     from transformers import AutoTokenizer
     from trl import SFTConfig
 
-    t = cfg.train
-    run = Path(t.output_dir)
     rank = int(os.environ.get("RANK", "0"))
     # Only rank 0 claims (checks, writes) the directory; the others only read whether it is done,
     # so that every process skips a finished run together.
