@@ -27,7 +27,11 @@ STAMP := $(VENV)/.ecqa-setup
 
 .PHONY: setup demo test test-fast lint clean-venv
 
-setup: $(STAMP) $(VENDOR)/ggml-vocab-qwen2.gguf
+# The base models the tests and the demo use, prepared here so that no test fetches anything.
+BASE := checkpoints/base
+BASE_MODELS := $(patsubst %,$(BASE)/%/prepare.json,qwen2-tokenizer tiny-qwen2 smollm2-135m)
+
+setup: $(STAMP) $(VENDOR)/ggml-vocab-qwen2.gguf $(BASE_MODELS)
 
 $(STAMP): pyproject.toml
 	test -x $(PY) || $(PYTHON_BOOT) -m venv $(VENV)
@@ -54,15 +58,21 @@ $(VENDOR)/ggml-vocab-qwen2.gguf: $(SDIST) | $(STAMP)
 		'*/vendor/llama.cpp/models/ggml-vocab-qwen2.gguf*' '*/vendor/llama.cpp/models/ggml-vocab-llama-bpe.gguf*'
 	touch $@
 
+$(BASE)/%/prepare.json: | $(STAMP) $(VENDOR)/ggml-vocab-qwen2.gguf
+	$(PY) -m ecqa model prepare $*
+$(BASE)/tiny-qwen2/prepare.json: | $(BASE)/qwen2-tokenizer/prepare.json
+
 # The main job on the embedded CPU default; stages already done are skipped. FORCE=1 redoes them.
 demo: setup
 	$(PY) -m ecqa demo --config configs/demo/smollm2-135m-cpu.yaml $(if $(FORCE),--force)
 
+# One pytest-xdist worker per core, a test file per worker at a time (its fixtures built once).
+XDIST := -n auto --dist loadfile
 test: setup
-	$(PY) -m pytest
+	$(PY) -m pytest $(XDIST)
 
 test-fast: setup
-	$(PY) -m pytest -m "not slow"
+	$(PY) -m pytest $(XDIST) -m "not slow"
 
 lint: setup
 	$(PY) -m ruff check ecqa tests

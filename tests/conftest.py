@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import sys
 from pathlib import Path
 
@@ -9,6 +10,13 @@ import numpy as np
 import pytest
 
 REPO = Path(__file__).resolve().parents[1]
+# `make test` runs one pytest-xdist worker per core. Each worker gets one thread: torch's and
+# OpenMP's default (every core) would put two spinning OpenMP teams on each core, and OpenMP
+# threads that wait on each other are ten times slower (measured: 25 s a training step, not
+# 2.3). Set before anything imports torch; subprocesses inherit it.
+if os.environ.get("PYTEST_XDIST_WORKER"):
+    os.environ.setdefault("OMP_NUM_THREADS", "1")
+    os.environ.setdefault("MKL_NUM_THREADS", "1")
 # The server fixtures (tiny_chat_gguf, server, ...) for every test module that wants them.
 sys.path.insert(0, str(Path(__file__).resolve().parent / "serving"))
 pytest_plugins = ["serve_helpers"]
@@ -127,10 +135,24 @@ def smollm2_dir() -> Path:
 
 
 @pytest.fixture(scope="session")
-def dataset_dir(tmp_path_factory) -> Path:
-    """The default dataset config (what the shipped training configs read), generated once."""
+def dataset_dir(tmp_path_factory, worker_id) -> Path:
+    """The default dataset config (what the shipped training configs read), generated once per
+    run: xdist workers share it (the first one generates it, under a lock)."""
+    from filelock import FileLock
+
     from ecqa.datagen.generate import generate, load_data_config
 
-    out = tmp_path_factory.mktemp("data") / "ecqa"
-    generate(load_data_config(REPO / "configs/data/ecqa.yaml"), out, progress=False)
+    base = tmp_path_factory.getbasetemp()
+    root = base if worker_id == "master" else base.parent  # one run's directory, not older runs'
+    out, done = root / "shared-data" / "ecqa", root / "shared-data" / "done"
+    with FileLock(str(root / "shared-data.lock")):
+        if not done.exists():
+            generate(load_data_config(REPO / "configs/data/ecqa.yaml"), out, progress=False)
+            done.touch()
     return out
+
+
+def pytest_collection_modifyitems(items):
+    """The accuracy gate first: it trains for about 10 minutes, and started last it would be
+    the one worker still running after the others finish."""
+    items.sort(key=lambda item: "tests/regression/" not in item.nodeid)

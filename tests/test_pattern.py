@@ -233,6 +233,7 @@ def patterns(draw) -> Pattern:
     return Pattern(steps, draw(st.sampled_from(options)))
 
 
+@pytest.mark.slow
 @given(patterns())
 @settings(max_examples=400)
 def test_random_patterns_round_trip(p):
@@ -268,6 +269,7 @@ def mutated(draw) -> str:
     return text
 
 
+@pytest.mark.slow
 @given(mutated())
 @settings(max_examples=3000, suppress_health_check=[HealthCheck.too_slow])
 def test_regex_accepts_exactly_what_the_parser_accepts(text):
@@ -307,6 +309,7 @@ def _mutate_json(obj, rnd):
     return obj
 
 
+@pytest.mark.slow
 @given(patterns(), st.randoms(use_true_random=False))
 @settings(max_examples=1500, suppress_health_check=[HealthCheck.too_slow])
 def test_json_schema_accepts_what_the_parser_accepts(p, rnd):

@@ -32,6 +32,7 @@ def _unsaid(text: str, allowed) -> set[str]:
     return set(unsaid(parse(text), allowed))
 
 
+@pytest.mark.slow
 def test_every_gold_pattern_of_the_regression_set_is_allowed():
     """The constraint must never rule out the right answer: every name and qualifier word of
     every gold pattern is in its question's set, with and without a tokenizer's real words, for
@@ -147,6 +148,7 @@ def test_vocabulary_comes_from_the_lexicon():
     assert tiny.corrections("vasse") == {"vase"} and tiny.corrections("vases") == frozenset()
 
 
+@pytest.mark.slow
 def test_the_regex_allows_only_the_questions_words():
     for row in list(read_jsonl(REGRESSION))[:200]:
         words = question_words(row["question"])
@@ -183,6 +185,7 @@ def test_gbnf_and_regex_take_only_the_relations_given():
         gbnf(relations={"beside"})
 
 
+@pytest.mark.slow
 def test_every_gold_relation_is_one_its_question_says(dataset_dir):
     """The served grammar allows only the relations the question says (``parse_relations``): a
     gold relation outside that set could not be written. Every split the generator writes."""
@@ -230,6 +233,7 @@ def _accepts(vocab, grammar: str, token_ids: list[int]) -> bool:
         lc.llama_sampler_free(smpl)
 
 
+@pytest.mark.slow
 @pytest.mark.llama
 def test_llama_cpp_takes_the_gold_and_refuses_a_foreign_name(tiny_random_gguf):
     """The GBNF under the real llama.cpp grammar engine, on the real Qwen2 tokenizer: each gold

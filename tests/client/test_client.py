@@ -32,6 +32,7 @@ def test_the_client_is_light():
     subprocess.run([sys.executable, "-c", code], check=True)
 
 
+@pytest.mark.slow
 def test_sync_client(server):
     with ECQAClient(server.url) as c:
         p = c.parse("What color is the sofa in the living room?")
@@ -63,6 +64,7 @@ def test_async_client(server):
     assert asyncio.run(main())
 
 
+@pytest.mark.slow
 def test_auth_and_model_errors(tiny_chat_gguf):
     with Server(tiny_chat_gguf, "max_tokens=3", env={"ECQA_API_KEY": "k"}) as s:
         with pytest.raises(AuthError):
@@ -85,6 +87,7 @@ def test_connection_errors_are_retried_then_reported():
     assert time.monotonic() - t0 >= 0.05 + 0.1  # two backoffs: 0.05, 0.1
 
 
+@pytest.mark.slow
 def test_a_server_that_comes_up_late_is_waited_for(tiny_chat_gguf):
     """Connection refused, retried with backoff, until the server is up: then the answer."""
     port = free_port()
@@ -104,6 +107,7 @@ def test_a_server_that_comes_up_late_is_waited_for(tiny_chat_gguf):
         box["server"].terminate()
 
 
+@pytest.mark.slow
 def test_503_is_retried_honouring_retry_after(tiny_chat_gguf):
     with Server(tiny_chat_gguf, "queue_size=1", "retry_after_s=1", "deadline_s=60") as s:
         busy = ECQAClient(s.url, retries=0)
@@ -122,6 +126,7 @@ def test_503_is_retried_honouring_retry_after(tiny_chat_gguf):
             t.join()
 
 
+@pytest.mark.slow
 def test_timeouts(tiny_chat_gguf):
     with Server(tiny_chat_gguf, "deadline_s=0.005") as s:  # 5 ms a question: the tiny model takes 12-20
         with pytest.raises(Timeout) as e:

@@ -4,11 +4,13 @@ import json
 import subprocess
 import sys
 
+import pytest
 from conftest import REPO
 
 from ecqa.datagen.coverage import MIN_PHRASINGS, coverage, format_coverage
 
 
+@pytest.mark.slow
 def test_every_construction_has_five_phrasings_in_the_default_training_data(dataset_dir):
     table = coverage(dataset_dir)
     assert len(table) >= 40
@@ -18,6 +20,7 @@ def test_every_construction_has_five_phrasings_in_the_default_training_data(data
     assert text.count("\n") == len(table) + 1 and "too few" not in text
 
 
+@pytest.mark.slow
 def test_the_command_prints_the_table_and_fails_on_a_thin_construction(tmp_path):
     from ecqa.datagen.generate import generate, load_data_config
 

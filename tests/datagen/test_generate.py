@@ -45,6 +45,7 @@ def test_every_family_has_five_phrasings_and_held_out_ones():
         assert seen >= 5 and held >= 1, fam.name
 
 
+@pytest.mark.slow
 def test_files_and_records(small):
     for split in PARSE_SPLITS:
         data = rows(small, split)
@@ -143,6 +144,7 @@ def test_perception_task_splits(small):
     assert len({r["attribute"] for r in train} - outside_table) >= 20
 
 
+@pytest.mark.slow
 def test_same_seed_same_bytes(tmp_path, small):
     again = tmp_path / "again"
     generate(load_data_config(CONFIG, SMALL), again, progress=False)
@@ -214,6 +216,7 @@ def test_non_empty_output_is_not_overwritten(tmp_path):
     assert not list(tmp_path.glob(".out.*"))  # no temporary left behind
 
 
+@pytest.mark.slow
 def test_cli_generate_and_errors(tmp_path):
     out = tmp_path / "cli"
     run = [sys.executable, "-m", "ecqa", "data", "generate", "--config", str(CONFIG), "--out", str(out), "--quiet",

@@ -34,6 +34,7 @@ def untied_llama(tmp_path_factory, smollm2_dir):
     return tiny_llama_dir(tmp_path_factory, smollm2_dir)
 
 
+@pytest.mark.slow
 def test_qwen2_metadata_is_what_llama_cpp_and_users_read(tiny, tiny_qwen2_dir):
     from transformers import AutoTokenizer
 
@@ -57,6 +58,7 @@ def test_qwen2_metadata_is_what_llama_cpp_and_users_read(tiny, tiny_qwen2_dir):
     assert len(names) == 2 + 2 * 12
 
 
+@pytest.mark.slow
 def test_llama_metadata_and_an_untied_output_layer(tmp_path, untied_llama):
     from safetensors import safe_open
 
@@ -76,6 +78,7 @@ def test_llama_metadata_and_an_untied_output_layer(tmp_path, untied_llama):
     assert manifest["files"]["tiny-llama-untied-f32.gguf"]["tensors"] == 3 + 2 * 9
 
 
+@pytest.mark.slow
 @pytest.mark.llama
 def test_the_rope_reordering_is_what_makes_llama_logits_match(tmp_path, untied_llama, monkeypatch):
     """f32 GGUF vs HF on the untied GQA Llama; without the reordering the logits are far off, so
@@ -97,6 +100,7 @@ def test_the_rope_reordering_is_what_makes_llama_logits_match(tmp_path, untied_l
     assert right < 2e-3 and wrong > 0.05, (right, wrong)
 
 
+@pytest.mark.slow
 @pytest.mark.llama
 def test_the_converters_q8_0_is_byte_identical_to_llama_cpps(tmp_path, tiny, tiny_qwen2_dir):
     out, manifest = tiny
@@ -111,6 +115,7 @@ def test_the_converters_q8_0_is_byte_identical_to_llama_cpps(tmp_path, tiny, tin
         np.testing.assert_array_equal(np.asarray(a[name].data), np.asarray(b[name].data), err_msg=name)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("outtype, bpw", [("f32", 32.0), ("f16", 16.0), ("bf16", 16.0), ("q8_0", 8.5)])
 def test_every_outtype_writes_its_types(tmp_path, untied_llama, outtype, bpw):
     manifest = export(untied_llama, tmp_path, outtype, progress=False)
@@ -139,6 +144,7 @@ def test_the_manifest_describes_each_file(tiny, tiny_qwen2_dir):
     assert 8.4 < q8["bits_per_weight"] < 8.6
 
 
+@pytest.mark.slow
 def test_existing_outputs_are_kept_without_force_and_replaced_with_it(tmp_path, untied_llama):
     export(untied_llama, tmp_path, "f16", progress=False)
     target = tmp_path / "tiny-llama-untied-f16.gguf"
@@ -248,6 +254,7 @@ def _cli(*argv):
     return export_main(add_export_arguments(argparse.ArgumentParser()).parse_args(list(argv)))
 
 
+@pytest.mark.slow
 def test_the_command_exports_and_reports_bad_input(tmp_path, untied_llama, capsys):
     assert _cli("--model", str(untied_llama), "--out", str(tmp_path / "o"), "--outtype", "f16", "--quants", "q8_0", "--quiet") == 0
     printed = capsys.readouterr().out

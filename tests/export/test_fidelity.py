@@ -77,6 +77,7 @@ def test_the_gguf_loads_in_transformers(model, outtype, tolerance, request, smol
             [tok.encode(q, add_special_tokens=False) for q in questions]
 
 
+@pytest.mark.slow
 @pytest.mark.llama
 def test_prompts_render_and_tokenize_exactly_as_hf(tiny, smollm2, tiny_qwen2_dir, smollm2_dir):
     from transformers import AutoTokenizer
@@ -148,6 +149,7 @@ def test_adapter_rows_take_their_base_types_gate():
     assert gates(result) == {"Q4_K_M": False, "Q4_K_M + f16 adapter": True, "Q8_0 + f16 adapter": False}
 
 
+@pytest.mark.slow
 @pytest.mark.llama
 def test_the_benchmark_also_runs_base_plus_adapter(tmp_path_factory, tmp_path, tiny_qwen2_dir):
     import json

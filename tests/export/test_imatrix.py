@@ -54,6 +54,7 @@ def test_save_load_and_bad_files(imatrix, tmp_path):
         load_imatrix(tmp_path / "neg.npz")
 
 
+@pytest.mark.slow
 @pytest.mark.llama
 def test_the_quantizer_uses_it(imatrix, tiny_qwen2_dir, tmp_path):
     """The same export with and without the matrix: llama.cpp rounds differently with it, and the

@@ -74,6 +74,7 @@ def test_a_qwen2_adapter_in_llama_cpp_matches_peft(tmp_path_factory, tmp_path, t
         assert rel_l2(llama_last_logits(llm, prompts[0]), want[0]) > 10 * max(errors)
 
 
+@pytest.mark.slow
 @pytest.mark.llama
 def test_ecqa_eval_applies_an_adapter_to_a_gguf(tmp_path_factory, tmp_path, tiny_qwen2_dir):
     from ecqa.eval.run import run_eval
@@ -103,6 +104,7 @@ def test_ecqa_eval_applies_an_adapter_to_a_gguf(tmp_path_factory, tmp_path, tiny
         run_eval(tiny_qwen2_dir, data, limit=1, progress=False, lora=tmp_path / "lora" / name)
 
 
+@pytest.mark.slow
 @pytest.mark.llama
 def test_llama_adapters_reorder_b_and_fold_per_module_scales(tmp_path_factory, tmp_path, smollm2_dir):
     """On Llama, B's q/k rows take the rope reordering; rank_pattern, alpha_pattern and rsLoRA

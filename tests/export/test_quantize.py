@@ -41,6 +41,7 @@ def test_quant_names_are_checked():
         parse_quants(["Q3_K_XL"])
 
 
+@pytest.mark.slow
 @pytest.mark.llama
 def test_the_dry_run_predicts_each_tensors_type_and_the_file_size(tiny_all, tiny_qwen2_dir):
     """No weights read: the converter's plan from meta tensors, a sparse file, and llama.cpp's

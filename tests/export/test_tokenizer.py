@@ -69,6 +69,7 @@ def test_published_smollm2_splitting_is_smollm_in_llama_cpp(smollm2_dir, tmp_pat
     assert not bad, bad[:3]
 
 
+@pytest.mark.slow
 def test_an_unknown_pre_tokenizer_is_refused_not_guessed(qwen2_tokenizer_dir, tmp_path):
     # Qwen2's regex with words that never take the space before them: same vocabulary, other splits
     spec = json.loads(load_tokenizer(qwen2_tokenizer_dir).backend_tokenizer.to_str())["pre_tokenizer"]
@@ -80,6 +81,7 @@ def test_an_unknown_pre_tokenizer_is_refused_not_guessed(qwen2_tokenizer_dir, tm
         build_vocab(tok, 151936)
 
 
+@pytest.mark.slow
 def test_the_vocabulary_equals_llama_cpps_own_conversion_of_qwen2(tiny_gguf):
     """ggml-vocab-qwen2.gguf is llama.cpp's converter run on the real Qwen2 tokenizer: tokens
     (with its [PADn] rows), token types and merges must come out the same from ours."""

@@ -36,6 +36,7 @@ def _accuracy(pairs) -> float:
     return sum(answers_match(t.answer, r["answer"]) for r, t in pairs) / len(pairs)
 
 
+@pytest.mark.slow
 def test_sequential_with_gold_patterns_answers_the_test_split(results):
     # Measured 1.000 on the default dataset (1500 questions, visibility 0.7, seed 0).
     acc = _accuracy(results["sequential"])

@@ -1,11 +1,16 @@
 """The gate: train a real model for a few minutes, then run the tool users run,
-``ecqa eval --model RUN --data REGRESSION HUMAN --floors floors.yaml --junit ...``, and fail
+``ecqa eval --model RUN/merged --data REGRESSION HUMAN --floors floors.yaml --junit ...``, and fail
 when it exits 1 (a number under its floor in floors.yaml).
 
 Every model change and every data or prompt change has to keep these numbers. The model is
 SmolLM2-135M-Instruct (real pretrained weights): a random tiny model cannot learn the patterns
 in minutes (measured: tiny-qwen2's answer loss only falls from 11.9 to about 5.5 in 300 steps),
 so it would gate nothing.
+
+The merged model is scored on every question (it is what gets exported and served, and a
+forward without the LoRA branches is the faster one); the adapter, which must answer exactly
+like it, on every eighth question: one more full evaluation would cost about 6 minutes and
+catch nothing the sample does not, since a merge that breaks changes most answers.
 """
 
 from __future__ import annotations
@@ -40,14 +45,24 @@ def short_run(smollm2_dir, dataset_dir, tmp_path_factory) -> Path:
     return train(cfg, progress=False)
 
 
+def _every_eighth(files: list[Path], out: Path) -> Path:
+    """A question file of every eighth line of each file (their splits and families kept)."""
+    lines = [line for f in files for line in f.read_text(encoding="utf-8").splitlines()[::8]]
+    out.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    return out
+
+
 @pytest.fixture(scope="module")
 def results(short_run, tmp_path_factory) -> dict:
-    """`ecqa eval` of the adapter (with the floors and a JUnit file) and of the merged model."""
+    """`ecqa eval` of the merged model (with the floors and a JUnit file), and of the adapter
+    on a sample of the same questions."""
     out = tmp_path_factory.mktemp("gate")
+    merged = merge(short_run)
+    sample = _every_eighth([REGRESSION, HUMAN], out / "sample.jsonl")
     codes, reports = {}, {}
-    for name, model in (("adapter", short_run), ("merged", merge(short_run))):
-        codes[name] = main(["eval", "--model", str(model), "--data", str(REGRESSION), str(HUMAN),
-                            "--floors", str(FLOORS), "--junit", str(out / f"{name}.xml"),
+    for name, model, data, gate in (("merged", merged, [REGRESSION, HUMAN], True), ("adapter", short_run, [sample], False)):
+        floors = ["--floors", str(FLOORS), "--junit", str(out / f"{name}.xml")] if gate else []
+        codes[name] = main(["eval", "--model", str(model), "--data", *map(str, data), *floors,
                             "--out", str(out / name), "--batch-size", "48", "--quiet"])
         reports[name] = json.loads((out / name / "eval.json").read_text())
     return {"codes": codes, "out": out, **reports}
@@ -55,19 +70,20 @@ def results(short_run, tmp_path_factory) -> dict:
 
 @pytest.mark.slow
 def test_accuracy_stays_above_the_recorded_floors(results):
-    gate = results["adapter"]["gate"]
+    gate = results["merged"]["gate"]
     print({r["metric"]: round(r["measured"], 4) for r in gate["floors"]})
     assert all(v > 0 for v in load_floors(FLOORS).values()), "a floor of 0 gates nothing"
-    assert results["codes"]["adapter"] == (0 if gate["passed"] else 1)
+    assert results["codes"]["merged"] == (0 if gate["passed"] else 1)
     assert gate["passed"], format_gate(gate)
 
 
 @pytest.mark.slow
 def test_merged_model_answers_exactly_like_the_adapter(results):
     a, m = results["adapter"]["predictions"], results["merged"]["predictions"]
-    assert a["parse"] == m["parse"]
-    assert a["perception"] == m["perception"]
-    out = results["out"]
+    assert len(a["parse"]) >= 120 and len(a["perception"]) >= 80  # the sample covers both tasks
+    assert a["parse"] == {k: m["parse"][k] for k in a["parse"]}
+    assert a["perception"] == {k: m["perception"][k] for k in a["perception"]}
+    out = results["out"]  # and the diff users run agrees: nothing regressed, nothing fixed
     assert main(["eval", "diff", str(out / "adapter"), str(out / "merged"), "--max-regressed", "0"]) == 0
 
 

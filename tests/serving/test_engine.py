@@ -62,6 +62,7 @@ def _tiny_adapter(model, path):
     return path
 
 
+@pytest.mark.slow
 def test_a_lora_adapter_is_applied(engine, tiny_chat_gguf, tmp_path):
     import numpy as np
 
@@ -83,6 +84,7 @@ def test_a_lora_adapter_is_applied(engine, tiny_chat_gguf, tmp_path):
         _engine(tiny_chat_gguf, f"lora={tmp_path / 'gone.gguf'}")
 
 
+@pytest.mark.slow
 def test_greedy_grammar_matches_llamas_grammar_sampler(tiny_chat_gguf):
     """Our loop with GreedyGrammar (best-first checks) writes exactly what llama-cpp-python's own
     completion writes under llama.cpp's grammar sampler, token for token, with the question's
@@ -132,6 +134,7 @@ def test_names_come_from_the_question(engine):
         free.close()
 
 
+@pytest.mark.slow
 def test_speculative_decoding_writes_the_plain_greedy_output(engine, tiny_chat_gguf):
     """Prompt lookup changes how many passes run, not what is written."""
     plain = _engine(tiny_chat_gguf, "max_tokens=24", "prompt_lookup=false")
@@ -146,6 +149,7 @@ def test_speculative_decoding_writes_the_plain_greedy_output(engine, tiny_chat_g
         plain.close()
 
 
+@pytest.mark.slow
 def test_prompt_lookup_auto_times_passes_and_picks_a_draft(tiny_chat_gguf):
     auto = _engine(tiny_chat_gguf, "max_tokens=24", "prompt_lookup=auto", "prompt_lookup_tokens=2")
     try:
@@ -217,6 +221,7 @@ def test_the_prefix_stays_in_the_kv_cache(engine):
     assert cached(parse_slot) == len(parse_slot.tokens) and parse_slot.tokens[:len(after)] == after
 
 
+@pytest.mark.slow
 def test_levels_lexicon_redoes_a_known_name_from_its_level(engine, tiny_chat_gguf):
     """The random model writes "V2 cup > A x"; the lexicon says a cup is V4, so the answer is
     redone from that level digit (the cache keeps the prompt and "V", one token is evaluated)

@@ -22,6 +22,7 @@ def _post(url, path, body, **kw):
     return httpx.post(url + path, json=body, timeout=kw.pop("timeout", 30), **kw)
 
 
+@pytest.mark.slow
 def test_parse_returns_a_valid_pattern_with_perception(server):
     r = _post(server.url, "/v1/parse", {"question": "  What color is the sofa in the living room?  "})
     assert r.status_code == 200, r.text
@@ -102,6 +103,7 @@ def test_a_question_whose_prompt_overflows_the_context_is_invalid_not_unparseabl
     assert first["error"]["code"] == "invalid_request" and second["pattern"]
 
 
+@pytest.mark.slow
 def test_limits_at_the_edge_and_odd_bodies(server):
     assert _post(server.url, "/v1/parse", {"question": "x" * 512}).status_code in (200, 422)
     r = _post(server.url, "/v1/parse", {"question": "x" * 512})
@@ -115,6 +117,7 @@ def test_limits_at_the_edge_and_odd_bodies(server):
     assert httpx.get(server.url + "/v1/parse").status_code == 405
 
 
+@pytest.mark.slow
 def test_api_key(tiny_chat_gguf):
     with Server(tiny_chat_gguf, env={"ECQA_API_KEY": "s3cret"}) as s:
         q = {"question": "Where is the cup?"}
@@ -130,6 +133,7 @@ def test_api_key(tiny_chat_gguf):
         assert httpx.get(s.url + "/healthz").status_code == 200  # the one open route
 
 
+@pytest.mark.slow
 def test_overload_gives_503_with_retry_after(tiny_chat_gguf):
     """One instance, one waiting slot: of many concurrent slow requests most are refused at once."""
     with Server(tiny_chat_gguf, "queue_size=1", "retry_after_s=2", "deadline_s=30") as s:
@@ -144,6 +148,7 @@ def test_overload_gives_503_with_retry_after(tiny_chat_gguf):
         assert "ecqa_queue_depth 0" in httpx.get(s.url + "/metrics").text
 
 
+@pytest.mark.slow
 def test_deadline(tiny_chat_gguf):
     """A batch longer than its deadline (5 ms a question: the tiny model takes 12-20 here) is cut
     off with a 504, and so is a request that waits for the busy instance longer than its own 5 ms."""
@@ -160,6 +165,7 @@ def test_deadline(tiny_chat_gguf):
         assert 'ecqa_model_errors_total{code="deadline_exceeded"} 2' in httpx.get(s.url + "/metrics").text
 
 
+@pytest.mark.slow
 def test_graceful_shutdown_finishes_the_request_in_flight(tiny_chat_gguf):
     s = Server(tiny_chat_gguf, "deadline_s=30").wait_ready()
     body = {"questions": [f"Where is the cup number {i}?" for i in range(64)]}

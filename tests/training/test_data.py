@@ -2,6 +2,8 @@
 
 from collections import Counter
 
+import pytest
+
 from ecqa.prompts import PERCEIVE_INSTRUCTION
 from ecqa.training.data import load_examples
 
@@ -25,6 +27,7 @@ def test_counts_and_sources(dataset_dir):
     assert from_questions.most_common(1)[0][0] in {"color", "state", "count", "existence"}
 
 
+@pytest.mark.slow
 def test_seeded_and_all_means_all(dataset_dir):
     a = load_examples(dataset_dir, "train", 30, 10, seed=1, perceive_from_questions=10)
     b = load_examples(dataset_dir, "train", 30, 10, seed=1, perceive_from_questions=10)

@@ -71,6 +71,7 @@ def test_tiny_qwen2_is_qwen2_shaped_and_idempotent(tiny_qwen2_dir):
     assert (tiny_qwen2_dir / "model.safetensors").stat().st_mtime_ns == before
 
 
+@pytest.mark.slow
 def test_a_damaged_prepared_model_is_prepared_again(tiny_qwen2_dir, tmp_path):
     out = tmp_path / "tiny"
     shutil.copytree(tiny_qwen2_dir, out)

@@ -51,6 +51,7 @@ def tiny_run(tiny_qwen2_dir, dataset_dir, tmp_path_factory) -> Path:
     return train(cfg, progress=False)
 
 
+@pytest.mark.slow
 def test_run_directory_holds_adapter_log_curve_and_summary(tiny_run):
     summary = json.loads((tiny_run / "train.json").read_text())
     assert summary["steps"] == 40 and summary["tokens_non_padding"] > 0 and summary["tokens_per_second"] > 0
@@ -65,6 +66,7 @@ def test_run_directory_holds_adapter_log_curve_and_summary(tiny_run):
     assert tokens == sorted(tokens) and tokens[-1] == summary["tokens_non_padding"]
 
 
+@pytest.mark.slow
 def test_loss_covers_only_the_answer(tiny_run):
     """The collated labels of one example: only the pattern and its end-of-turn token."""
     from datasets import Dataset
@@ -162,6 +164,7 @@ def test_ddp_config_trains_with_two_cpu_processes(tiny_qwen2_dir, dataset_dir, t
     assert (out / "adapter" / "adapter_model.safetensors").exists()
 
 
+@pytest.mark.slow
 def test_merged_model_computes_what_the_adapter_does(tiny_run, tmp_path):
     import torch
     from peft import PeftModel
@@ -205,6 +208,7 @@ def test_length_batches_are_homogeneous_shuffled_and_reproducible():
     assert list(sampler) != order
 
 
+@pytest.mark.slow
 def test_top_layers_adapts_only_the_last_layers(tiny_qwen2_dir, dataset_dir, tmp_path):
     """lora.top_layers=1 on the 2-layer tiny model: the adapter holds layer 1's matrices only, and
     the trained layer still learns (the loss falls)."""
@@ -316,6 +320,7 @@ def _assert_same(a, b):
         torch.testing.assert_close(grads_b[name], grads_a[name], rtol=1e-4, atol=1e-6, msg=name)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("task", ["parse", "perceive", "mixed"])
 def test_shared_prefix_gives_the_loss_and_gradients_of_the_full_batch(tiny_qwen2_dir, dataset_dir, tmp_path, task):
     """The prompt's common opening runs once per batch (once per task in a mixed batch); the loss
