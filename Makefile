@@ -66,8 +66,9 @@ $(BASE)/tiny-qwen2/prepare.json: | $(BASE)/qwen2-tokenizer/prepare.json
 demo: setup
 	$(PY) -m ecqa demo --config configs/demo/smollm2-135m-cpu.yaml $(if $(FORCE),--force)
 
-# One pytest-xdist worker per core, a test file per worker at a time (its fixtures built once).
-XDIST := -n auto --dist loadfile
+# One pytest-xdist worker per core, a test file per worker at a time (its fixtures built once),
+# in the order tests/conftest.py sorts them (longest first), not xdist's (most tests first).
+XDIST := -n auto --dist loadfile --no-loadscope-reorder
 test: setup
 	$(PY) -m pytest $(XDIST)
 

@@ -306,9 +306,8 @@ def make_parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     from ecqa.config import ConfigError
-    from ecqa.eval.data import DataError
     from ecqa.eval.sources import SourceError
-    from ecqa.io import OutputExistsError
+    from ecqa.io import DataError, OutputExistsError
     from ecqa.training.models import PrepareError
 
     parser = make_parser()

@@ -17,6 +17,10 @@ class OutputExistsError(FileExistsError):
     """The output exists and is not empty, and the caller did not say --force."""
 
 
+class DataError(ValueError):
+    """A data file that cannot be used as it is: names the file, the line and the field."""
+
+
 def _umask() -> int:
     mask = os.umask(0)
     os.umask(mask)
@@ -72,8 +76,6 @@ def dumps_jsonl(rows: Iterable[dict[str, Any]]) -> str:
 def read_jsonl(path: str | Path, required: Sequence[str] = ()) -> list[dict[str, Any]]:
     """The rows of a JSONL file (blank lines skipped). A line that is not JSON, or with
     ``required`` not an object with those fields, is a DataError that names the file and the line."""
-    from ecqa.eval.data import DataError  # here, not above: ecqa.io stays light to import
-
     rows = []
     try:
         with open(path, encoding="utf-8") as f:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import os
 import sys
+from collections import Counter
 from pathlib import Path
 
 import numpy as np
@@ -153,6 +154,8 @@ def dataset_dir(tmp_path_factory, worker_id) -> Path:
 
 
 def pytest_collection_modifyitems(items):
-    """The accuracy gate first: it trains for about 10 minutes, and started last it would be
-    the one worker still running after the others finish."""
-    items.sort(key=lambda item: "tests/regression/" not in item.nodeid)
+    """Longest first, so that no worker is left running one long file after the others are
+    done (`make test` hands out whole files in this order): the accuracy gate (it trains for
+    about 10 minutes), then the files with the most slow tests."""
+    slow = Counter(item.path for item in items if item.get_closest_marker("slow"))
+    items.sort(key=lambda item: ("tests/regression/" not in item.nodeid, -slow[item.path]))

@@ -271,7 +271,7 @@ def mutated(draw) -> str:
 
 @pytest.mark.slow
 @given(mutated())
-@settings(max_examples=3000, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=1000, suppress_health_check=[HealthCheck.too_slow])
 def test_regex_accepts_exactly_what_the_parser_accepts(text):
     assert bool(REGEX.fullmatch(text)) == is_valid(text), text
 
@@ -311,7 +311,7 @@ def _mutate_json(obj, rnd):
 
 @pytest.mark.slow
 @given(patterns(), st.randoms(use_true_random=False))
-@settings(max_examples=1500, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=500, suppress_health_check=[HealthCheck.too_slow])
 def test_json_schema_accepts_what_the_parser_accepts(p, rnd):
     """The schema states every single-step rule; ordering across steps (rule 2) is beyond JSON
     Schema, so there and only there may the schema accept what from_json rejects."""

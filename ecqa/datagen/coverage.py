@@ -15,8 +15,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
-from ecqa.eval.data import DataError
-from ecqa.io import read_jsonl
+from ecqa.io import DataError, read_jsonl
 from ecqa.lexicon import load_lexicon
 from ecqa.pattern import Attribute, Pattern, PatternError, Query, parse
 

@@ -22,6 +22,7 @@ import json
 from collections import Counter
 from pathlib import Path
 
+from ecqa.io import DataError
 from ecqa.pattern import PERCEPTIONS, Attribute, PatternError, parse
 from ecqa.prompts import perception_pairs_from_patterns
 
@@ -30,10 +31,6 @@ PERCEPTION_TEST_SPLITS = ("test", "test_unseen")
 DEFAULT_FAMILY = "all"
 # Optional fields of the minimal form and their types; anything else on a row is kept unchecked.
 OPTIONAL = {"id": str, "split": str, "family": str, "group": str, "perception": (str, type(None)), "tags": list}
-
-
-class DataError(ValueError):
-    """A question file that cannot be scored as it is: names the file, the line and the field."""
 
 
 def data_name(data) -> str:

@@ -15,7 +15,7 @@ from collections import Counter
 from pathlib import Path
 from typing import Any
 
-from ecqa.eval.data import DataError
+from ecqa.io import DataError
 
 # (task, the row field that says right or wrong, what a row's text is)
 TASKS = (("parse", "exact", "question"), ("perception", "correct", "attribute"))

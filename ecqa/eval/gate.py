@@ -21,7 +21,7 @@ import difflib
 from pathlib import Path
 from typing import Any
 
-from ecqa.eval.data import DataError
+from ecqa.io import DataError
 
 PARSE_METRICS = ("exact_match", "valid", "step_precision", "step_recall", "step_f1", "target_accuracy")
 

@@ -60,7 +60,7 @@ def add_bench_serve_arguments(parser: argparse.ArgumentParser) -> argparse.Argum
 
 
 def _questions(path: str, n: int) -> list[str]:
-    from ecqa.eval.data import DataError
+    from ecqa.io import DataError
 
     if not Path(path).is_file():
         raise FileNotFoundError(f"{path}: no such questions file (--data takes a JSONL file of questions)")

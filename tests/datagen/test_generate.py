@@ -6,7 +6,6 @@ import json
 import re
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import pytest
@@ -170,13 +169,10 @@ def test_stats(small):
     assert sum(result["counts"]["test"].values()) == 400
 
 
-@pytest.mark.slow
-def test_default_config_size_and_time(tmp_path):
-    """At least 20,000 training questions; the time is printed (the target is under 60 s here)."""
-    t0 = time.perf_counter()
-    manifest = generate(load_data_config(CONFIG), tmp_path / "full", progress=False)
-    seconds = time.perf_counter() - t0
-    print(f"default config: {manifest['counts']} in {seconds:.1f} s")
+def test_default_config_size(dataset_dir):
+    """At least 20,000 training questions (the dataset every training test reads: the default
+    config, generated once per run)."""
+    manifest = json.loads((dataset_dir / "manifest.json").read_text())
     assert manifest["counts"]["train"] >= 20_000
     assert all(manifest["counts"][s] > 0 for s in PARSE_SPLITS)
 

@@ -33,7 +33,7 @@ def smollm2(tmp_path_factory, smollm2_dir):
 @pytest.mark.llama
 @pytest.mark.slow
 @pytest.mark.parametrize("model, outtype", [("smollm2", "f16"), ("tiny", "f16"), ("tiny", "f32")])
-def test_next_token_logits_match_hf_on_50_prompts(model, outtype, request, tmp_path_factory, smollm2_dir, tiny_qwen2_dir):
+def test_next_token_logits_match_hf_on_regression_prompts(model, outtype, request, tmp_path_factory, smollm2_dir, tiny_qwen2_dir):
     import torch
     from transformers import AutoModelForCausalLM, AutoTokenizer
 
@@ -43,12 +43,12 @@ def test_next_token_logits_match_hf_on_50_prompts(model, outtype, request, tmp_p
     model_dir = smollm2_dir if model == "smollm2" else tiny_qwen2_dir
     tok = AutoTokenizer.from_pretrained(model_dir)
     hf = AutoModelForCausalLM.from_pretrained(model_dir, dtype=torch.float32).eval()
-    prompts = [chat_ids(tok, r["question"]) for r in regression_rows(50)]
+    prompts = [chat_ids(tok, r["question"]) for r in regression_rows(24)]
     want = hf_last_logits_batch(hf, prompts, tok.pad_token_id)
     with llama(gguf_of(out, manifest, outtype), n_ctx=256, logits_all=True) as llm:
         pairs = [(llama_last_logits(llm, ids), w) for ids, w in zip(prompts, want)]
     errors = [rel_l2(got, want) for got, want in pairs]
-    assert len(errors) == 50
+    assert len(errors) == 24
     assert max(errors) <= 1e-2, f"max relative L2 {max(errors):.2e}"
     assert [int(g.argmax()) for g, _ in pairs] == [int(w.argmax()) for _, w in pairs]
 

@@ -1,7 +1,7 @@
 # Pattern-accuracy floors, as `ecqa eval --floors` reads them (docs/evaluation.md): the gate in
 # tests/regression/test_pattern_accuracy.py trains SmolLM2-135M for real on CPU with the recipe
 # there (configs/train/smollm2-135m-lora-cpu.yaml, 106 steps on 1,200 examples, one thread), then runs
-#   ecqa eval --model RUN --data data/eval/regression.jsonl data/eval/human.jsonl --floors THIS_FILE
+#   ecqa eval --model RUN/merged --data data/eval/regression.jsonl data/eval/human.jsonl --floors THIS_FILE
 # and fails when a number falls under its floor: what users run is what we run.
 # Floors are set a little under what was measured (the date and the measurement below); raise
 # them when a change makes the model better, never lower them to make a test pass.

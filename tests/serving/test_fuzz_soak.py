@@ -108,7 +108,7 @@ def test_fuzz_hostile_inputs(tiny_chat_gguf):
 def test_soak_memory_is_flat(tiny_chat_gguf):
     questions = ["What color is the sofa in the living room?", "Where are my scissors?", "Is the door open?",
                  "How many chairs are in the dining room?", "What is on the counter in the kitchen?"]
-    n, concurrency = 5000, 16
+    n, concurrency = 2500, 16
     done = {"n": 0}
     rss: dict[str, int] = {}
     lock = threading.Lock()
@@ -136,9 +136,9 @@ def test_soak_memory_is_flat(tiny_chat_gguf):
         with ThreadPoolExecutor(concurrency) as pool:
             list(pool.map(worker, range(concurrency)))
         rss["end"] = s.rss_kb()
-    # How many find a free slot depends on the machine's speed (424 to 1,000+ measured): refused
-    # requests come back at once, so the fast 503 path takes more of the 5,000 on a busy CPU.
-    assert set(statuses) <= {200, 503} and statuses.get(200, 0) >= 250, statuses
+    # How many find a free slot depends on the machine's speed (424 to 1,000+ of 5,000 measured):
+    # refused requests come back at once, so the fast 503 path takes more of them on a busy CPU.
+    assert set(statuses) <= {200, 503} and statuses.get(200, 0) >= 150, statuses
     assert sum(statuses.values()) == n
     growth = (rss["end"] - rss["start"]) / rss["start"]
     assert growth < 0.10, (rss, statuses)

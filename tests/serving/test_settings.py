@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import subprocess
+import sys
+
 import pytest
 from conftest import REPO
 
@@ -39,3 +42,12 @@ def test_shipped_configs_load():
         assert p.read_text().startswith("#") and "ecqa serve --config configs/serve/" in p.read_text().splitlines()[1]
         s = load_settings(p, environ={})
         assert s.model.endswith(".gguf") and s.host == "127.0.0.1"
+
+
+def test_serving_does_not_import_eval():
+    """Serving and eval share ecqa.inference; the server never reaches into the evaluator."""
+    code = ("import sys, ecqa.serving, ecqa.serving.app, ecqa.serving.bench, ecqa.serving.engine, "
+            "ecqa.serving.pool, ecqa.serving.metrics\n"
+            "print(sorted(m for m in sys.modules if m.startswith('ecqa.eval')))\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=REPO, check=True)
+    assert out.stdout.strip() == "[]"
