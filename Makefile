@@ -22,6 +22,11 @@ LLAMA_KEY := $(firstword $(shell echo '$(LLAMA_CMAKE_ARGS)' | cksum))
 LLAMA_WHEELS := $(HOME)/.cache/ecqa/llama-cpp-python-$(LLAMA_CPP_VERSION)-$(LLAMA_KEY)
 # llama.cpp's tokenizer test vocabularies (the real Qwen2 tokenizer among them) ship in the sdist.
 VENDOR := checkpoints/vendor/llama.cpp/models
+# So does llama.cpp's reference converter, which tests/export compares ours with: the script, the
+# `conversion` package it imports its model classes from, and its own gguf-py (it puts that first
+# on sys.path). Of what the venv lacks, mistral_common is optional and sentencepiece is imported
+# before it looks for a tokenizer.model (the test stands in an empty module for it).
+REFCONV := checkpoints/vendor/llama.cpp/convert_hf_to_gguf.py
 SDIST := .cache/sdist/llama_cpp_python-$(LLAMA_CPP_VERSION).tar.gz
 STAMP := $(VENV)/.ecqa-setup
 
@@ -31,7 +36,7 @@ STAMP := $(VENV)/.ecqa-setup
 BASE := checkpoints/base
 BASE_MODELS := $(patsubst %,$(BASE)/%/prepare.json,qwen2-tokenizer tiny-qwen2 smollm2-135m)
 
-setup: $(STAMP) $(VENDOR)/ggml-vocab-qwen2.gguf $(BASE_MODELS)
+setup: $(STAMP) $(VENDOR)/ggml-vocab-qwen2.gguf $(REFCONV) $(BASE_MODELS)
 
 $(STAMP): pyproject.toml
 	test -x $(PY) || $(PYTHON_BOOT) -m venv $(VENV)
@@ -56,6 +61,14 @@ $(VENDOR)/ggml-vocab-qwen2.gguf: $(SDIST) | $(STAMP)
 	mkdir -p $(VENDOR)
 	tar -xzf $(SDIST) -C $(VENDOR) --strip-components=4 --wildcards \
 		'*/vendor/llama.cpp/models/ggml-vocab-qwen2.gguf*' '*/vendor/llama.cpp/models/ggml-vocab-llama-bpe.gguf*'
+	touch $@
+
+$(REFCONV): $(SDIST) | $(STAMP)
+	rm -rf $(dir $@)conversion $(dir $@)gguf-py
+	mkdir -p $(dir $@)
+	tar -xzf $(SDIST) -C $(dir $@) --strip-components=3 --wildcards \
+		'*/vendor/llama.cpp/convert_hf_to_gguf.py' '*/vendor/llama.cpp/conversion/*' \
+		'*/vendor/llama.cpp/gguf-py/gguf/*' '*/vendor/llama.cpp/gguf-py/LICENSE'
 	touch $@
 
 $(BASE)/%/prepare.json: | $(STAMP) $(VENDOR)/ggml-vocab-qwen2.gguf

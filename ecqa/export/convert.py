@@ -39,7 +39,7 @@ from ecqa.export.tokenizer import TokenizerError, Vocab, build_vocab, load_token
 from ecqa.io import OutputExistsError, atomic_write_text, sha256_file
 from ecqa.prompts import parse_messages
 
-CONVERTER_VERSION = "1"
+CONVERTER_VERSION = "2"  # 2: the metadata llama.cpp's converter writes (general.type, key_length, ...)
 Q = GGMLQuantizationType
 
 # --outtype -> (the type of 2-D weight matrices, general.file_type). 1-D tensors (norms,
@@ -246,8 +246,9 @@ class ModelConverter:
         w.add_head_count_kv(hp.n_head_kv)
         w.add_rope_freq_base(hp.rope_theta)
         w.add_layer_norm_rms_eps(hp.rms_eps)
-        w.add_vocab_size(hp.n_vocab)
-        if hp.head_dim != hp.n_embd // hp.n_head:
+        # llama.cpp's converter writes these whenever config.json has head_dim (SmolLM2's and
+        # transformers' Llama configs do; Qwen2's do not); they are needed when it is not n_embd/n_head.
+        if self.config.get("head_dim") is not None or hp.head_dim != hp.n_embd // hp.n_head:
             w.add_key_length(hp.head_dim)
             w.add_value_length(hp.head_dim)
         if hp.rope_scaling:
@@ -347,6 +348,7 @@ class LlamaConverter(ModelConverter):
 
     def write_hparams(self, w: GGUFWriter) -> None:
         super().write_hparams(w)
+        w.add_vocab_size(self.hp.n_vocab)  # as llama.cpp's converter: llama only (qwen2 reads the token count)
         w.add_rope_dimension_count(self.hp.head_dim)
 
     def transform(self, name: str, data: np.ndarray) -> np.ndarray:
@@ -607,8 +609,9 @@ class Prepared:
     tokenizer: Any
     name: str
 
-    def metadata(self, outtype_ftype: int, quantized: bool = False):
+    def metadata(self, outtype_ftype: int):
         def add(w: GGUFWriter) -> None:
+            w.add_type("model")
             w.add_name(self.name)
             w.add_basename(self.name)
             n = sum(int(np.prod(s)) for hf, s in self.source.shapes.items()
@@ -617,8 +620,7 @@ class Prepared:
 
             w.add_size_label(size_label(n, n, 0, 0))
             w.add_file_type(outtype_ftype)
-            if quantized:
-                w.add_quantization_version(GGML_QUANT_VERSION)
+            w.add_quantization_version(GGML_QUANT_VERSION)  # in every file, as llama.cpp's converter writes it
             self.conv.write_hparams(w)
             if self.vocab is not None:
                 self.vocab.write(w)
@@ -676,7 +678,7 @@ def export(model_dir: str | Path, out_dir: str | Path, outtype: str = "f16", qua
     with staged_outputs(out_dir, [base_name, *quant_names.values()], force) as stage:
         plans = m.conv.plan(m.source.shapes, outtype)
         base = stage / base_name
-        crcs = write_gguf(base, m.conv.arch, plans, m.metadata(OUTTYPES[outtype][1], outtype == "q8_0"),
+        crcs = write_gguf(base, m.conv.arch, plans, m.metadata(OUTTYPES[outtype][1]),
                           m.tensor_data, progress, desc=base_name)
         expect = {p.name: (p.shape, p.type) for p in plans}
         kv = {"tokenizer.ggml.pre": m.vocab.pre, "general.file_type": int(OUTTYPES[outtype][1]),

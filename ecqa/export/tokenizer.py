@@ -63,10 +63,13 @@ PRE_TOKENIZERS: dict[str, PreTokenizer] = {
     "47b483922f44399eed5b70be871e0d6a5e5cf614d02467b0ecbefce24ae40fd5": PreTokenizer(
         "smollm", "SmolLM / SmolLM2 as published: single digits, then GPT-2's split"),
     # ecqa's checkpoints/base/smollm2-135m: the SmolLM2 vocabulary read back from a GGUF by
-    # transformers, which drops the digit splitter. The model was tuned with this tokenizer, so
-    # llama.cpp must split as GPT-2 does ("smollm" would differ on every number).
+    # transformers, which drops the digit splitter (the wheel's GGUF says "smollm"). The model is
+    # tuned and evaluated with this tokenizer, so llama.cpp must split as GPT-2 does. The vocabulary
+    # has no multi-digit tokens, so ASCII numbers ("12345 apples", "room 101", "3.14") come out the
+    # same either way; "smollm" differs where a space precedes another numeric character: 465 of
+    # the 1791 " " + Unicode N* strings (" ½", " ²", " ①", " ١"), HF and "gpt-2" on none.
     "a3909dfb13b25f43b2a0eab8c38178646098fb121ec300dd70b0fb4377e9a6fa": PreTokenizer(
-        "gpt-2", "the SmolLM2 vocabulary with GPT-2's split (digit runs kept together)"),
+        "gpt-2", "the SmolLM2 vocabulary with GPT-2's split (no digit splitter)"),
 }
 
 # llama.cpp's token types, as HF marks tokens (gguf.TokenType values).

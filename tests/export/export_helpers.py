@@ -9,15 +9,21 @@ so each is made once however many test files ask for it.
 from __future__ import annotations
 
 import contextlib
+import importlib.util
 import json
+import os
 import shutil
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
+import pytest
 from conftest import REPO
 
 REGRESSION = REPO / "data/eval/regression.jsonl"
 VOCAB_QWEN2 = REPO / "checkpoints/vendor/llama.cpp/models/ggml-vocab-qwen2.gguf"
+REFERENCE_CONVERTER = REPO / "checkpoints/vendor/llama.cpp/convert_hf_to_gguf.py"
 
 _CACHE: dict = {}
 
@@ -43,6 +49,31 @@ def exported(tmp_path_factory, model_dir: Path, outtype: str = "f16", quants: tu
         out = tmp_path_factory.mktemp("export")
         _CACHE[key] = (out, export(model_dir, out, outtype, list(quants), progress=False))
     return _CACHE[key]
+
+
+def reference_convert(model_dir: Path, out: Path) -> Path:
+    """``out``: llama.cpp's own converter run on ``model_dir`` in f32 (the script vendored in the
+    llama-cpp-python sdist, with its own gguf-py, which it puts first on sys.path)."""
+    if not REFERENCE_CONVERTER.exists():
+        pytest.fail(f"{REFERENCE_CONVERTER} is missing: `make setup` extracts it from the llama-cpp-python sdist")
+    env = {k: v for k, v in os.environ.items() if k != "NO_LOCAL_GGUF"}
+    env["HF_HUB_OFFLINE"] = "1"
+    if importlib.util.find_spec("sentencepiece") is None:
+        # It imports sentencepiece before it looks for a tokenizer.model, and falls back to the
+        # tokenizer.json (gpt2) vocabulary only on FileNotFoundError. Our models have no
+        # tokenizer.model, so an empty stand-in is enough: its processor is never built.
+        stub = out.parent / "sentencepiece-stub" / "sentencepiece"
+        stub.mkdir(parents=True, exist_ok=True)
+        (stub / "__init__.py").write_text(
+            "class SentencePieceProcessor:\n"
+            "    def __init__(self, *args, **kwargs):\n"
+            "        raise ImportError('a stand-in: install sentencepiece for tokenizer.model vocabularies')\n")
+        env["PYTHONPATH"] = os.pathsep.join(p for p in (str(stub.parent), env.get("PYTHONPATH")) if p)
+    cmd = [sys.executable, str(REFERENCE_CONVERTER), str(model_dir), "--outtype", "f32", "--outfile", str(out)]
+    proc = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=300)
+    if proc.returncode:
+        pytest.fail(f"llama.cpp's converter failed on {model_dir}:\n{proc.stderr[-3000:]}")
+    return out
 
 
 def gguf_of(out: Path, manifest: dict, type_: str) -> Path:

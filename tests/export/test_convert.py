@@ -9,10 +9,12 @@ import numpy as np
 import pytest
 from export_helpers import (
     ALL_QUANTS,
+    exported,
     gguf_of,
     hf_last_logits,
     llama,
     llama_last_logits,
+    reference_convert,
     rel_l2,
     tiny_export,
     tiny_llama_dir,
@@ -44,8 +46,9 @@ def test_qwen2_metadata_is_what_llama_cpp_and_users_read(tiny, tiny_qwen2_dir):
     want = {"general.architecture": "qwen2", "general.name": "tiny-qwen2", "general.file_type": 0,
             "qwen2.block_count": 2, "qwen2.embedding_length": 64, "qwen2.feed_forward_length": 128,
             "qwen2.attention.head_count": 4, "qwen2.attention.head_count_kv": 2, "qwen2.context_length": 4096,
-            "qwen2.vocab_size": 151936, "tokenizer.ggml.model": "gpt2", "tokenizer.ggml.pre": "qwen2"}
+            "general.type": "model", "tokenizer.ggml.model": "gpt2", "tokenizer.ggml.pre": "qwen2"}
     assert {k: field(r, k) for k in want} == want
+    assert len(field(r, "tokenizer.ggml.tokens")) == 151936  # qwen2 has no vocab_size key (llama.cpp's converter writes none)
     assert field(r, "qwen2.rope.freq_base") == pytest.approx(cfg["rope_parameters"]["rope_theta"])
     assert field(r, "qwen2.attention.layer_norm_rms_epsilon") == pytest.approx(1e-6)
     assert field(r, "tokenizer.chat_template") == AutoTokenizer.from_pretrained(tiny_qwen2_dir).chat_template
@@ -56,6 +59,80 @@ def test_qwen2_metadata_is_what_llama_cpp_and_users_read(tiny, tiny_qwen2_dir):
     assert "output.weight" not in names  # tied: llama.cpp reuses token_embd
     assert {"blk.1.attn_q.bias", "blk.1.attn_k.bias", "blk.1.attn_v.bias"} <= names
     assert len(names) == 2 + 2 * 12
+
+
+# Where our metadata differs from llama.cpp's converter (convert_hf_to_gguf.py) on purpose; every
+# other key must be there in both files, with the same type and value.
+PROVENANCE = {"general.name", "general.basename"}  # it derives "Tiny Qwen2" from the directory; ours is the run's name
+# Ours writes HF's behaviour always; it writes these only where tokenizer_config.json has them (or
+# for a 49152-token vocabulary, Granite's add_bos False). Absent, llama.cpp reads False for the
+# qwen2, gpt-2 and smollm pre-tokenizers: the same value.
+ADD_SPECIAL = {"tokenizer.ggml.add_bos_token", "tokenizer.ggml.add_eos_token"}
+# It writes no eot; llama.cpp then takes the first of its end-like token texts it meets: on
+# SmolLM2's vocabulary <|endoftext|> (0), not the turn end <|im_end|> (2) that ours pins and
+# ecqa.inference.chat stops at. Both files give llama.cpp the same end-of-generation set.
+EOT = "tokenizer.ggml.eot_token_id"
+# The prepared SmolLM2 tokenizer.json has no digit splitter (see ecqa.export.tokenizer), and HF's
+# ids are what the model is tuned and scored on. llama.cpp's converter names it "smollm" (its check
+# text has only ASCII digits, which split the same either way: the vocabulary has no multi-digit
+# tokens). Where a space precedes another numeric character the two differ: llama.cpp with "smollm"
+# disagrees with HF on 465 of the 1791 " " + Unicode-number strings (" ½", " ²", " ①"), with
+# "gpt-2" on none. The test checks a few of each kind.
+PRE_SMOLLM2 = ("gpt-2", "smollm")
+SAME_EITHER_WAY = ["12345 apples", "room 101", "3.14", "x² + y²"]
+ONLY_GPT2_IS_HFS = ["add ½ cup", "10 m ²", "step ①"]
+
+
+def _metadata(r: Reader) -> dict:
+    return {k: (tuple(t.name for t in f.types), f.contents()) for k, f in r.fields.items() if not k.startswith("GGUF.")}
+
+
+def _agrees_with_hf(path, tokenizer, texts: list[str]) -> list[bool]:
+    with llama(path, vocab_only=True) as llm:
+        return [llm.tokenize(t.encode(), add_bos=False, special=False) == tokenizer.encode(t, add_special_tokens=False)
+                for t in texts]
+
+
+@pytest.mark.slow
+@pytest.mark.llama
+@pytest.mark.parametrize("model", ["tiny-qwen2", "tiny-llama"])
+def test_the_metadata_and_tensors_are_what_llama_cpps_converter_writes(request, tmp_path_factory, tmp_path, model):
+    """Key by key against llama.cpp's own converter: the key set, each value's type and value
+    (arrays by content), and every tensor's name, shape, type and bytes."""
+    if model == "tiny-qwen2":
+        model_dir = request.getfixturevalue("tiny_qwen2_dir")
+        ours = gguf_of(*request.getfixturevalue("tiny"), "f32")
+    else:
+        model_dir = request.getfixturevalue("untied_llama")
+        ours = gguf_of(*exported(tmp_path_factory, model_dir, "f32"), "f32")
+    theirs = reference_convert(model_dir, tmp_path / "reference-f32.gguf")
+    if model == "tiny-llama":
+        from transformers import AutoTokenizer
+
+        tok = AutoTokenizer.from_pretrained(model_dir)
+        texts = SAME_EITHER_WAY + ONLY_GPT2_IS_HFS
+        assert _agrees_with_hf(ours, tok, texts) == [True] * len(texts)
+        assert _agrees_with_hf(theirs, tok, texts) == [True] * len(SAME_EITHER_WAY) + [False] * len(ONLY_GPT2_IS_HFS)
+    ours, theirs = Reader(ours), Reader(theirs)
+    a, b = _metadata(ours), _metadata(theirs)
+    assert a["general.name"][1] == model_dir.name and "general.name" in b
+    tokens = a["tokenizer.ggml.tokens"][1]
+    assert EOT not in b and tokens[a[EOT][1]] == "<|im_end|>"
+    for key in ADD_SPECIAL:
+        assert a[key] == b.get(key, (("BOOL",), False)), key
+    pre = (a["tokenizer.ggml.pre"][1], b["tokenizer.ggml.pre"][1])
+    if model == "tiny-llama":
+        assert pre == PRE_SMOLLM2
+    else:
+        assert pre == ("qwen2", "qwen2")
+    skip = PROVENANCE | ADD_SPECIAL | {EOT, "tokenizer.ggml.pre"}
+    assert sorted(set(a) - skip) == sorted(set(b) - skip)
+    assert {k: v for k, v in a.items() if k not in skip} == {k: v for k, v in b.items() if k not in skip}
+    ta, tb = ({t.name: t for t in r.tensors} for r in (ours, theirs))
+    assert sorted(ta) == sorted(tb)
+    for name, t in ta.items():
+        assert (t.tensor_type, t.shape.tolist()) == (tb[name].tensor_type, tb[name].shape.tolist()), name
+        np.testing.assert_array_equal(np.asarray(t.data), np.asarray(tb[name].data), err_msg=name)
 
 
 @pytest.mark.slow

@@ -54,7 +54,7 @@ def test_the_dry_run_predicts_each_tensors_type_and_the_file_size(tiny_all, tiny
         path = gguf_of(out, manifest, q)
         assert rows[q]["tensors"] == {n: t.name for n, t in _types(path).items()}, q
         assert rows[q]["tensor_types"] == manifest["files"][path.name]["tensor_types"], q
-        # the quantized file adds general.quantization_version to the same metadata
+        # the same metadata (the quantizer rewrites general.file_type in place): 0 bytes apart today
         assert 0 <= path.stat().st_size - rows[q]["file_bytes"] <= 64, q
         assert rows[q]["bits_per_weight"] == pytest.approx(manifest["files"][path.name]["bits_per_weight"], abs=0.01)
 
