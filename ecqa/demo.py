@@ -23,6 +23,7 @@ from pathlib import Path
 
 from ecqa.config import ConfigError, load_config
 from ecqa.eval import DEFAULT_DATA
+from ecqa.eval.data import load_rows
 from ecqa.io import atomic_write_text, read_jsonl
 
 
@@ -285,9 +286,8 @@ def _check_inputs(cfg: DemoConfig, p: Paths) -> None:
     load_data_config(cfg.data_config, cfg.data_overrides)
     _train_config(cfg, p)
     load_settings(cfg.serve_config, [f"n_threads={cfg.threads}"], model=str(p.gguf(cfg.serve_quant)))
-    for path in (*cfg.regression, *cfg.quant_data):
-        if not Path(path).is_file():
-            raise FileNotFoundError(f"{path}: no such question file (regression / quant_data)")
+    load_rows(cfg.regression)  # every line, as the eval stages read them
+    load_rows(cfg.quant_data)
     if cfg.out.exists() and not cfg.out.is_dir():
         raise ConfigError(f"out: {cfg.out} is a file, not a directory")
 

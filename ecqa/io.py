@@ -88,14 +88,15 @@ def read_jsonl(path: str | Path, required: Sequence[str] = ()) -> list[dict[str,
                     raise DataError(f"{path}:{lineno}: not a JSON line: {e}") from None
                 if required:
                     if not isinstance(row, dict):
-                        raise DataError(f"{path}:{lineno}: not a JSON object")
+                        raise DataError(f"{path}:{lineno}: not a JSON object; each line here is one object "
+                                        f"with the fields {', '.join(map(repr, required))}")
                     missing = [k for k in required if k not in row]
                     if missing:
                         raise DataError(f"{path}:{lineno}: no {missing[0]!r} field (a row here needs "
                                         f"{', '.join(map(repr, required))})")
                 rows.append(row)
     except IsADirectoryError:
-        raise DataError(f"{path}: a directory, not a JSONL file") from None
+        raise DataError(f"{path}: a directory, not a JSONL file; pass the .jsonl file (one JSON object a line)") from None
     except UnicodeDecodeError as e:
         raise DataError(f"{path}: not UTF-8 text ({e.reason} at byte {e.start})") from None
     return rows

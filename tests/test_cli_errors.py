@@ -53,6 +53,8 @@ def _files(t: Path) -> None:
     (t / "rows").mkdir()
     (t / "rows/train.jsonl").write_text('{"a": 1}\n')
     (t / "rows/test.jsonl").write_text('{"a": 1}\n')
+    (t / "rows_int").mkdir()
+    (t / "rows_int/train.jsonl").write_text(json.dumps({**QUESTION, "question": 3, "template": "f/t1"}) + "\n")
     # a benchmark dataset: one question in one home
     (t / "e2e/homes").mkdir(parents=True)
     (t / "e2e/test.jsonl").write_text(json.dumps(E2E_ROW) + "\n")
@@ -83,10 +85,14 @@ CASES = [
     ("data stats: bad line", ["data", "stats", "{t}/ds"], "{t}/ds/train.jsonl:2", "not a JSON line"),
     ("data stats: no such tokenizer", ["data", "stats", "{t}/good", "--tokenizer", "{t}/nosuch_tok"],
      "{t}/nosuch_tok", "no such tokenizer directory"),
+    ("data stats: not a tokenizer", ["data", "stats", "{t}/good", "--tokenizer", "{t}/adir"],
+     "{t}/adir", "not a Hugging Face tokenizer directory (no tokenizer_config.json)"),
     ("data coverage: no such split", ["data", "coverage", "{t}/ds", "--splits", "nosuch"],
      "{t}/ds/nosuch.jsonl", "no such split"),
     ("data coverage: row lacks a field", ["data", "coverage", "{t}/rows"],
      "{t}/rows/train.jsonl:1", "no 'question' field"),
+    ("data coverage: question not a string", ["data", "coverage", "{t}/rows_int"],
+     "{t}/rows_int/train.jsonl", "its 'question' is not a string"),
     ("data regression: row lacks a field", ["data", "regression", "{t}/rows", "--out", "{t}/r.jsonl"],
      "{t}/rows/test.jsonl:1", "no 'question' field"),
     ("data regression: --out a directory", ["data", "regression", "{t}/ds", "--out", "{t}/adir"],
@@ -120,13 +126,13 @@ CASES = [
      "{t}/report.json", "not an `ecqa eval` report"),
     ("eval diff: no report", ["eval", "diff", "{t}/adir", "{t}/adir"], "{t}/adir", "no eval.json"),
     ("export: config a directory", ["export", "--model", "{t}/base", "--out", "{t}/ex", "--config", "{t}/adir"],
-     "{t}/adir", "a directory"),
+     "{t}/adir", "a directory, not a YAML config file"),
     ("export: bad YAML", ["export", "--model", "{t}/base", "--out", "{t}/ex", "--config", "{t}/bad.yaml"],
      "{t}/bad.yaml", "not valid YAML"),
     ("export: adapter config not JSON", ["export", "--model", "{t}/run_bad", "--out", "{t}/ex"],
      "{t}/run_bad/adapter/adapter_config.json", "not valid JSON"),
     ("serve: bad YAML", ["serve", "--config", "{t}/bad.yaml"], "{t}/bad.yaml", "not valid YAML"),
-    ("serve: config a directory", ["serve", "--config", "{t}/adir"], "{t}/adir", "a directory"),
+    ("serve: config a directory", ["serve", "--config", "{t}/adir"], "{t}/adir", "a directory, not a YAML config file"),
     ("serve: transformers model not loadable", ["serve", "--config", str(SERVE_CONFIG), "engine=transformers",
                                                 "--model", "{t}/run_bad", "--port", "1"],
      "{t}/run_bad/adapter/adapter_config.json", "not valid JSON"),
@@ -141,7 +147,7 @@ CASES = [
      "{t}/e2e_bad", "'V2 kitchen > V2 ?': column 18 of a question there is not valid"),
     ("bench e2e: row lacks a field", ["bench", "e2e", "data={t}/rows", "splits=[test]", "--out", "{t}/bench"],
      "{t}/rows/test.jsonl:1", "no 'id' field"),
-    ("bench e2e: config a directory", ["bench", "e2e", "--config", "{t}/adir"], "{t}/adir", "a directory"),
+    ("bench e2e: config a directory", ["bench", "e2e", "--config", "{t}/adir"], "{t}/adir", "a directory, not a YAML config file"),
     ("bench serve: model not a GGUF", ["bench", "serve", "--model", "{t}/fake.gguf", "--out", "{t}/s.json"],
      "{t}/fake.gguf", "not a GGUF file"),
     ("bench serve: lora not a GGUF", ["bench", "serve", "--model", "{t}/gguf.gguf", "--lora", "{t}/fake.gguf",
@@ -165,7 +171,12 @@ CASES = [
     ("demo: regression file missing", ["demo", "--config", str(DEMO_CONFIG), "out={t}/demo",
                                        f"data_config={REPO / 'configs/data/ecqa.yaml'}", f"train_config={TRAIN_CONFIG}",
                                        f"serve_config={SERVE_CONFIG}", "regression=[{t}/nosuch.jsonl]"],
-     "{t}/nosuch.jsonl", "no such question file"),
+     "{t}/nosuch.jsonl", "no such file or directory"),
+    ("demo: regression file has a bad line", ["demo", "--config", str(DEMO_CONFIG), "out={t}/demo",
+                                              f"data_config={REPO / 'configs/data/ecqa.yaml'}",
+                                              f"train_config={TRAIN_CONFIG}", f"serve_config={SERVE_CONFIG}",
+                                              "regression=[{t}/ds/train.jsonl]"],
+     "{t}/ds/train.jsonl:2", "not a JSON"),
 ]
 
 
@@ -184,6 +195,10 @@ def test_an_expected_failure_is_one_error_line(argv, names, says, tmp_path, monk
     assert len(errors) == 1, err
     assert names.replace("{t}", str(tmp_path)) in errors[0], errors[0]
     assert says in errors[0], errors[0]
+    if argv[0] == "train":  # checked before the run directory is claimed
+        out = next((a.split("=", 1)[1] for a in argv if a.startswith("train.output_dir=")), None)
+        if out is not None:
+            assert not (Path(out.replace("{t}", str(tmp_path))) / "config.yaml").exists()
 
 
 def _went_past_the_checks(*args, **kwargs):

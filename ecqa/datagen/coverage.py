@@ -146,12 +146,15 @@ def coverage(data_dir: str | Path, splits: tuple[str, ...] = ("train",)) -> list
         path = Path(data_dir) / f"{s}.jsonl"
         if not path.exists():
             raise FileNotFoundError(f"{path}: no such split; is {data_dir} an `ecqa data generate` output?")
-        for r in read_jsonl(path, required=("question", "pattern", "template")):
+        for i, r in enumerate(read_jsonl(path, required=("question", "pattern", "template")), 1):
+            where = f"{path}: row {r.get('id', i)!r}"  # its id, else its place among the rows
+            bad = [k for k in ("question", "pattern", "template") if not isinstance(r[k], str)]
+            if bad:
+                raise DataError(f"{where}: its {bad[0]!r} is not a string")
             try:
                 rows.append(Row(r["question"].lower(), parse(r["pattern"]), r["template"]))
-            except (PatternError, AttributeError) as e:
-                raise DataError(f"{path}: row {r.get('id', r['question'])!r}: not a question and a valid pattern: "
-                                f"{' '.join(str(e).split())}") from None
+            except PatternError as e:
+                raise DataError(f"{where}: not a valid pattern: {' '.join(str(e).split())}") from None
     out = []
     for name, rule, test in _constructions():
         hits = [r for r in rows if test(r)]

@@ -28,7 +28,7 @@ from pathlib import Path
 
 import yaml
 
-from ecqa.config import load_config, to_dict
+from ecqa.config import ConfigError, load_config, to_dict
 from ecqa.datagen.homes import Home, HomeBuilder
 from ecqa.datagen.questions import FAMILIES, NoiseRates, Writer, add_noise, respell
 from ecqa.io import (
@@ -358,16 +358,20 @@ def stats(data_dir: str | Path, tokenizer: str | Path | None = None) -> dict:
     result: dict = {"counts": {s: dict(sorted(c.items())) for s, c in table.items()},
                     "totals": {s: sum(c.values()) for s, c in table.items()}}
     if tokenizer is not None:
-        from transformers import AutoTokenizer
-
         if not Path(tokenizer).is_dir():
             raise FileNotFoundError(f"{tokenizer}: no such tokenizer directory (--tokenizer takes a Hugging Face "
                                     "tokenizer directory, e.g. checkpoints/base/qwen2-tokenizer)")
+        if not (Path(tokenizer) / "tokenizer_config.json").is_file():
+            raise ConfigError(f"{tokenizer}: not a Hugging Face tokenizer directory (no tokenizer_config.json); "
+                              "pass --tokenizer checkpoints/base/qwen2-tokenizer")
+        from transformers import AutoTokenizer
+
         try:
             tok = AutoTokenizer.from_pretrained(str(tokenizer))
-        except (OSError, ValueError) as e:  # transformers' message runs over lines; the file is what matters
-            raise FileNotFoundError(f"{tokenizer}: not a Hugging Face tokenizer directory (transformers cannot "
-                                    f"load it: {type(e).__name__}); pass --tokenizer checkpoints/base/qwen2-tokenizer") from None
+        except ValueError as e:  # a tokenizer file it cannot read or build from; its message runs over lines
+            first = str(e).strip().splitlines()[0] if str(e).strip() else ""
+            raise ConfigError(f"{tokenizer}: transformers cannot load this tokenizer ({type(e).__name__}: {first}); "
+                              "pass --tokenizer checkpoints/base/qwen2-tokenizer") from None
         lengths = {}
         for split, rows in rows_by_split.items():
             ql = [len(tok(r["question"])["input_ids"]) for r in rows]

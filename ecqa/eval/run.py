@@ -14,10 +14,10 @@ from __future__ import annotations
 import time
 from pathlib import Path
 
+from ecqa.adapters import adapter_dir_of
 from ecqa.config import ConfigError
 from ecqa.eval.data import data_name, load_rows
 from ecqa.eval.sources import ChatSource
-from ecqa.training.merge import adapter_dir_of
 
 
 def evaluate(source, parse_rows: list[dict], perc_rows: list[dict], progress: bool = True) -> dict:

@@ -89,9 +89,9 @@ def load_export_config(args) -> ExportConfig:
 
 def export_main(args) -> int:
     """``ecqa export``: returns the exit status (2 for bad input, with the reason on stderr)."""
+    from ecqa.adapters import adapter_dir_of
     from ecqa.export.convert import ExportError, dry_run, export, format_dry_run
     from ecqa.export.lora import export_lora
-    from ecqa.training.merge import adapter_dir_of
 
     try:
         cfg = load_export_config(args)

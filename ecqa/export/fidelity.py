@@ -112,8 +112,8 @@ def _exported(model: str | Path, out: Path, types: list[str], progress: bool) ->
 
 def _base_and_adapter(run: Path, out: Path, types: list[str], progress: bool) -> dict[str, tuple[Path, Path]]:
     """Export the run's base model at ``types`` and its adapter (f16 GGUF LoRA) into ``out``."""
+    from ecqa.adapters import adapter_base, adapter_dir_of
     from ecqa.export.lora import export_lora
-    from ecqa.training.merge import adapter_base, adapter_dir_of
 
     adapter = adapter_dir_of(run)
     if adapter is None:

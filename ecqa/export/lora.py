@@ -21,6 +21,8 @@ from pathlib import Path
 import numpy as np
 from gguf import GGMLQuantizationType, GGUFWriter, Keys
 
+from ecqa.adapters import adapter_base, adapter_dir_of, read_adapter_config
+from ecqa.config import ConfigError
 from ecqa.export import tensor_map
 from ecqa.export.convert import (
     ExportError,
@@ -36,7 +38,6 @@ from ecqa.export.convert import (
     write_gguf,
     write_manifest,
 )
-from ecqa.training.merge import adapter_dir_of
 
 Q = GGMLQuantizationType
 # LoRA tensors stay in float: a rank-16 B has rows of 16, not whole Q8_0 blocks of 32.
@@ -56,8 +57,6 @@ UNSUPPORTED = {
 
 
 def read_adapter(adapter: Path) -> tuple[dict, dict[str, np.ndarray]]:
-    from ecqa.training.merge import read_adapter_config
-
     cfg = read_adapter_config(adapter)
     if cfg.get("peft_type") != "LORA":
         raise ExportError(f"{adapter}: peft_type {cfg.get('peft_type')!r}; only LORA adapters can be exported")
@@ -105,12 +104,13 @@ def export_lora(adapter_path: str | Path, out_dir: str | Path, outtype: str = "f
         raise ExportError(f"unknown outtype {outtype!r}; known: {', '.join(LORA_TYPES)}")
     t0 = time.perf_counter()
     cfg, tensors = read_adapter(adapter)
-    if not (base or cfg.get("base_model_name_or_path")):
-        raise ExportError(f"{adapter}: adapter_config.json names no base model (pass --base the base model directory)")
-    base_dir = Path(base or cfg["base_model_name_or_path"])
-    if not (base_dir / "config.json").exists():
-        raise ExportError(f"{adapter}: its base model {base_dir} is not here (pass base=/--base the base model directory)")
-    conv = converter_for(read_config(base_dir), base_dir)
+    if base is None:
+        try:
+            base = adapter_base(adapter)
+        except (ConfigError, FileNotFoundError) as e:
+            raise ExportError(f"{e}; or pass base=/--base the base model directory") from None
+    base_dir = Path(base)
+    conv = converter_for(read_config(base_dir), base_dir)  # read_config: a base that is not a model directory
     expected = conv.expected_shapes()
 
     pairs: dict[str, dict[str, tuple[str, np.ndarray]]] = {}

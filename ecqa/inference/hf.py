@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ecqa.training.merge import adapter_base, adapter_dir_of
+from ecqa.adapters import adapter_base, adapter_dir_of
 
 
 def check_hf_model(path: Path) -> tuple[Path | None, Path]:
@@ -16,7 +16,8 @@ def check_hf_model(path: Path) -> tuple[Path | None, Path]:
     adapter = adapter_dir_of(path)
     base = Path(adapter_base(adapter)) if adapter else path
     if not (base / "config.json").exists():
-        raise FileNotFoundError(f"{path}: not a model, adapter or run directory (no config.json)")
+        raise FileNotFoundError(f"{path}: not a model, adapter or run directory (no config.json); pass a HF model "
+                                "directory (config.json), a training run or a PEFT adapter directory")
     return adapter, base
 
 

@@ -50,15 +50,15 @@ _USER_SLOT = "\x00ecqa-user-text\x00"  # stands for the user's text while the te
 CONTEXT_MARGIN = 8  # tokens the answer needs at least after the prompt
 
 
-def check_gguf(path: str | Path, what: str = "model") -> Path:
-    """``path`` if it is a GGUF file; else a FileNotFoundError that says what it is instead
-    (llama.cpp's own error for a file it cannot read is a bare "Failed to load model")."""
+def check_gguf(path: str | Path, what: str = "model", fix: str = "`ecqa export` writes one") -> Path:
+    """``path`` if it is a GGUF file; else a FileNotFoundError that says what it is instead, and
+    ``fix`` (llama.cpp's own error for a file it cannot read is a bare "Failed to load model")."""
     path = Path(path)
     if not path.is_file():
         raise FileNotFoundError(f"{path}: no such GGUF file ({what})")
     with open(path, "rb") as f:
         if f.read(4) != b"GGUF":
-            raise FileNotFoundError(f"{path}: not a GGUF file (it does not start with 'GGUF'); `ecqa export` writes one")
+            raise FileNotFoundError(f"{path}: not a GGUF file (it does not start with 'GGUF'); {fix}")
     return path
 
 

@@ -169,18 +169,23 @@ def _parsers(cfg: E2EConfig, rows: list[dict]) -> dict[str, Any]:
 
     parsers: dict[str, Any] = {"gold": GoldParser.from_rows(rows)}
     if cfg.server:
-        from ecqa.client import ClientError, ECQAClient  # only with a server: the planner stays light without it
+        # only with a server: the planner stays light without it
+        from ecqa.client import AuthError, ClientError, ECQAClient
 
-        # one quick call first: a server that is not there is an error now, not after the gold runs
-        probe = ECQAClient(cfg.server, timeout=10.0, retries=0)
+        api_key = os.environ.get("ECQA_API_KEY") or None
+        # one quick call first (retried as every call is: a restarting server gets its seconds): a
+        # server that is not there is an error now, not after the gold runs
+        probe = ECQAClient(cfg.server, api_key=api_key, timeout=10.0)
         try:
             probe.models()
+        except AuthError as e:
+            raise BenchAborted(f"the ECQA server at {cfg.server}: {e.message}; set ECQA_API_KEY to its key") from None
         except ClientError as e:
             raise BenchAborted(f"the ECQA server at {cfg.server}: {e.message}; start it (ecqa serve) "
                                "or leave server out") from None
         finally:
             probe.close()
-        parsers["server"] = ECQAClient(cfg.server)
+        parsers["server"] = ECQAClient(cfg.server, api_key=api_key)
     return parsers
 
 
@@ -344,7 +349,8 @@ def write_outputs(out: dict[str, Any], directory: Path) -> None:
 # ---------------------------------------------------------------------------------------------
 def add_bench_e2e_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentParser:
     parser.add_argument("--config", help="configs/bench/e2e.yaml (defaults < this file < flags)")
-    parser.add_argument("--server", help="an ECQA server URL: also run the real parser through ecqa.client")
+    parser.add_argument("--server", help="an ECQA server URL: also run the real parser through ecqa.client "
+                        "(ECQA_API_KEY is sent when set)")
     parser.add_argument("--limit", type=int, help="the first N questions of each split")
     parser.add_argument("--out", help="output directory (default benchmarks/results/e2e)")
     parser.add_argument("--quiet", action="store_true", help="no progress lines")

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+from pathlib import Path
 
 from ecqa.config import ConfigError
 
@@ -86,8 +87,6 @@ def _startup_problem(settings) -> str | None:
         except FileNotFoundError as e:
             return str(e)
     if settings.engine == "transformers":
-        from pathlib import Path
-
         from ecqa.inference.hf import check_hf_model
 
         try:

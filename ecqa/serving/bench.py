@@ -37,7 +37,8 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
-from ecqa.io import atomic_write_text, read_jsonl
+from ecqa.config import ConfigError
+from ecqa.io import DataError, atomic_write_text, read_jsonl
 from ecqa.prompts import parse_messages
 
 DEFAULT_OUT = Path("benchmarks/results/serve.json")
@@ -60,8 +61,6 @@ def add_bench_serve_arguments(parser: argparse.ArgumentParser) -> argparse.Argum
 
 
 def _questions(path: str, n: int) -> list[str]:
-    from ecqa.io import DataError
-
     if not Path(path).is_file():
         raise FileNotFoundError(f"{path}: no such questions file (--data takes a JSONL file of questions)")
     rows = [r["question"] for r in read_jsonl(path) if isinstance(r, dict) and "question" in r]
@@ -181,14 +180,11 @@ def floor_ms(model: str, questions: list[str], threads: int, lora: str | None = 
 
 
 def bench_serve(args: argparse.Namespace) -> dict:
-    from ecqa.config import ConfigError
     from ecqa.inference.llama import check_gguf
     from ecqa.serving.settings import load_settings
 
     model = args.model or load_settings(args.config, environ={}).model
-    if not Path(model).is_file():
-        raise FileNotFoundError(f"{model}: no such GGUF file (pass --model)")
-    check_gguf(model)  # before any server starts: the child's error would come back as a traceback
+    check_gguf(model, "--model")  # before any server starts: the child's error would come back as a traceback
     if args.lora:
         check_gguf(args.lora, "--lora")
     if args.hf_model:

@@ -32,6 +32,14 @@ def _take(rows: list[dict], n: int | None, rng: random.Random) -> list[dict]:
     return rows if n is None else rows[:n]
 
 
+def split_file(data_dir: str | Path, split: str) -> Path:
+    """``data_dir/SPLIT.jsonl``, which must be a file; else one error line that says how to make it."""
+    path = Path(data_dir) / f"{split}.jsonl"
+    if not path.is_file():
+        raise FileNotFoundError(f"{path}: no such split (data.dir); generate the dataset with `ecqa data generate`")
+    return path
+
+
 def load_examples(data_dir: str | Path, split: str, parse_n: int | None, perceive_n: int | None, seed: int,
                   perceive_from_questions: int | None = 0) -> list[dict]:
     """Parse and perceive examples of one split, mixed in a seeded order. ``None``: all rows.
@@ -43,9 +51,7 @@ def load_examples(data_dir: str | Path, split: str, parse_n: int | None, perceiv
     state questions wrong.
     """
     data_dir = Path(data_dir)
-    path = data_dir / f"{split}.jsonl"
-    if not path.exists():
-        raise FileNotFoundError(f"{path}: no such split; generate the dataset with `ecqa data generate`")
+    path = split_file(data_dir, split)
     rng = random.Random(f"{seed}:{split}")
     questions = read_jsonl(path, required=("question", "pattern", "family"))
     examples = [parse_example(r) for r in _take(questions, parse_n, rng)]

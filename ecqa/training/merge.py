@@ -4,7 +4,8 @@
     ecqa merge checkpoints/runs/qwen2.5-14b-qlora --dtype bfloat16
 
 A QLoRA run trained against a 4-bit base, but the merge always loads the base in 16 or 32
-bits: folding an adapter into nf4 weights would round it away.
+bits: folding an adapter into nf4 weights would round it away. An adapter whose base is a hub
+id (``Qwen/Qwen2.5-7B-Instruct``) merges onto that model as from_pretrained fetches it.
 """
 
 from __future__ import annotations
@@ -12,41 +13,9 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+from ecqa.adapters import adapter_base, adapter_dir_of
 from ecqa.config import ConfigError
 from ecqa.io import atomic_dir, check_output_dir
-
-
-def adapter_dir_of(path: Path) -> Path | None:
-    """The PEFT adapter directory of ``path``: the path itself, or a run's ``adapter/``; else None."""
-    if (path / "adapter_config.json").exists():
-        return path
-    if (path / "adapter" / "adapter_config.json").exists():  # a run directory
-        return path / "adapter"
-    return None
-
-
-def read_adapter_config(adapter: Path) -> dict:
-    """An adapter's adapter_config.json; one that is not a JSON object is a ConfigError naming it."""
-    path = adapter / "adapter_config.json"
-    try:
-        cfg = json.loads(path.read_text(encoding="utf-8"))
-    except ValueError as e:  # not JSON, or not UTF-8
-        raise ConfigError(f"{path}: not valid JSON ({e}); a truncated adapter? train the run again") from None
-    if not isinstance(cfg, dict):
-        raise ConfigError(f"{path}: not a PEFT adapter config (a JSON object)")
-    return cfg
-
-
-def adapter_base(adapter: Path) -> str:
-    """The base model an adapter was trained on (base_model_name_or_path), which must be here."""
-    path = adapter / "adapter_config.json"
-    base = read_adapter_config(adapter).get("base_model_name_or_path")
-    if not isinstance(base, str) or not base:
-        raise ConfigError(f"{path}: no base_model_name_or_path; not a PEFT adapter config")
-    if not (Path(base) / "config.json").exists():
-        raise FileNotFoundError(f"{path}: its base model {base} is not a model directory here; run `ecqa model "
-                                "prepare NAME`, or run from the directory the run was trained in")
-    return base
 
 
 def _run_dtype(run: Path) -> str:
@@ -73,7 +42,7 @@ def merge(run: str | Path, out: str | Path | None = None, dtype: str | None = No
         print(f"{out}: already merged; pass --force to merge again")
         return out
     check_output_dir(out, force=True)  # a file in the way is an error now, not after loading the model
-    base = adapter_base(adapter)
+    base = adapter_base(adapter, hub=True)  # a hub id: from_pretrained fetches it
     dtype = dtype or _run_dtype(run)
     import torch  # after the checks: a bad path is an error at once
     from peft import PeftModel

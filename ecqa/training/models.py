@@ -23,6 +23,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
+from ecqa.adapters import is_hub_id
 from ecqa.io import atomic_dir, sha256_file
 
 BASE_DIR = Path("checkpoints/base")
@@ -99,11 +100,12 @@ def _vocab_file(source: str | None, name: str) -> Path:
 
 def _check_gguf_source(path: Path, what: str) -> None:
     """A --source that is not a GGUF file is one PrepareError, not transformers' traceback."""
-    if not path.is_file():
-        raise PrepareError(f"{path}: not a file; --source takes {what}")
-    with open(path, "rb") as f:
-        if f.read(4) != b"GGUF":
-            raise PrepareError(f"{path}: not a GGUF file (it does not start with 'GGUF'); --source takes {what}")
+    from ecqa.inference.llama import check_gguf  # here: it imports numpy and builds a grammar
+
+    try:
+        check_gguf(path, f"--source takes {what}", fix=f"--source takes {what}")
+    except FileNotFoundError as e:
+        raise PrepareError(str(e)) from None
 
 
 def check_tokenizer_vectors(tokenizer, vocab_file: Path) -> int:
@@ -250,13 +252,16 @@ def _from_user(tmp: Path, source: str | None) -> dict:
     else:
         linked = False
         from huggingface_hub import snapshot_download
+        from huggingface_hub.errors import HfHubHTTPError, HFValidationError, LocalEntryNotFoundError
 
-        if source.startswith(("/", ".", "~")) or source.count("/") > 1:
+        if not is_hub_id(source):
             raise PrepareError(f"{source}: no such directory (--source takes a local HF model directory or a "
                                "hub id such as Qwen/Qwen2.5-7B-Instruct)")
         try:
             snapshot_download(source, local_dir=tmp)
-        except (OSError, ValueError) as e:  # the hub's errors run over several lines; the cause is the first
+        # the hub's own errors (not found, refused, offline), whose messages run over several lines:
+        # the cause is the first; a full disk or a permission error is not the hub's and propagates
+        except (HfHubHTTPError, HFValidationError, LocalEntryNotFoundError) as e:
             first = str(e).strip().splitlines()[0] if str(e).strip() else ""
             raise PrepareError(f"--source {source}: not a local directory, and the hub did not give it "
                                f"({type(e).__name__}: {first}); pass a local HF model directory") from None

@@ -27,6 +27,7 @@ import yaml
 
 from ecqa.config import ConfigError, load_config, to_dict
 from ecqa.io import atomic_savefig, atomic_write_text
+from ecqa.training.data import load_examples, split_file
 
 
 @dataclass
@@ -220,6 +221,13 @@ def plot_loss(run: Path) -> Path | None:
 # The model
 
 
+def check_base(base: str | Path) -> None:
+    """model.base is a prepared model directory (its config.json); else one error line."""
+    if not (Path(base) / "config.json").exists():
+        raise FileNotFoundError(f"{base}: not a prepared model directory (model.base); "
+                                "run `ecqa model prepare NAME` first")
+
+
 def load_model(m: ModelSection, for_training: bool = True):
     """The base model in its training dtype; QLoRA loads it in 4 bits."""
     import torch
@@ -237,8 +245,7 @@ def load_model(m: ModelSection, for_training: bool = True):
         kwargs["quantization_config"] = BitsAndBytesConfig(
             load_in_4bit=True, bnb_4bit_quant_type="nf4", bnb_4bit_use_double_quant=True,
             bnb_4bit_compute_dtype=dtype)
-    if not (Path(m.base) / "config.json").exists():
-        raise FileNotFoundError(f"{m.base}: not a prepared model directory; run `ecqa model prepare NAME` first")
+    check_base(m.base)
     model = AutoModelForCausalLM.from_pretrained(m.base, **kwargs)
     if m.load_in_4bit and for_training:
         from peft import prepare_model_for_kbit_training
@@ -446,8 +453,6 @@ def _answer_loss_trainer():
 def _datasets(cfg: TrainConfig):
     from datasets import Dataset
 
-    from ecqa.training.data import load_examples
-
     d = cfg.data
     keep = ("prompt", "completion")
     train = load_examples(d.dir, "train", d.parse_examples, d.perceive_examples, cfg.train.seed,
@@ -470,12 +475,8 @@ def _check_inputs(cfg: TrainConfig) -> None:
     run = Path(cfg.train.output_dir)
     if run.exists() and not run.is_dir():
         raise ConfigError(f"{run} is a file, not a run directory; pick another train.output_dir")
-    if not (Path(cfg.model.base) / "config.json").exists():
-        raise FileNotFoundError(f"{cfg.model.base}: not a prepared model directory (model.base); "
-                                "run `ecqa model prepare NAME` first")
-    split = Path(cfg.data.dir) / "train.jsonl"
-    if not split.is_file():
-        raise FileNotFoundError(f"{split}: no such split (data.dir); generate the dataset with `ecqa data generate`")
+    check_base(cfg.model.base)  # what load_model and load_examples check, before the run directory is claimed
+    split_file(cfg.data.dir, "train")
 
 
 def train(cfg: TrainConfig, force: bool = False, progress: bool = True) -> Path:

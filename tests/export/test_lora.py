@@ -147,6 +147,6 @@ def test_an_adapter_on_the_wrong_base_is_refused(tmp_path_factory, tmp_path, tin
     adapter = random_adapter(tmp_path_factory, tiny_qwen2_dir, "tiny-qwen2-lora")
     with pytest.raises(ExportError, match="do not fit the base weight"):
         export_lora(adapter, tmp_path / "never", base=smollm2_dir, progress=False)
-    with pytest.raises(ExportError, match="is not here"):
+    with pytest.raises(ExportError, match="no such file or directory"):
         export_lora(adapter, tmp_path / "never", base=tmp_path / "gone", progress=False)
     assert not (tmp_path / "never").exists()

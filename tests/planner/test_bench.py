@@ -150,3 +150,37 @@ def test_a_server_that_is_down_aborts_the_run(dataset_dir, tmp_path, monkeypatch
     cfg = E2EConfig(data=dataset_dir, limit=30, planners=["sequential"], out=tmp_path, server="http://127.0.0.1:9")
     with pytest.raises(bench.BenchAborted, match=r"ECQA server at http://127.0.0.1:9 failed 10 times in a row"):
         run_e2e(cfg, write=False)
+
+
+class _KeyedModels(BaseHTTPRequestHandler):
+    """GET /v1/models: 401 unless the bearer key is "k"."""
+
+    def do_GET(self):  # noqa: N802 - the http.server hook name
+        ok = self.headers.get("Authorization") == "Bearer k"
+        data = json.dumps({"data": []} if ok else {"error": {"code": "unauthorized", "message": "bad key"}}).encode()
+        self.send_response(200 if ok else 401)
+        self.send_header("Content-Type", "application/json")
+        self.send_header("Content-Length", str(len(data)))
+        self.end_headers()
+        self.wfile.write(data)
+
+    def log_message(self, *args):
+        pass
+
+
+def test_a_server_that_wants_a_key_says_to_set_it(monkeypatch):
+    from ecqa.planner import bench
+
+    server = HTTPServer(("127.0.0.1", 0), _KeyedModels)
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    cfg = E2EConfig(server=f"http://127.0.0.1:{server.server_port}")
+    try:
+        monkeypatch.delenv("ECQA_API_KEY", raising=False)
+        with pytest.raises(bench.BenchAborted, match="401.*; set ECQA_API_KEY to its key"):
+            bench._parsers(cfg, [])
+        monkeypatch.setenv("ECQA_API_KEY", "k")  # sent by the probe and by the parser
+        parsers = bench._parsers(cfg, [])
+        assert parsers["server"].models() == []
+        parsers["server"].close()
+    finally:
+        server.shutdown()

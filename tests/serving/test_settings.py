@@ -44,10 +44,25 @@ def test_shipped_configs_load():
         assert s.model.endswith(".gguf") and s.host == "127.0.0.1"
 
 
-def test_serving_does_not_import_eval():
-    """Serving and eval share ecqa.inference; the server never reaches into the evaluator."""
-    code = ("import sys, ecqa.serving, ecqa.serving.app, ecqa.serving.bench, ecqa.serving.engine, "
-            "ecqa.serving.pool, ecqa.serving.metrics\n"
-            "print(sorted(m for m in sys.modules if m.startswith('ecqa.eval')))\n")
+SERVING = ("ecqa.serving, ecqa.serving.app, ecqa.serving.bench, ecqa.serving.engine, ecqa.serving.pool, "
+           "ecqa.serving.metrics, ecqa.inference.hf, ecqa.inference.llama")
+DATAGEN = "ecqa.datagen.coverage, ecqa.datagen.generate, ecqa.datagen.homes, ecqa.datagen.questions"
+
+
+def _loaded(modules: str, prefix: str) -> list[str]:
+    """The modules under ``prefix`` that importing ``modules`` loads, in a fresh interpreter."""
+    code = f"import sys, {modules}\nprint(*sorted(m for m in sys.modules if m.startswith({prefix!r})))\n"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=REPO, check=True)
-    assert out.stdout.strip() == "[]"
+    return out.stdout.split()
+
+
+def test_serving_does_not_import_eval():
+    """Serving and eval share ecqa.inference; the server never reaches into the evaluator, nor
+    datagen (which writes what eval reads)."""
+    assert _loaded(SERVING, "ecqa.eval") == []
+    assert _loaded(DATAGEN, "ecqa.eval") == []
+
+
+def test_serving_does_not_import_training():
+    """Serving reads adapters through ecqa.adapters, not through the training package."""
+    assert _loaded(SERVING, "ecqa.training") == []
