@@ -352,7 +352,7 @@ def test_gbnf_sampling_yields_only_valid_patterns(tiny_random_gguf):
     """
     from llama_cpp import Llama, LlamaGrammar
 
-    llm = Llama(str(tiny_random_gguf), n_ctx=256, n_threads=2, verbose=False, seed=0)
+    llm = Llama(str(tiny_random_gguf), n_ctx=256, n_threads=1, verbose=False, seed=0)
     grammar = LlamaGrammar.from_string(gbnf(), verbose=False)
     structural = [" >", " > ", " (", ")", ",", ", ", " ?", "?", "V", " V", "1", "2", "3", "4", "A", " A", " on", " in",
                   " next", " to", " of"]

@@ -13,7 +13,7 @@ def test_throughput_benchmark_runs_every_row_each_repeat(tiny_qwen2_dir, dataset
     out = tmp_path / "throughput.json"
     proc = subprocess.run([sys.executable, "benchmarks/train_throughput.py", "--model", str(tiny_qwen2_dir),
                            "--data", str(dataset_dir), "--examples", "64", "--steps", "2", "--batch-size", "4",
-                           "--r", "4", "--threads", "2", "--repeats", "2", "--out", str(out)],
+                           "--r", "4", "--threads", "1", "--repeats", "2", "--out", str(out)],
                           cwd=REPO, capture_output=True, text=True, timeout=600)
     assert proc.returncode == 0, proc.stdout + proc.stderr
     result = json.loads(out.read_text())

@@ -20,7 +20,8 @@ CONFIGS = sorted((REPO / "configs/train").glob("*.yaml"))
 
 
 def tiny_overrides(data: Path, out: Path, steps: int = 30, **extra) -> list[str]:
-    pairs = {"data.dir": data, "train.output_dir": out, "train.max_steps": steps, "train.save_steps": 10,
+    # threads 0: torch's default, which follows OMP_NUM_THREADS (one under make test's workers)
+    pairs = {"data.dir": data, "train.output_dir": out, "train.max_steps": steps, "train.save_steps": 10, "train.threads": 0,
              "train.logging_steps": 5, "data.parse_examples": 800, "data.perceive_examples": 100, **extra}
     return [f"{k}={v}" for k, v in pairs.items()]
 
