@@ -27,11 +27,16 @@ def evaluate(source, parse_rows: list[dict], perc_rows: list[dict], progress: bo
 
     from ecqa.eval.score import score_parse, score_perception
 
-    bar = tqdm(total=len(parse_rows) + len(perc_rows), desc="eval", unit="q", disable=None if progress else True)
+    # Each (attribute, object) pair is asked once: the prompt is the same, so is the greedy
+    # answer, and the regression and human sets repeat 238 of their 764 pairs.
+    pairs = [(r["attribute"], r.get("object")) for r in perc_rows]
+    unique = list(dict.fromkeys(pairs))
+    bar = tqdm(total=len(parse_rows) + len(unique), desc="eval", unit="q", disable=None if progress else True)
     t0 = time.perf_counter()
     parse_pred = source.parse([r["question"] for r in parse_rows], bar) if parse_rows else []
     t_parse = time.perf_counter() - t0
-    perc_pred = source.perceive([(r["attribute"], r.get("object")) for r in perc_rows], bar) if perc_rows else []
+    answers = dict(zip(unique, source.perceive(unique, bar))) if unique else {}
+    perc_pred = [answers[pair] for pair in pairs]
     bar.close()
     seconds = time.perf_counter() - t0
     return {

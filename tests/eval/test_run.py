@@ -65,3 +65,32 @@ def test_a_file_that_is_not_a_gguf_is_one_error_line(tmp_path, capsys):
     assert main(["eval", "--model", str(tmp_path / "notes.gguf"), "--data", str(REGRESSION), "--quiet"]) == 2
     assert capsys.readouterr().err.strip() == f"error: {tmp_path / 'notes.gguf'}: not a GGUF file (it does not " \
         "start with 'GGUF'); `ecqa export` writes one"
+
+
+@pytest.mark.slow
+@pytest.mark.llama
+def test_a_repeated_perception_pair_is_asked_once_and_scored_each_time(tiny_chat_gguf):
+    from ecqa.eval.data import load_rows
+    from ecqa.eval.run import evaluate
+    from ecqa.eval.sources import ChatSource
+    from ecqa.inference.llama import LlamaModel
+
+    parse_rows, perc_rows, _ = load_rows([REGRESSION, REPO / "data/eval/human.jsonl"])
+    perc_rows = perc_rows[:120]
+    asked: list = []
+
+    class Counting(ChatSource):
+        def perceive(self, pairs, progress=None):
+            asked.extend(pairs)
+            return super().perceive(pairs, progress)
+
+    model = LlamaModel(tiny_chat_gguf, n_threads=1, grammar="free", levels="model")
+    try:
+        result = evaluate(Counting(model), [], perc_rows, progress=False)
+        pairs = [(r["attribute"], r.get("object")) for r in perc_rows]
+        each = ChatSource(model).perceive(pairs)  # every row asked: what the answers must be
+    finally:
+        model.close()
+    assert len(asked) == len(set(asked)) == len(set(pairs)) < len(pairs)  # the files repeat some
+    assert result["perception"]["n"] == len(perc_rows)
+    assert [result["predictions"]["perception"][r["id"]] for r in perc_rows] == each
