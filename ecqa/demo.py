@@ -4,9 +4,9 @@
 
 Stages, each a call to the function behind its own ``ecqa`` command, in this order: prepare the
 base model, generate the dataset, LoRA-train, merge, export GGUF and quantize, evaluate the
-served GGUF as it is served (under the grammar over each question's words, lexicon levels) on
-the generated and the human-written questions and each other GGUF alone on the human-written
-ones, serve the ``serve_quant`` file on loopback, plan answers for a few questions of a sample
+GGUFs as they are served (under the grammar over each question's words, lexicon levels): the
+served one on the generated and the human-written questions, each other one on the
+human-written ones, serve the ``serve_quant`` file on loopback, plan answers for a few questions of a sample
 home through the server,
 then print one summary table and stop the server. A stage whose output is already there is
 skipped, so a second run takes seconds; ``--force`` redoes every stage. What each stage took
@@ -80,11 +80,6 @@ class Paths:
     def eval(self, name: str) -> Path:
         return self.out / "eval" / name
 
-    @staticmethod
-    def report(cfg: DemoConfig, quant: str) -> str:
-        """The report's name: the type, and "+grammar" for the served file (evaluated as served)."""
-        return f"{quant}+grammar" if quant == cfg.serve_quant else quant
-
     def gguf(self, type_: str) -> Path:
         return self.export / f"ecqa-{type_}.gguf"
 
@@ -133,11 +128,11 @@ def _merge(cfg: DemoConfig, p: Paths, force: bool) -> dict:
     return {"path": str(merge(p.run, out=p.merged, force=force))}
 
 
-def _eval(model: Path, out: Path, cfg: DemoConfig, data: list[Path], grammar: str = "none",
-          levels: str = "model") -> dict:
+def _eval(model: Path, out: Path, cfg: DemoConfig, data: list[Path]) -> dict:
     from ecqa.eval.run import run_eval
 
-    result = run_eval(model, data, out=out, limit=cfg.eval_limit, threads=cfg.threads, grammar=grammar, levels=levels)
+    result = run_eval(model, data, out=out, limit=cfg.eval_limit, threads=cfg.threads, grammar="question",
+                      levels="lexicon")
     return _scores(result)
 
 
@@ -304,19 +299,19 @@ def run_demo(cfg: DemoConfig, force: bool = False, log: Callable[[str], None] = 
         ("train", lambda: (p.run / "adapter" / "adapter_config.json").exists(), lambda f: _train(cfg, p, f)),
         ("merge", lambda: (p.merged / "merge.json").exists(), lambda f: _merge(cfg, p, f)),
         ("export", lambda: _exported(cfg, p), lambda f: _export(cfg, p, f)),
-        # the served file as it is served (under the grammar over each question's own words, known
-        # names at the lexicon's level) on every question; each other file alone (how much the
-        # quantization costs) on the human-written ones. The merged HF model is not scored here:
-        # `python -m ecqa.export.fidelity` compares it with its GGUFs.
-        *[(f"eval {p.report(cfg, q)}", (lambda q=q: _evaluated(p.eval(p.report(cfg, q)))),
-           (lambda f, q=q: _eval(p.gguf(q), p.eval(p.report(cfg, q)), cfg,
-                                 cfg.regression if q == cfg.serve_quant else cfg.quant_data,
-                                 grammar="question" if q == cfg.serve_quant else "none",
-                                 levels="lexicon" if q == cfg.serve_quant else "model")))
+        # every file as it would be served (under the grammar over each question's own words,
+        # known names at the lexicon's level): what a robot gets from it. The served one on every
+        # question; each other one (what its quantization costs) on the human-written ones. The
+        # merged HF model is not scored here: `python -m ecqa.export.fidelity` compares it with
+        # its GGUFs, the model alone.
+        *[(f"eval {q}", (lambda q=q: _evaluated(p.eval(q))),
+           (lambda f, q=q: _eval(p.gguf(q), p.eval(q), cfg, cfg.regression if q == cfg.serve_quant else cfg.quant_data)))
           for q in cfg.quants],
     ]
     record_path = cfg.out / "demo.json"
     record = json.loads(record_path.read_text()) if record_path.exists() and not force else {"stages": {}}
+    names = [name for name, _, _ in stages]  # a stage an older ecqa ran under another name is dropped
+    record["stages"] = {k: record["stages"][k] for k in names if k in record["stages"]}
     redo = force
     for name, done, run in stages:
         # Once a stage has run, its outputs are new, so every stage after it runs again too:
@@ -347,7 +342,7 @@ def run_demo(cfg: DemoConfig, force: bool = False, log: Callable[[str], None] = 
 def summary(cfg: DemoConfig, p: Paths, record: dict) -> dict:
     """Accuracy per stage (from the reports on disk, so skipped stages count too) and sizes."""
     rows = {}
-    for name in [p.report(cfg, q) for q in cfg.quants]:
+    for name in cfg.quants:
         path = p.eval(name) / "eval.json"
         if path.exists():
             rows[name] = _scores(json.loads(path.read_text()))
@@ -373,7 +368,7 @@ def format_summary(record: dict) -> str:
         return f"{x:.1%}" if x is not None else "-"
 
     for name, r in s["accuracy"].items():
-        size = s["size_mib"].get(name.removesuffix("+grammar"), "")
+        size = s["size_mib"].get(name, "")
         split = r.get("by_split", {})
         lines.append(f"| {name} | {pct(split.get('human_dev'))} | {pct(split.get('human_test'))} | "
                      f"{pct(split.get('test'))} | {pct(r['exact_match'])} | {r['questions']} | {pct(r['valid'])} | "

@@ -16,7 +16,7 @@ def test_demo_runs_every_stage_then_skips_them(tiny_qwen2_dir, tmp_path):
     lines: list[str] = []
     record = run_demo(cfg, log=lines.append)
     stages = record["stages"]
-    assert list(stages) == ["prepare", "data", "train", "merge", "export", "eval Q8_0", "eval Q4_K_M+grammar",
+    assert list(stages) == ["prepare", "data", "train", "merge", "export", "eval Q8_0", "eval Q4_K_M",
                             "serve + plan"]
     assert all(not s["skipped"] and s["seconds"] >= 0 for name, s in stages.items() if name != "prepare")
     # the server answered every sample question: a random model's pattern sends the robot astray,
@@ -29,17 +29,20 @@ def test_demo_runs_every_stage_then_skips_them(tiny_qwen2_dir, tmp_path):
     out = tmp_path / "demo"
     for path in ["run/adapter/adapter_config.json", "merged/merge.json", "export/manifest.json",
                  "export/ecqa-Q8_0.gguf", "export/ecqa-Q4_K_M.gguf", "eval/Q8_0/eval.json", "eval/Q8_0/eval.md",
-                 "eval/Q4_K_M+grammar/family_accuracy.png", "demo.json"]:
+                 "eval/Q4_K_M/family_accuracy.png", "demo.json"]:
         assert (out / path).is_file(), path
     acc = record["summary"]["accuracy"]
-    assert set(acc) == {"Q8_0", "Q4_K_M+grammar"} and all(r["questions"] == 24 for r in acc.values())
-    served = json.loads((out / "eval/Q4_K_M+grammar/eval.json").read_text())
+    assert set(acc) == {"Q8_0", "Q4_K_M"} and all(r["questions"] == 24 for r in acc.values())
+    for q in ("Q8_0", "Q4_K_M"):  # each as served
+        assert json.loads((out / f"eval/{q}/eval.json").read_text())["meta"]["engine"] == \
+            "llama.cpp, grammar question, levels lexicon"
+    served = json.loads((out / "eval/Q4_K_M/eval.json").read_text())
     assert served["meta"]["engine"] == "llama.cpp, grammar question, levels lexicon"
     assert set(served["predictions"]["perception"].values()) <= {"remote", "close"}  # the grammar held
     sizes = record["summary"]["size_mib"]
     # 64-wide rows are too narrow for K-quant blocks, so llama.cpp falls back to 8 bits there
     assert sizes["Q4_K_M"] <= sizes["Q8_0"] < sizes["f32"] / 2
-    assert "| Q4_K_M+grammar |" in lines[-1]
+    assert "| Q4_K_M |" in lines[-1]
 
     t0 = time.perf_counter()
     again = run_demo(cfg, log=lines.append)
