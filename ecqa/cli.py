@@ -116,7 +116,7 @@ def _eval(args) -> int:
                       progress=not args.quiet, dtype=args.dtype, threads=args.threads, lora=args.lora,
                       grammar=args.grammar, levels=args.levels, server=args.server, openai=args.openai,
                       chat_template=args.chat_template, constraint=args.constraint, floors=floors,
-                      junit=args.junit)
+                      junit=args.junit, splits=args.splits)
     print(headline(result))
     print(f"report: {result['paths']['markdown']}" +
           (f", junit: {result['paths']['junit']}" if "junit" in result["paths"] else ""))
@@ -237,6 +237,8 @@ def make_parser() -> argparse.ArgumentParser:
     p.add_argument("--floors", metavar="FILE", help="YAML: metric -> floor (exact_match.human_test: 0.85); "
                    "exit 1 when one is not held")
     p.add_argument("--junit", metavar="FILE", help="also write JUnit XML: one test case per question")
+    p.add_argument("--splits", nargs="+", metavar="SPLIT",
+                   help="score only the questions of these splits (human_dev, human_test, test, ...)")
     p.add_argument("--batch-size", type=int, default=32)
     p.add_argument("--limit", type=_count, help="only the first N questions (and N perception pairs); not with --floors")
     p.add_argument("--dtype", choices=["float32", "bfloat16", "float16"], default="float32")
@@ -295,6 +297,12 @@ def make_parser() -> argparse.ArgumentParser:
     p = bench.add_parser("serve", help="server latency and throughput: engines, grammar, prompt lookup, the floor")
     add_bench_serve_arguments(p)
     p.set_defaults(func=bench_serve_main)
+    from ecqa.training.bench import add_bench_train_arguments, bench_train_main
+
+    p = bench.add_parser("train", help="a few training steps of a config (or a random model of a real shape): "
+                         "tokens/s, step time, padding, peak memory, against a padded HF baseline")
+    add_bench_train_arguments(p)
+    p.set_defaults(func=bench_train_main)
 
     p = sub.add_parser("demo", help="the main job: every stage on the embedded default (make demo)")
     p.add_argument("--config", default="configs/demo/smollm2-135m-cpu.yaml")

@@ -37,6 +37,7 @@ class DemoConfig:
     train_config: Path = Path("configs/train/smollm2-135m-lora-cpu.yaml")
     train_overrides: list[str] = field(default_factory=list)  # output_dir and data.dir are set by the demo
     regression: list[Path] = field(default_factory=lambda: [Path(p) for p in DEFAULT_DATA])  # generated + human
+    eval_splits: list[str] = field(default_factory=list)     # the served file's splits (empty: all)
     # the other quantizations are scored on the questions people wrote only: what fewer bits cost
     # where it matters, in a minute and a half instead of five (`ecqa eval` scores them on all)
     quant_data: list[Path] = field(default_factory=lambda: [Path(DEFAULT_DATA[1])])
@@ -128,12 +129,18 @@ def _merge(cfg: DemoConfig, p: Paths, force: bool) -> dict:
     return {"path": str(merge(p.run, out=p.merged, force=force))}
 
 
-def _eval(model: Path, out: Path, cfg: DemoConfig, data: list[Path]) -> dict:
+def _eval(model: Path, out: Path, cfg: DemoConfig, data: list[Path], splits: list[str] | None) -> dict:
     from ecqa.eval.run import run_eval
 
     result = run_eval(model, data, out=out, limit=cfg.eval_limit, threads=cfg.threads, grammar="question",
-                      levels="lexicon")
+                      levels="lexicon", splits=splits or None)
     return _scores(result)
+
+
+def _eval_file(cfg: DemoConfig, p: Paths, quant: str) -> dict:
+    if quant == cfg.serve_quant:
+        return _eval(p.gguf(quant), p.eval(quant), cfg, cfg.regression, cfg.eval_splits)
+    return _eval(p.gguf(quant), p.eval(quant), cfg, cfg.quant_data, None)
 
 
 def _scores(result: dict) -> dict:
@@ -300,12 +307,11 @@ def run_demo(cfg: DemoConfig, force: bool = False, log: Callable[[str], None] = 
         ("merge", lambda: (p.merged / "merge.json").exists(), lambda f: _merge(cfg, p, f)),
         ("export", lambda: _exported(cfg, p), lambda f: _export(cfg, p, f)),
         # every file as it would be served (under the grammar over each question's own words,
-        # known names at the lexicon's level): what a robot gets from it. The served one on every
-        # question; each other one (what its quantization costs) on the human-written ones. The
-        # merged HF model is not scored here: `python -m ecqa.export.fidelity` compares it with
-        # its GGUFs, the model alone.
-        *[(f"eval {q}", (lambda q=q: _evaluated(p.eval(q))),
-           (lambda f, q=q: _eval(p.gguf(q), p.eval(q), cfg, cfg.regression if q == cfg.serve_quant else cfg.quant_data)))
+        # known names at the lexicon's level): what a robot gets from it. The served one on the
+        # human-written and generated test questions; each other one (what its quantization
+        # costs) on the human-written ones. The merged HF model is not scored here: `python -m
+        # ecqa.export.fidelity` compares it with its GGUFs, the model alone.
+        *[(f"eval {q}", (lambda q=q: _evaluated(p.eval(q))), (lambda f, q=q: _eval_file(cfg, p, q)))
           for q in cfg.quants],
     ]
     record_path = cfg.out / "demo.json"

@@ -27,7 +27,8 @@ questions:
   families: {eqa_location: 1, eqa_color: 1, eqa_color_room: 1, eqa_preposition: 4, eqa_existence: 1,
              eqa_count: 1, tpl_location: 1, tpl_quantity: 1, tpl_material: 1, tpl_color: 1,
              tpl_existence: 1, tpl_state: 1, tpl_texture: 1, multi_step: 1, multi_relation: 1.5,
-             small_number: 1, small_color: 1, small_state: 1, small_location: 1, small_existence: 1,
+             small_number: 1, small_color: 1, small_state: 1, small_location: 1, small_relation: 1,
+             small_existence: 1,
              person_state: 1, person_location: 1, person_existence: 1, person_activity: 1,
              person_clothing: 1, floor_location: 1, floor_attribute: 1, floor_count: 1}
   # Words no split but test_unseen_vocab may say: synonyms of known kinds, and whole kinds

@@ -590,16 +590,21 @@ def location_family(name: str, group: str, node_levels: tuple[int, ...], query_l
         det = w.rng.choice(("my", "my", *OWNERS)) if (node.level == 4 and not w.lex.beings.get(node.kind)
                                                     and not main.quals and w.rng.random() < possessive) else "the"
         held = split_kind == "heldout_phrasing"
-        frames = LOCATION_FRAMES[qlevel][1 if held else 0]
+        # "Where is the sofa?" asks the room of a big thing (PATTERNS.md rule 6): a V3 node is
+        # asked with the where frames as often as with the what-room ones.
+        where = qlevel == 2 and node.level == 3 and w.rng.random() < 0.5
+        frames = LOCATION_FRAMES[3 if where else qlevel][1 if held else 0]
         i = w.rng.randrange(len(frames))
         be = _be(main)
         np = w.np(chain, det=det)
         q = _fill(frames[i], np=np, Np=np[0].upper() + np[1:], be=be, be_it="they" if be == "are" else "it")
         return Written(q, Pattern(tuple(m.step() for m in chain), Query(qlevel, None)),
-                       answer, f"{fam.name}/{'h' if held else 't'}{i}")
+                       answer, f"{fam.name}/{'h' if held else 't'}{'w' if where else ''}{i}")
 
-    frames = LOCATION_FRAMES[query_level or (3 if 4 in node_levels else 2)]
-    return Family(name, group, write, (len(frames[0]), len(frames[1])))
+    levels = {query_level} if query_level else {2} | ({3} if 4 in node_levels else set())
+    if 2 in levels and 3 in node_levels:
+        levels.add(3)  # the where frames, for big things
+    return Family(name, group, write, tuple(sum(len(LOCATION_FRAMES[q][k]) for q in levels) for k in (0, 1)))
 
 
 COUNT_FRAMES = (["How many {pl} are there {ctx}?", "How many {pl} are {ctx}?", "How many {pl} can you see {ctx}?",
@@ -706,7 +711,7 @@ RELATION_FRAMES = (["What is {relw} {np}?", "What's {relw} {np}?", "What can you
 
 
 def relation_family(name: str, group: str, anchor_levels: tuple[int, ...], min_chain: int = 1,
-                    room: float = 0.7) -> Family:
+                    room: float = 0.7, host: float = 1.0) -> Family:
     """What is on / in / next to X: ``... > X > Vk ? (relation)``."""
 
     def write(fam: Family, w: Writer, split_kind: str) -> Written | None:
@@ -734,7 +739,7 @@ def relation_family(name: str, group: str, anchor_levels: tuple[int, ...], min_c
             qlevel = anchor.level  # next to / behind / under a V3 node: V3 ? (rel); around a V4 node: V4 ?
             spatial = "next to" if rel == "near" else rel
             found = [n for n in w.home.children(anchor.id) if n.relation == rel] + w.home.related(anchor.id, spatial)
-        ctx = w.context(anchor, room=room, floor=0.1)
+        ctx = w.context(anchor, room=room, floor=0.1, host=host)
         if ctx is None or len(ctx) + 2 < min_chain:
             return None
         chain = w.mentions(ctx)
@@ -793,6 +798,9 @@ def build_families() -> dict[str, Family]:
         attribute_family("small_state", "small_object", ("state",), (4,), room=0.3, floor=0.0, host=0.7,
                          beings=False, yesno=0.5),
         location_family("small_location", "small_object", (4,), beings=False, possessive=0.5),
+        # "What's next to the router?": a small thing's neighbours, said with little or no context
+        # (multi_relation says the same with a room and a holder).
+        relation_family("small_relation", "small_object", (4,), room=0.2, host=0.5),
         count_family("small_existence", "small_object", 4, (2, 3), existence=True),
         # People and pets.
         attribute_family("person_state", "people", ("state",), (4,), room=0.4, floor=0.0, host=0.8, beings=True,

@@ -124,10 +124,11 @@ def read_questions(path: str | Path) -> tuple[list[dict], list[dict]]:
     return question_rows, perception_rows
 
 
-def load_rows(data, limit: int | None = None) -> tuple[list[dict], list[dict], str]:
+def load_rows(data, limit: int | None = None, splits=None) -> tuple[list[dict], list[dict], str]:
     """(parse rows, perception rows, where the perception rows came from). ``data`` is one
     questions file or dataset directory, or a list of them (their rows in order; ids must not
-    repeat). A file without perception rows gates perception by its attribute targets."""
+    repeat). A file without perception rows gates perception by its attribute targets.
+    ``splits``: keep only the rows of these splits (each must have some)."""
     paths = [data] if isinstance(data, (str, Path)) else list(data)
     if not paths:
         raise DataError("no question files given")
@@ -151,6 +152,14 @@ def load_rows(data, limit: int | None = None) -> tuple[list[dict], list[dict], s
         dup = next((i for i, n in Counter(r["id"] for r in rows).items() if n > 1), None)
         if dup is not None:
             raise DataError(f"{kind} id {dup!r} is in more than one of {', '.join(map(str, paths))}")
+    if splits:
+        missing = [s for s in splits if not any(r.get("split") == s for r in parse_rows)]
+        if missing:
+            have = sorted({str(r.get("split")) for r in parse_rows})
+            raise DataError(f"no question of split {', '.join(missing)} in {', '.join(map(str, paths))} "
+                            f"(its splits: {', '.join(have)})")
+        parse_rows = [r for r in parse_rows if r.get("split") in splits]
+        perc_rows = [r for r in perc_rows if r.get("split") in splits]
     if limit:
         parse_rows, perc_rows = parse_rows[:limit], perc_rows[:limit]
     return parse_rows, perc_rows, "; ".join(sources)

@@ -117,7 +117,8 @@ def run_eval(model: str | Path | None, data, out: str | Path | None = None, batc
              threads: int | None = None, lora: str | Path | None = None, grammar: str | None = None,
              levels: str = "model", server: str | None = None, openai: str | None = None,
              chat_template: str | None = None, constraint: str = "grammar",
-             floors: dict[str, float] | None = None, junit: str | Path | None = None) -> dict:
+             floors: dict[str, float] | None = None, junit: str | Path | None = None,
+             splits: list[str] | None = None) -> dict:
     """Evaluate a model on ``data`` (question files or dataset directories, ``ecqa.eval.data``)
     and write the report (eval.json, eval.md, charts) to ``out``. The model is one of:
 
@@ -132,6 +133,7 @@ def run_eval(model: str | Path | None, data, out: str | Path | None = None, batc
 
     ``floors`` (``ecqa.eval.gate``) are checked against the data before the model answers, and
     the verdict is ``result["gate"]``; ``junit``: also write one JUnit test case per question.
+    ``splits``: score only the rows of these splits (``human_dev``, ``test``...).
     """
     from ecqa.eval.gate import check_floors, gate
     from ecqa.eval.report import write_report
@@ -143,7 +145,7 @@ def run_eval(model: str | Path | None, data, out: str | Path | None = None, batc
         if path is not None and Path(path).exists() and Path(path).is_dir() != is_dir:
             raise ConfigError(f"{flag} {path}: a {'file' if is_dir else 'directory'}, but {flag} takes a "
                               f"{'directory' if is_dir else 'file path (e.g. eval.xml)'}")
-    parse_rows, perc_rows, source_of_perception = load_rows(data, limit)
+    parse_rows, perc_rows, source_of_perception = load_rows(data, limit, splits)
     if floors is not None:
         check_floors(floors, parse_rows, perc_rows, "--floors")
     source, engine, suffix, default_out = _source(model, server, openai, chat_template, lora, grammar, levels, dtype,

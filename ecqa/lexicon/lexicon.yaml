@@ -1460,3 +1460,4 @@ spellings:
   theater: theatre
   catalog: catalogue
   favorite: favourite
+  striped: stripy

@@ -396,6 +396,7 @@ def _answer_loss_trainer():
 
     class AnswerLossTrainer(SFTTrainer):
         share_prefix = True  # train() turns it off where it cannot work (checkpointing, FSDP, DeepSpeed)
+        batch_tokens = real_tokens = 0  # this process's training batches: every position, and the non-padding ones
 
         def _get_train_sampler(self, train_dataset=None):
             if self.args.train_sampling_strategy != "group_by_length":
@@ -409,6 +410,9 @@ def _answer_loss_trainer():
             inner = inner.get_base_model() if hasattr(inner, "get_base_model") else inner
             ids, attention, positions = inputs["input_ids"], inputs.get("attention_mask"), inputs.get("position_ids")
             labels = inputs["labels"]
+            if model.training and attention is not None:
+                self.batch_tokens += ids.numel()
+                self.real_tokens += int(attention.sum())
             groups = task_groups(ids, attention, labels, positions) if self.share_prefix else [None]
             total = 0.0
             for i, rows in enumerate(groups):
@@ -572,6 +576,8 @@ def train(cfg: TrainConfig, force: bool = False, progress: bool = True) -> Path:
             "seconds_this_session": round(seconds, 1), "resumed_from": str(resume) if resume else None,
             "tokens_per_second": round((tokens - log.tokens_at_begin) / max(seconds, 1e-9), 1),
             "world_size": trainer.args.world_size,
+            # of this process's batch positions (rank 0's; the others' are alike)
+            "padding_share": round(1 - trainer.real_tokens / trainer.batch_tokens, 3) if trainer.batch_tokens else None,
             "trainable_parameters": sum(p.numel() for p in trainer.model.parameters() if p.requires_grad),
         }
         atomic_write_text(run / "train.json", json.dumps(summary, indent=2) + "\n")

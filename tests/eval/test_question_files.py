@@ -28,6 +28,15 @@ def test_a_questions_file_also_gates_perception():
         assert pair["perception"] == row["perception"] in ("remote", "close")
 
 
+def test_splits_keep_their_rows_and_a_missing_split_is_named():
+    rows, perc, _ = load_rows([REGRESSION, HUMAN], splits=["human_test", "test"])
+    assert {r["split"] for r in rows} == {"human_test", "test"}
+    assert len(rows) == 104 + 336
+    assert perc and {p["split"] for p in perc} <= {"human_test", "test"}
+    with pytest.raises(DataError, match="no question of split human_tset .*its splits: human_dev, human_test"):
+        load_rows(HUMAN, splits=["human_tset"])
+
+
 def test_our_files_read_as_written():
     """The checked rows keep every field of ours, and the JSON form they rebuild is the one stored."""
     for path in (REGRESSION, HUMAN):
