@@ -78,7 +78,8 @@ def _constructions() -> list[tuple[str, str, Callable[[Row], bool]]]:
         ("an attribute asked (`A color`, `A material`, ...)", "6", lambda r: _attr(*lex.perception)(r)
          and r.p.target.name not in ("count", "existence")),
         ("a yes/no question asks the attribute it tests", "6", lambda r: r.style in ("ynt", "tyn", "q", "alt")),
-        ("an alternative (\"open or closed?\")", "6", lambda r: r.style == "alt"),
+        ("an alternative (\"open or closed?\", \"in the kitchen or the hall?\")", "6",
+         lambda r: r.style in ("alt", "altroom")),
         ("a quantified yes/no (\"are any of the windows open?\")", "4, 6", lambda r: r.style == "q"),
         ("the plural asked about (\"what colors are the chairs\")", "4", lambda r: r.style == "pl"),
         ("telegraphic (\"kettle colour?\")", "6", lambda r: r.style in ("terse", "tyn")),
@@ -86,6 +87,8 @@ def _constructions() -> list[tuple[str, str, Callable[[Row], bool]]]:
         ("is there: `A existence`", "6", _attr("existence")),
         ("where is a small thing: `V3 ?`", "6", _query(3, None)),
         ("which room: `V2 ?`", "6", _query(2, None)),
+        ("where is a big thing: `V2 ?` (\"where's the crib\")", "6",
+         lambda r: _query(2, None)(r) and r.style in ("tw", "hw")),
         ("which floor: `V1 ?`", "6", _query(1, None)),
         ("an indirect where (\"have you seen my ...\")", "6",
          lambda r: _query(None, None)(r) and bool(re.search(r"have you seen|can't find|did i leave|^seen |where'd", r.q))),
@@ -127,6 +130,8 @@ def _constructions() -> list[tuple[str, str, Callable[[Row], bool]]]:
         ("a qualifier: an ordinal (\"the second chair\")", "5", lambda r: bool({"first", "second"} & set(_quals(r)))),
         ("a part follows its whole (`V3 dresser > V3 knob`)", "7",
          lambda r: any(a.level == 3 and b.level == 3 and b.name in parts for a, b in zip(r.p.steps, r.p.steps[1:]))),
+        ("a person told apart by what they hold (\"the man with the umbrella\")", "5",
+         lambda r: " with the " in r.q and any(n.name in beings and n.qualifiers for n in r.p.steps)),
         ("a person and what they hold (`V4 person > V4 phone`)", "2",
          lambda r: any(a.name in beings and b.level == 4 and b.name not in beings
                        for a, b in zip(r.p.steps, r.p.steps[1:]))),

@@ -191,12 +191,15 @@ class Writer:
 
     def add_with(self, chain: list[Mention], m: Mention, rate: float) -> None:
         """Sometimes single ``m`` out further by a thing it carries (PATTERNS.md rule 5): "the
-        shelf with the plant" -> ``V3 shelf (plant)``. Only things on or in it, of a kind no
-        other mention names, so that the chain stays a chain."""
-        if m.node.level != 3 or self.rng.random() >= rate:
-            return
+        shelf with the plant" -> ``V3 shelf (plant)``, "the man with the umbrella" -> ``V4 man
+        (umbrella)``. Only things on or in it (held, for a person or a pet), of a kind no other
+        mention names, so that the chain stays a chain."""
+        being = m.node.level == 4 and bool(self.lex.beings.get(m.node.kind))
+        if not (m.node.level == 3 or being) or self.rng.random() >= rate * (3 if being else 1):
+            return  # people are told apart by what they hold more often than shelves are
         kinds = {c.node.kind for c in chain} | {m.node.kind}
-        held = [c for c in self.home.children(m.node.id) if c.relation in ("on", "in") and c.kind not in kinds
+        holds = ("held by",) if being else ("on", "in")
+        held = [c for c in self.home.children(m.node.id) if c.relation in holds and c.kind not in kinds
                 and c.level == 4]
         if not held:
             return
@@ -274,7 +277,7 @@ class Writer:
             if self._before((a, v)):
                 continue
             if a == "clothing":
-                after.append(f"in a {v}")
+                after.append(self.rng.choice(["in a", "in a", "in the", "wearing a"]) + f" {v}")
             elif a == "with":
                 after.append(f"with the {v}")
             elif a == "side":
@@ -556,6 +559,12 @@ LOCATION_FRAMES = {
 }
 
 
+# "Is the hoover in the kitchen or the hall?" asks the room: the rooms offered are no nodes of the
+# pattern (it says where to look, not where to go), so the pattern is ``V4 hoover > V2 ?``.
+LOCATION_ALTERNATIVES = ["{Be} {np} in the {a} or the {b}?", "Did I leave {np} in the {a} or in the {b}?",
+                         "{Np}: {a} or {b}?"]
+
+
 def location_family(name: str, group: str, node_levels: tuple[int, ...], query_level: int | None = None,
                     beings: bool | None = None, room: float = 0.0, possessive: float = 0.0) -> Family:
     """Where is X: ``... > V? ?`` one level coarser (V3 for small things, V2 for big ones)."""
@@ -597,9 +606,20 @@ def location_family(name: str, group: str, node_levels: tuple[int, ...], query_l
         i = w.rng.randrange(len(frames))
         be = _be(main)
         np = w.np(chain, det=det)
-        q = _fill(frames[i], np=np, Np=np[0].upper() + np[1:], be=be, be_it="they" if be == "are" else "it")
-        return Written(q, Pattern(tuple(m.step() for m in chain), Query(qlevel, None)),
-                       answer, f"{fam.name}/{'h' if held else 't'}{'w' if where else ''}{i}")
+        tid = f"{fam.name}/{'h' if held else 't'}{'w' if where else ''}{i}"
+        others = sorted({r.name for r in w.home.of_level(2)} - {answer})
+        if qlevel == 2 and not held and others and w.rng.random() < 0.12:
+            carried = node.level == 4 and not w.lex.beings.get(node.kind)  # "did I leave" the keys, not the sofa
+            i = w.rng.randrange(len(LOCATION_ALTERNATIVES))
+            if "leave" in LOCATION_ALTERNATIVES[i] and not carried:
+                i = 0
+            a, b = answer, w.rng.choice(others)
+            a, b = (a, b) if w.rng.random() < 0.5 else (b, a)
+            tid, frames = f"{fam.name}/altroom{i}", LOCATION_ALTERNATIVES
+            q = _fill(frames[i], np=np, Np=np[0].upper() + np[1:], Be=be.capitalize(), a=a, b=b)
+        else:
+            q = _fill(frames[i], np=np, Np=np[0].upper() + np[1:], be=be, be_it="they" if be == "are" else "it")
+        return Written(q, Pattern(tuple(m.step() for m in chain), Query(qlevel, None)), answer, tid)
 
     levels = {query_level} if query_level else {2} | ({3} if 4 in node_levels else set())
     if 2 in levels and 3 in node_levels:
