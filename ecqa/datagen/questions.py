@@ -393,6 +393,15 @@ def _be(m: Mention) -> str:
     return "are" if m.grammatical_plural else "is"
 
 
+def _storey_last(q: str, storey: str) -> str:
+    """People say the storey last, after the verb: "What are the kids doing upstairs?"."""
+    if storey not in _FLOOR_ADVERBS or len(re.findall(rf"\b{storey}\b", q)) != 1:
+        return q
+    body = re.sub(rf" {storey}\b", "", q)
+    m = re.match(r"(.*?)([?.!]*)$", body)
+    return f"{m.group(1)} {storey}{m.group(2)}" if m.group(1) and not body.endswith(storey) else q
+
+
 def _fill(template: str, **slots: str) -> str:
     text = template.format(**slots)
     return text[0].upper() + text[1:]
@@ -536,6 +545,8 @@ def attribute_family(name: str, group: str, attrs: tuple[str, ...], levels: tupl
             tpl, tid = frames[i], f"{fam.name}/{'h' if held else 't'}{i}"
             answer = value
             q = _fill(tpl, np=w.np(chain, det=det), be=_be(main), attr=attr)
+        if chain[0].node.level == 1 and w.rng.random() < 0.35:
+            q = _storey_last(q, chain[0].word)
         perception = w.lex.perception[attr]
         return Written(q, Pattern(tuple(m.step() for m in chain), Attribute(attr, perception)), answer, tid)
 

@@ -57,6 +57,12 @@ def test_the_dry_run_predicts_each_tensors_type_and_the_file_size(tiny_all, tiny
         # the same metadata (the quantizer rewrites general.file_type in place): 0 bytes apart today
         assert 0 <= path.stat().st_size - rows[q]["file_bytes"] <= 64, q
         assert rows[q]["bits_per_weight"] == pytest.approx(manifest["files"][path.name]["bits_per_weight"], abs=0.01)
+    # the tiny shape (what `ecqa bench train --shape tiny` builds) is this model: the same plan
+    shape = {r["type"]: r for r in dry_run(SHAPES / "tiny.json", ALL, "f32", (512,),
+                                           tokenizer_dir=tiny_qwen2_dir)["rows"]}
+    for q in ("f32", *ALL):
+        assert shape[q]["tensors"] == rows[q]["tensors"], q
+        assert abs(shape[q]["file_bytes"] - rows[q]["file_bytes"]) < 256, q  # only the name differs
 
 
 @pytest.mark.llama
