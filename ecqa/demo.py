@@ -288,7 +288,7 @@ def _check_inputs(cfg: DemoConfig, p: Paths) -> None:
     load_data_config(cfg.data_config, cfg.data_overrides)
     _train_config(cfg, p)
     load_settings(cfg.serve_config, [f"n_threads={cfg.threads}"], model=str(p.gguf(cfg.serve_quant)))
-    load_rows(cfg.regression)  # every line, as the eval stages read them
+    load_rows(cfg.regression, splits=cfg.eval_splits or None)  # every line, as the eval stages read them
     load_rows(cfg.quant_data)
     if cfg.out.exists() and not cfg.out.is_dir():
         raise ConfigError(f"out: {cfg.out} is a file, not a directory")

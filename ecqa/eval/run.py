@@ -14,7 +14,6 @@ from __future__ import annotations
 import time
 from pathlib import Path
 
-from ecqa.adapters import adapter_dir_of
 from ecqa.config import ConfigError
 from ecqa.eval.data import data_name, load_rows
 from ecqa.eval.sources import ChatSource
@@ -100,9 +99,7 @@ def _source(model, server, openai, chat_template, lora, grammar, levels, dtype, 
             ("" if levels == "model" else f", levels {levels}")
         suffix = ("" if grammar == "none" else f".{grammar}") + ("" if levels == "model" else f".{levels}")
         return source, engine, suffix, model.with_name(model.stem + (f"+{Path(lora).stem}" if lora else "") + ".eval")
-    if adapter_dir_of(model) is None and not (model / "config.json").exists():
-        raise FileNotFoundError(f"{model}: not a model, adapter or run directory, nor a GGUF file")
-    from ecqa.inference.hf import HFGenerator
+    from ecqa.inference.hf import HFGenerator  # it checks the directory (check_hf_model) before loading torch
 
     return ChatSource(HFGenerator(model, dtype=dtype, batch_size=batch_size)), "transformers", "", model / "eval"
 

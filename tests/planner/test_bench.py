@@ -64,16 +64,10 @@ def test_main_prints_the_table_and_fails_cleanly(dataset_dir, tmp_path, capsys):
     assert "no such split" in capsys.readouterr().err
 
 
-class _Judge(BaseHTTPRequestHandler):
-    prompts: list[str] = []
-
-    def do_POST(self):  # noqa: N802 - the http.server hook name
-        body = json.loads(self.rfile.read(int(self.headers["Content-Length"])))
-        prompt = body["messages"][0]["content"]
-        _Judge.prompts.append(prompt)
-        mark = "5" if "Response: yes\n" in prompt.split("Your Turn:")[1] else "Your mark: 2"
-        data = json.dumps({"choices": [{"message": {"content": mark}}]}).encode()
-        self.send_response(200)
+class _JSONHandler(BaseHTTPRequestHandler):
+    def reply(self, status: int, obj) -> None:
+        data = json.dumps(obj).encode()
+        self.send_response(status)
         self.send_header("Content-Type", "application/json")
         self.send_header("Content-Length", str(len(data)))
         self.end_headers()
@@ -81,6 +75,17 @@ class _Judge(BaseHTTPRequestHandler):
 
     def log_message(self, *args):
         pass
+
+
+class _Judge(_JSONHandler):
+    prompts: list[str] = []
+
+    def do_POST(self):  # noqa: N802 - the http.server hook name
+        body = json.loads(self.rfile.read(int(self.headers["Content-Length"])))
+        prompt = body["messages"][0]["content"]
+        _Judge.prompts.append(prompt)
+        mark = "5" if "Response: yes\n" in prompt.split("Your Turn:")[1] else "Your mark: 2"
+        self.reply(200, {"choices": [{"message": {"content": mark}}]})
 
 
 def test_llm_judge_over_an_openai_compatible_endpoint():
@@ -152,20 +157,12 @@ def test_a_server_that_is_down_aborts_the_run(dataset_dir, tmp_path, monkeypatch
         run_e2e(cfg, write=False)
 
 
-class _KeyedModels(BaseHTTPRequestHandler):
+class _KeyedModels(_JSONHandler):
     """GET /v1/models: 401 unless the bearer key is "k"."""
 
     def do_GET(self):  # noqa: N802 - the http.server hook name
         ok = self.headers.get("Authorization") == "Bearer k"
-        data = json.dumps({"data": []} if ok else {"error": {"code": "unauthorized", "message": "bad key"}}).encode()
-        self.send_response(200 if ok else 401)
-        self.send_header("Content-Type", "application/json")
-        self.send_header("Content-Length", str(len(data)))
-        self.end_headers()
-        self.wfile.write(data)
-
-    def log_message(self, *args):
-        pass
+        self.reply(200 if ok else 401, {"data": []} if ok else {"error": {"code": "unauthorized", "message": "bad key"}})
 
 
 def test_a_server_that_wants_a_key_says_to_set_it(monkeypatch):
