@@ -55,12 +55,14 @@ def part_export(args, out: Path, base: Path, tmp: Path) -> dict:
     t0 = time.perf_counter()
     manifest = export(base, tmp / "export", "f16", quants, name=args.shape, progress=False)
     seconds = round(time.perf_counter() - t0, 1)
-    predicted = {r["type"]: r["file_bytes"] for r in dry_run(SHAPES / f"{args.shape}.json", quants, "f16")["rows"]}
+    # the dry run over the shape's config, with the same tokenizer's vocabulary in its metadata
+    predicted = {r["type"]: r["file_bytes"]
+                 for r in dry_run(SHAPES / f"{args.shape}.json", quants, "f16", tokenizer_dir=base)["rows"]}
     files = {r["type"]: {"file": name, "bytes": r["bytes"], "dry_run_bytes": predicted[r["type"]],
                          "bits_per_weight": round(r["bits_per_weight"], 3)}
              for name, r in manifest["files"].items() if r["kind"] == "model"}
     # the file's metadata names the model, the dry run names the config: a few bytes apart
-    agree = all(abs(f["bytes"] - f["dry_run_bytes"]) < 1024 for f in files.values())
+    agree = all(abs(f["bytes"] - f["dry_run_bytes"]) <= 64 for f in files.values())
     result = {"shape": args.shape, "seconds": seconds, "files": files, "sizes_agree": agree}
     (out / "export.json").write_text(json.dumps(result, indent=2) + "\n")
     for t, f in files.items():
@@ -107,7 +109,7 @@ def main(argv=None) -> int:
     p.add_argument("--decode-tokens", type=int, default=64)
     p.add_argument("--parts", default="train,export,decode")
     p.add_argument("overrides", nargs="*", help="training config overrides, KEY=VALUE")
-    args = p.parse_args(argv)
+    args = p.parse_intermixed_args(argv)  # OUT_DIR first, overrides last, options between
     parts = args.parts.split(",")
     args.out.mkdir(parents=True, exist_ok=True)
     from ecqa.training.bench import build_shape

@@ -2,7 +2,9 @@
 rot while no GPU is at hand: every part runs for real and writes its JSON."""
 
 import json
+import os
 import subprocess
+import sys
 
 import pytest
 from conftest import REPO
@@ -16,7 +18,8 @@ def test_the_gpu_check_runs_end_to_end_at_the_tiny_shape(qwen2_tokenizer_dir, da
                            "configs/train/tiny-qwen2-cpu.yaml", "--tokenizer", str(qwen2_tokenizer_dir),
                            "--steps", "2", "--examples", "32", "--decode-tokens", "8",
                            f"data.dir={dataset_dir}", "train.batch_size=4", "train.threads=1"],
-                          cwd=REPO, capture_output=True, text=True, timeout=900)
+                          cwd=REPO, capture_output=True, text=True, timeout=900,
+                          env={**os.environ, "PYTHON": sys.executable})
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
     train = json.loads((out / "train.json").read_text())
     assert train["shape"] == "tiny" and train["parameters"] == 9_798_208

@@ -20,8 +20,10 @@ from ecqa.pattern import from_json, parse
 
 REPO = Path(__file__).resolve().parents[2]
 CONFIG = REPO / "configs" / "data" / "ecqa.yaml"
+# 600 held-out phrasings: floor_attribute, held out to two frames and in half the homes, is about
+# one question in 130 there, so 400 missed it (0 of an expected 3) once the 29th family came in
 SMALL = ["homes.train=40", "homes.val=6", "homes.test=8", "questions.train=3000", "questions.val=300",
-         "questions.test=400", "questions.test_unseen_phrasing=400", "questions.test_unseen_vocab=400",
+         "questions.test=400", "questions.test_unseen_phrasing=600", "questions.test_unseen_vocab=400",
          "perception.train=500", "perception.val=50", "perception.test=80", "perception.test_unseen=80"]
 FIELDS = ["id", "question", "pattern", "pattern_json", "perception", "family", "group", "split", "scene_id",
           "answer", "template"]
@@ -87,7 +89,7 @@ def test_held_out_phrasings_never_in_train(small):
     train_templates = {r["template"] for r in rows(small, "train")}
     held = {r["template"] for r in rows(small, "test_unseen_phrasing")}
     assert held and not (held & train_templates)
-    assert all(re.search(r"/(yn)?h\d+$", t) for t in held)
+    assert all(re.search(r"/(yn)?hw?\d+$", t) for t in held)  # hw: a where frame asked of a big thing
 
 
 def test_held_out_vocabulary_only_in_its_split(small):
