@@ -9,12 +9,11 @@ model:
 
 data:
   dir: data/ecqa
-  # 5,400 questions (1.5x the 3,600 of before), 2026-12-18 on the AMD host, served Q8_0 (grammar
-  # and lexicon levels): human_dev 77.8% (72.2 and 73.3% for two trainings of 3,600), human_test
-  # 72.1% (66.3, 71.2), generated test 96.1% (92.9, 91.7), at 316k non-padding tokens instead of
-  # 224k (+41% training time). `make demo` pays for it with shorter evaluations (ecqa/demo.py).
+  # 5,400 questions, 2026-12-18 on the AMD host, served Q8_0 (grammar and lexicon levels):
+  # human_dev 78.9%, human_test 75.0%, generated test 96.7% (3,600: 72.2 / 66.3 / 92.9%). 8,000
+  # gave +1.5 on human_dev for +54% training time (docs/dataset.md, the learning curve).
   # A parse example is about 50 tokens, a perception pair about 37.
-  parse_examples: 5400    # of 24,000: still rising at 5,400 on the human-written questions
+  parse_examples: 5400    # of 24,000
   perceive_examples: 500  # perception table pairs: every attribute (80 of them) about equally often
   perceive_from_questions: 600  # pairs from the questions' attribute targets: as often as people ask
   val_parse_examples: 200
