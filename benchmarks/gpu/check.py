@@ -75,7 +75,10 @@ def part_decode(args, out: Path, tmp: Path, export: dict) -> dict:
     from llama_cpp import Llama
 
     path = tmp / "export" / export["files"]["Q4_K_M"]["file"]
-    weights = sum(int(t.n_bytes) for t in GGUFReader(path).tensors)  # every weight is read once a token
+    tensors = GGUFReader(path).tensors
+    # every weight is read once a token, but of an untied embedding only the token's own row
+    untied = any(t.name == "output.weight" for t in tensors)
+    weights = sum(int(t.n_bytes) for t in tensors if not (untied and t.name == "token_embd.weight"))
     llm = Llama(model_path=str(path), n_ctx=256, n_gpu_layers=-1, n_threads=os.cpu_count(), verbose=False, seed=0)
     prompt = llm.tokenize(b"Where is the red mug?")
     llm.eval(prompt)

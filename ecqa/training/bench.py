@@ -81,20 +81,28 @@ def build_shape(name: str, out: Path, tokenizer: Path = DEFAULT_TOKENIZER) -> Pa
 
 
 class PeakMemory:
-    """Peak memory of one row: CUDA's allocator peak, or on CPU the resident set sampled every
-    20 ms (the process's own peak, ``ru_maxrss``, never falls back between rows)."""
+    """Peak memory of one row: CUDA's allocator peak, or on CPU the process's resident set
+    sampled every 20 ms. The previous row's model is collected first; on CPU the process keeps
+    what glibc holds for reuse (``train.keep_freed_memory``), so a later row reads at least the
+    resident set it starts from (``start_gib``)."""
 
     def __enter__(self):
+        import gc
+
         import torch
 
+        gc.collect()
         self.cuda = torch.cuda.is_available()
-        self.peak = 0
+        self.peak = self.start = 0
         if self.cuda:
+            torch.cuda.empty_cache()
             torch.cuda.reset_peak_memory_stats()
+            self.start = torch.cuda.memory_allocated()
             return self
         import psutil
 
         proc, self._stop = psutil.Process(), threading.Event()
+        self.start = proc.memory_info().rss
 
         def sample():
             while not self._stop.is_set():
@@ -118,6 +126,10 @@ class PeakMemory:
     def gib(self) -> float:
         return round(self.peak / 2**30, 2)
 
+    @property
+    def start_gib(self) -> float:
+        return round(self.start / 2**30, 2)
+
 
 def _bench_config(config: Path, overrides: list[str], steps: int, examples: int, out: Path, base: Path | None):
     from ecqa.training.train import load_train_config
@@ -129,8 +141,8 @@ def _bench_config(config: Path, overrides: list[str], steps: int, examples: int,
     d.parse_examples = min(examples, d.parse_examples or examples)
     d.perceive_examples = d.parse_examples // 8 if d.perceive_examples is None else min(d.perceive_examples,
                                                                                          d.parse_examples // 8)
-    d.perceive_from_questions = 0  # the baseline reads the same examples through load_examples
-    t.output_dir, t.max_steps, t.save_steps, t.eval_steps, t.logging_steps = out, steps, 10**9, 0, 1
+    # no checkpoint (HF saves one at the last step otherwise, inside the timed run), no validation
+    t.output_dir, t.max_steps, t.save_steps, t.eval_steps, t.logging_steps = out, steps, 0, 0, 1
     return cfg
 
 
@@ -143,7 +155,8 @@ def run_ecqa(cfg, name: str) -> dict:
     losses = [r["loss"] for r in read_log(run) if "loss" in r]
     return {"name": name, "seconds": summary["seconds_this_session"], "steps": summary["steps"],
             "tokens_non_padding": summary["tokens_non_padding"], "padding_share": summary.get("padding_share"),
-            "peak_gib": mem.gib, "loss_first": losses[0] if losses else None, "loss_last": losses[-1] if losses else None}
+            "peak_gib": mem.gib, "start_gib": mem.start_gib,
+            "loss_first": losses[0] if losses else None, "loss_last": losses[-1] if losses else None}
 
 
 def run_baseline(cfg) -> dict:
@@ -181,6 +194,7 @@ def run_baseline(cfg) -> dict:
             args = TrainingArguments(output_dir=out, max_steps=t.max_steps, per_device_train_batch_size=t.batch_size,
                                      gradient_accumulation_steps=t.grad_accum, learning_rate=t.lr,
                                      lr_scheduler_type=t.lr_scheduler, warmup_steps=t.warmup_ratio, seed=t.seed,
+                                     weight_decay=t.weight_decay,
                                      logging_steps=1, save_strategy="no", report_to="none", use_cpu=on_cpu,
                                      bf16=cfg.model.dtype == "bfloat16" and not on_cpu,
                                      fp16=cfg.model.dtype == "float16", disable_tqdm=True,
@@ -196,7 +210,7 @@ def run_baseline(cfg) -> dict:
     return {"name": "baseline: HF Trainer, padded to the longest example", "seconds": round(seconds, 1),
             "steps": steps, "tokens_non_padding": tokens,
             "padding_share": round(1 - tokens / (steps * t.batch_size * t.grad_accum * width), 3),
-            "peak_gib": mem.gib, "loss_first": losses[0] if losses else None,
+            "peak_gib": mem.gib, "start_gib": mem.start_gib, "loss_first": losses[0] if losses else None,
             "loss_last": losses[-1] if losses else None}
 
 
@@ -243,10 +257,14 @@ def bench_train(config: str | Path, overrides: list[str] = (), shape: str | None
             base = build_shape(shape, tmp / "model", tokenizer)
             print(f"built a random {shape} model in {time.perf_counter() - t0:.0f} s")
         cfg = _bench_config(Path(config), list(overrides), steps, examples, tmp / "run", base)
+        if baseline and cfg.lora.top_layers is not None:
+            raise ConfigError("bench train's baseline adapts every layer: drop lora.top_layers or pass --no-baseline")
         jobs = [("ecqa: " + Path(config).stem, lambda: run_ecqa(cfg, "ecqa: " + Path(config).stem))]
         if baseline:
             jobs.append(("baseline", lambda: run_baseline(cfg)))
-        if _flash_attention() and cfg.model.attn_implementation != "flash_attention_2":
+        # flash-attn takes bf16 / fp16 only: a float32 config gets no such row
+        if (_flash_attention() and cfg.model.attn_implementation != "flash_attention_2"
+                and cfg.model.dtype in ("bfloat16", "float16")):
             flash = _bench_config(Path(config), [*overrides, "model.attn_implementation=flash_attention_2"], steps,
                                   examples, tmp / "run", base)
             jobs.append(("flash", lambda: run_ecqa(flash, "ecqa, flash_attention_2")))
@@ -277,13 +295,18 @@ def bench_train(config: str | Path, overrides: list[str] = (), shape: str | None
     return result
 
 
+def _gib(row: dict) -> str:
+    return f"{row['peak_gib']:.2f} ({row['start_gib']:.2f})"
+
+
 def format_table(result: dict) -> str:
-    lines = [f"{'run':<52} {'tokens/s':>9} {'s/step':>7} {'padding':>8} {'peak GiB':>9} {'loss first->last':>17}"]
+    lines = [f"{'run':<52} {'tokens/s':>9} {'s/step':>7} {'padding':>8} {'peak GiB (from)':>16} "
+             f"{'loss first->last':>17}"]
     for r in result["runs"]:
         loss = (f"{r['loss_first']:.3f} -> {r['loss_last']:.3f}" if r["loss_first"] is not None else "-")
         pad = f"{r['padding_share']:.1%}" if r["padding_share"] is not None else "-"
         lines.append(f"{r['name']:<52} {r['tokens_per_second']:>9.1f} {r['seconds_per_step']:>7.3f} {pad:>8} "
-                     f"{r['peak_gib']:>9.2f} {loss:>17}")
+                     f"{_gib(r):>16} {loss:>17}")
     if "speedup_over_baseline" in result:
         lines.append(f"non-padding tokens/s over the baseline: {result['speedup_over_baseline']:.2f}x")
     for part, gain in result["gains"].items():

@@ -81,7 +81,7 @@ class TrainSection:
     share_prefix: bool = True        # the prompt's shared opening runs once per batch (single process or DDP, no checkpointing)
     gradient_checkpointing: bool = False
     logging_steps: int = 10
-    save_steps: int = 100
+    save_steps: int = 100            # 0: no checkpoints (no resume); the adapter is still written at the end
     save_total_limit: int = 2
     eval_steps: int = 0              # 0: no validation loss during training
     seed: int = 0
@@ -529,7 +529,8 @@ def train(cfg: TrainConfig, force: bool = False, progress: bool = True) -> Path:
         bf16=cfg.model.dtype == "bfloat16" and not on_cpu, fp16=cfg.model.dtype == "float16",
         use_cpu=on_cpu,
         logging_steps=t.logging_steps, logging_first_step=True,
-        save_strategy="steps", save_steps=t.save_steps, save_total_limit=t.save_total_limit,
+        save_strategy="steps" if t.save_steps > 0 else "no", save_steps=max(t.save_steps, 1),
+        save_total_limit=t.save_total_limit,
         eval_strategy="steps" if val_ds is not None else "no", eval_steps=t.eval_steps or None,
         include_num_input_tokens_seen="non_padding",
         report_to=t.report_to, disable_tqdm=not progress,

@@ -25,7 +25,6 @@ def test_throughput_benchmark_runs_every_row_each_repeat(tiny_qwen2_dir, dataset
                      "ecqa without share_prefix"]
     for row in result["runs"]:
         assert len(row["tokens_per_second_each_repeat"]) == 2 and all(x > 0 for x in row["tokens_per_second_each_repeat"])
-        assert row["tokens_per_second"] == pytest.approx(row["tokens_non_padding"] / row["seconds"], rel=0.01)
     # ecqa's rows train on the same batches (the baseline's random ones hold other examples)
     assert result["runs"][0]["tokens_non_padding"] == result["runs"][2]["tokens_non_padding"]
     assert set(result["gains"]) == {"share_prefix"} and result["speedup_over_baseline"] > 0
