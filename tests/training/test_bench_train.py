@@ -53,3 +53,17 @@ def test_bench_train_runs_the_config_and_the_baseline_on_the_tiny_shape(qwen2_to
 def test_bench_train_refuses_nonsense_before_any_work():
     with pytest.raises(ConfigError, match="--steps"):
         bench_train(REPO / "configs/train/tiny-qwen2-cpu.yaml", steps=0)
+
+
+@pytest.mark.slow
+def test_the_7b_config_runs_at_the_tiny_shape(qwen2_tokenizer_dir, dataset_dir, tmp_path):
+    """The GPU config's own path (bf16 weights, gradient checkpointing, so no shared prefix,
+    gradient accumulation) on CPU: what `benchmarks/gpu/check.sh` runs on an H100, shrunk."""
+    result = bench_train(REPO / "configs/train/qwen2.5-7b-lora.yaml",
+                         [f"data.dir={dataset_dir}", "train.batch_size=4", "train.threads=1"], shape="tiny",
+                         steps=2, examples=32, baseline=False, tokenizer=qwen2_tokenizer_dir,
+                         out=tmp_path / "b.json")
+    (row,) = result["runs"]
+    assert result["dtype"] == "bfloat16" and result["grad_accum"] == 2
+    assert row["steps"] == 2 and row["tokens_non_padding"] > 0 and row["loss_first"] > 0
+    assert json.loads((tmp_path / "b.json").read_text())["runs"][0]["name"] == "ecqa: qwen2.5-7b-lora"
