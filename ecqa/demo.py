@@ -153,8 +153,10 @@ def _scores(result: dict) -> dict:
             "questions": result["meta"]["questions"], "seconds": result["meta"]["seconds"]}
 
 
-def _evaluated(out: Path) -> bool:
-    return (out / "eval.json").exists()
+def _evaluated(out: Path, splits: list[str] | None) -> bool:
+    """Scored before, on the same splits (a changed ``eval_splits`` scores again)."""
+    path = out / "eval.json"
+    return path.exists() and json.loads(path.read_text())["meta"].get("splits") == (list(splits) if splits else None)
 
 
 def _export(cfg: DemoConfig, p: Paths, force: bool) -> dict:
@@ -311,7 +313,8 @@ def run_demo(cfg: DemoConfig, force: bool = False, log: Callable[[str], None] = 
         # human-written and generated test questions; each other one (what its quantization
         # costs) on the human-written ones. The merged HF model is not scored here: `python -m
         # ecqa.export.fidelity` compares it with its GGUFs, the model alone.
-        *[(f"eval {q}", (lambda q=q: _evaluated(p.eval(q))), (lambda f, q=q: _eval_file(cfg, p, q)))
+        *[(f"eval {q}", (lambda q=q: _evaluated(p.eval(q), cfg.eval_splits if q == cfg.serve_quant else None)),
+           (lambda f, q=q: _eval_file(cfg, p, q)))
           for q in cfg.quants],
     ]
     record_path = cfg.out / "demo.json"

@@ -51,6 +51,15 @@ def test_demo_runs_every_stage_then_skips_them(tiny_qwen2_dir, tmp_path):
     # what each stage took the first time stays on record
     assert json.loads((out / "demo.json").read_text())["stages"]["train"]["seconds"] == stages["train"]["seconds"]
 
+    # other splits for the served file: only its evaluation runs again
+    cfg = load_demo_config(REPO / "configs/demo/tiny-qwen2-ci.yaml",
+                           [f"out={tmp_path / 'demo'}", f"data_dir={tmp_path / 'data'}", "eval_splits=[test]"])
+    third = run_demo(cfg, log=lines.append)
+    redone = [name for name, s in third["stages"].items() if not s["skipped"]]
+    assert redone == ["eval Q4_K_M", "serve + plan"]
+    served = json.loads((out / "eval/Q4_K_M/eval.json").read_text())
+    assert served["meta"]["splits"] == ["test"] and set(served["parse"]["by_split"]) == {"test"}
+
 
 def test_demo_config_is_validated():
     from ecqa.config import ConfigError

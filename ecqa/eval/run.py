@@ -152,7 +152,8 @@ def run_eval(model: str | Path | None, data, out: str | Path | None = None, batc
     finally:
         source.close()
     result["meta"].update({"data": str(data) if isinstance(data, (str, Path)) else [str(d) for d in data],
-                           "perception_source": source_of_perception, "engine": engine})
+                           "perception_source": source_of_perception, "engine": engine,
+                           "splits": list(splits) if splits else None})
     if getattr(getattr(source, "model", None), "draft_tokens", None) is not None:  # llama.cpp: lookup drafts per pass (auto: this host's pick)
         result["meta"]["draft_tokens"] = source.model.draft_tokens
     if floors is not None:
