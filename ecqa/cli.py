@@ -297,6 +297,12 @@ def make_parser() -> argparse.ArgumentParser:
     p = bench.add_parser("serve", help="server latency and throughput: engines, grammar, prompt lookup, the floor")
     add_bench_serve_arguments(p)
     p.set_defaults(func=bench_serve_main)
+    from ecqa.serving.bench_grammar import add_bench_grammar_arguments, bench_grammar_main
+
+    p = bench.add_parser("grammar", help="the pattern grammar's cost per token: llguidance against llama.cpp's "
+                         "sampler, on the Qwen2 vocabulary and the demo model's")
+    add_bench_grammar_arguments(p)
+    p.set_defaults(func=bench_grammar_main)
     from ecqa.training.bench import add_bench_train_arguments, bench_train_main
 
     p = bench.add_parser("train", help="a few training steps of a config (or a random model of a real shape): "

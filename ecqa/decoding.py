@@ -4,19 +4,19 @@
 llama-cpp-python's ``create_completion`` is not used: it keeps one prompt per ``Llama``, and its
 speculative path computes the output layer for every prompt token (``logits_all``), which made
 prompt lookup slower than plain decoding here. This loop evaluates what follows the cached
-prefix, verifies prompt-lookup drafts in one batch, and applies the grammar to the few best
-candidates only.
+prefix, verifies prompt-lookup drafts in one batch, runs the grammar with llguidance (a
+vocabulary's mask in tens of microseconds), and writes the tokens the grammar forces without a
+choice, in the next pass.
 """
 
 from __future__ import annotations
 
 import ctypes
-import math
 import time
 
 import numpy as np
 
-from ecqa.pattern import SEPARATOR, Node, PatternError, gbnf, parse, rule_violation
+from ecqa.pattern import SEPARATOR, Node, PatternError, gbnf, parse, regex, rule_violation
 from ecqa.prompts import PERCEPTION_CLASSES
 from ecqa.words import question_words, said_relations, whole_words
 
@@ -34,65 +34,91 @@ DRAFT_YIELD = {0: 1.0, 1: 1.36, 2: 1.57, 3: 1.61}
 
 
 class GreedyGrammar:
-    """Greedy choice under a GBNF grammar, best candidates first: ``choose(logits)`` returns the
-    highest-logit token the grammar accepts, exactly what llama.cpp's grammar sampler followed by
-    greedy returns; ``accept(token)`` advances the grammar's parse state.
+    """Greedy choice under a grammar, with llguidance: ``choose(logits)`` returns the
+    highest-logit token the grammar accepts (the lowest id among ties, as llama.cpp's greedy
+    sampler), ``accept(token)`` advances the parse, and ``forced()`` gives the tokens that are
+    the grammar's only continuation from here (the rest of a word once begun, the "V" that
+    starts every pattern), which :func:`greedy_decode` writes without a choice.
 
-    llama.cpp's grammar sampler checks every token of the vocabulary at every step (a few ms
-    for SmolLM2's 49k tokens, 35 ms for Qwen2's 151k). A tuned model's best token is nearly
-    always legal, so this checks the ``top`` best first, one at a time, and runs the whole
-    vocabulary through the grammar only when none of them is legal (as llama.cpp's own
-    ``common_sampler`` does). One per request: it holds the parse state.
+    The grammar is a regex (``ecqa.pattern.regex``, the same language as ``ecqa.pattern.gbnf``).
+    llguidance computes the mask of the whole vocabulary in tens of microseconds, where
+    llama.cpp's grammar sampler runs every token's text through the grammar (a few ms for
+    SmolLM2's 49k tokens, tens of ms for Qwen2's 151k): ``ecqa bench grammar`` measures both.
+    A regex rather than the GBNF converted to Lark: llguidance's lexer is greedy, so a name
+    lexeme that may go on with " " then refuses " > " (it did). One per request: it holds the
+    parse state.
     """
 
-    def __init__(self, vocab, grammar: str, buffers: dict, top: int = 16):
-        import llama_cpp as lc
+    def __init__(self, tokenizer, grammar: str):
+        from llguidance import LLMatcher
 
-        self.lc, self.top, self.buffers = lc, top, buffers
-        self.smpl = lc.llama_sampler_init_grammar(vocab, grammar.encode(), b"root")
-        if not self.smpl:
-            raise ValueError("llama.cpp rejected the grammar")
-        self.one = (lc.llama_token_data * 1)()
+        self.matcher = LLMatcher(tokenizer, LLMatcher.grammar_from_regex(grammar), log_level=0)
+        if self.matcher.is_error():
+            raise ValueError(f"llguidance rejected the grammar: {self.matcher.get_error()}")
 
-    def _legal(self, data, size: int) -> None:
-        arr = self.lc.llama_token_data_array(data=data, size=size, selected=-1, sorted=False)
-        self.lc.llama_sampler_apply(self.smpl, ctypes.byref(arr))
+    def copy(self) -> GreedyGrammar:
+        """A chooser at this one's parse state: microseconds, where compiling the grammar again
+        takes milliseconds (3.4 ms for a question's grammar on SmolLM2's vocabulary)."""
+        other = object.__new__(GreedyGrammar)
+        other.matcher = self.matcher.deep_copy()
+        return other
+
+    def _bits(self) -> np.ndarray:
+        return np.frombuffer(self.matcher.compute_bitmask(), dtype=np.uint32)
 
     def choose(self, logits: np.ndarray) -> int:
-        k = min(self.top, len(logits) - 1)
-        best = np.argpartition(-logits, k)[:k]
-        for t in best[np.lexsort((best, -logits[best]))]:  # ties: the lowest id first, as llama.cpp's greedy
-            self.one[0].id, self.one[0].logit, self.one[0].p = int(t), float(logits[t]), 0.0
-            self._legal(self.one, 1)
-            if self.one[0].logit != -math.inf:
-                return int(t)
-        n = len(logits)
-        if self.buffers.get("n") != n:
-            buf = (self.lc.llama_token_data * n)()
-            view = np.frombuffer(buf, dtype=np.dtype([("id", np.intc), ("logit", np.single), ("p", np.single)],
-                                                      align=True))
-            view["id"] = np.arange(n)
-            self.buffers.update(n=n, buf=buf, view=view)
-        view = self.buffers["view"]
-        view["logit"], view["p"] = logits, 0.0
-        self._legal(self.buffers["buf"], n)
-        if view["logit"].max() == -math.inf:  # accepting anything now would abort inside llama.cpp
+        bits = self._bits()
+        best = int(np.argmax(logits))  # a tuned model's best token is nearly always legal
+        if bits[best >> 5] >> (best & 31) & 1:
+            return best
+        allowed = np.unpackbits(bits.view(np.uint8), bitorder="little")[:len(logits)].astype(bool)
+        if not allowed.any():
             raise RuntimeError("the grammar allows no token here")
-        return int(np.argmax(view["logit"]))
+        return int(np.argmax(np.where(allowed, logits, -np.inf)))
 
     def allows(self, token: int) -> bool:
-        """Whether the grammar accepts ``token`` next (accepting one it does not aborts llama.cpp)."""
-        self.one[0].id, self.one[0].logit, self.one[0].p = token, 0.0, 0.0
-        self._legal(self.one, 1)
-        return self.one[0].logit != -math.inf
+        """Whether the grammar accepts ``token`` next."""
+        return bool(self._bits()[token >> 5] >> (token & 31) & 1)
 
     def accept(self, token: int) -> None:
-        self.lc.llama_sampler_accept(self.smpl, token)
+        if not self.matcher.consume_token(token):
+            raise RuntimeError(f"the grammar refused token {token}: {self.matcher.get_error()}")
+
+    def forced(self) -> list[int]:
+        """The tokens the grammar allows alone from here, in order (none: a choice comes next)."""
+        return self.matcher.compute_ff_tokens()
 
     def close(self) -> None:
-        if self.smpl:
-            self.lc.llama_sampler_free(self.smpl)
-            self.smpl = None
+        pass
+
+
+def guidance_tokenizer(llm):
+    """llguidance's view of the ``Llama``'s vocabulary: each token's bytes, control tokens marked
+    as special, every end-of-generation token an end (as llama.cpp's grammar sampler has them),
+    and llama.cpp's tokenizer for the bytes a grammar forces. About 1 s for Qwen2's 151,936
+    tokens: once per model. (``llguidance.llamacpp.lltokenizer_from_vocab`` does the same through
+    a call llama-cpp-python deprecates, which warns once per token.)"""
+    import llama_cpp as lc
+    from llguidance import LLTokenizer
+
+    vocab = llm._model.vocab
+    buf = ctypes.create_string_buffer(1024)
+    tokens, eog = [], []
+    for t in range(lc.llama_vocab_n_tokens(vocab)):
+        n = lc.llama_token_to_piece(vocab, t, buf, len(buf), 0, True)
+        if n < 0:
+            raise ValueError(f"token {t} is longer than {len(buf)} bytes")
+        piece = buf.raw[:n]
+        attr = lc.llama_vocab_get_attr(vocab, t)
+        if attr & lc.LLAMA_TOKEN_ATTR_CONTROL or (attr & lc.LLAMA_TOKEN_ATTR_USER_DEFINED and piece.startswith(b"<")
+                                                  and piece.endswith(b">")):
+            piece = b"\xff" + piece  # llguidance's mark of a special token: never text
+        tokens.append(piece)
+        if lc.llama_vocab_is_eog(vocab, t):
+            eog.append(t)
+    tokenize = ctypes.cast(lc.llama_cpp._lib.llama_tokenize, ctypes.c_void_p).value
+    return LLTokenizer.from_llamacpp(tokens=tokens, vocab_ptr=vocab, tokenize_fptr=tokenize,
+                                     eos_token=eog or lc.llama_vocab_eos(vocab), slices=None)
 
 
 # The llama-cpp-python whose internals this module uses (``llm._ctx``, ``_batch``, ``_model``,
@@ -111,8 +137,13 @@ def check_llama_cpp() -> None:
 
 
 def perceive_gbnf() -> str:
-    """The perception answer's grammar: one of the classes."""
+    """The perception answer's grammar: one of the classes (GBNF, for an upstream server)."""
     return "root ::= " + " | ".join(f'"{c}"' for c in PERCEPTION_CLASSES) + "\n"
+
+
+def perceive_regex() -> str:
+    """The perception answer's grammar as a regex (:class:`GreedyGrammar`'s)."""
+    return "(?:" + "|".join(PERCEPTION_CLASSES) + ")"
 
 
 def tokenizer_words(llm) -> frozenset[str]:
@@ -144,8 +175,13 @@ def parse_relations(question: str, names: str) -> frozenset[str] | None:
 
 def parse_grammar(question: str, names: str, known: frozenset[str] = frozenset()) -> str:
     """The GBNF that constrains the answer to ``question`` (see :func:`parse_words` and
-    :func:`parse_relations`)."""
+    :func:`parse_relations`): what an upstream llama.cpp server is sent."""
     return gbnf(parse_words(question, names, known), parse_relations(question, names))
+
+
+def parse_regex(question: str, names: str, known: frozenset[str] = frozenset()) -> str:
+    """The same language as :func:`parse_grammar`, as a regex: what :class:`GreedyGrammar` runs."""
+    return regex(parse_words(question, names, known), parse_relations(question, names))
 
 
 class Greedy:
@@ -161,6 +197,10 @@ class Greedy:
 
     def accept(self, token: int) -> None:
         pass
+
+    @staticmethod
+    def forced() -> list[int]:
+        return []
 
     def close(self) -> None:
         pass
@@ -184,6 +224,7 @@ class KVSlot:
     def __init__(self, ctx, batch, n_ctx: int, n_batch: int, n_vocab: int, owned: bool):
         self.ctx, self.batch, self.n_ctx, self.n_batch, self.n_vocab, self.owned = ctx, batch, n_ctx, n_batch, n_vocab, owned
         self.tokens: list[int] = []
+        self.passes = 0  # evaluations so far (ecqa bench serve counts them)
 
     @classmethod
     def of(cls, llm) -> KVSlot:
@@ -231,6 +272,7 @@ class KVSlot:
         for i in range(len(tokens) - n_logits, len(tokens)):
             self.batch.batch.logits[i] = True
         self.ctx.decode(self.batch)
+        self.passes += 1
         self.tokens.extend(tokens)
         return [np.ctypeslib.as_array(self.ctx.get_logits_ith(i), shape=(self.n_vocab,)).copy()
                 for i in range(len(tokens) - n_logits, len(tokens))]
@@ -353,7 +395,7 @@ def relevel(tokens: list[int], reason: str, detokenize, digit_token, level_of, r
 
 
 def redecoder(slot: KVSlot, prompt: list[int], new_chooser, is_stop, max_tokens: int, deadline: float,
-              drafter: Drafter | None = None):
+              drafter: Drafter | None = None, fast_forward: bool = True):
     """``redecode(forced)`` for :func:`relevel`: greedy decoding of ``prompt`` + ``forced`` with a
     fresh chooser that has accepted ``forced`` (None if its grammar refuses them); what follows
     the common prefix is all that is evaluated, so redoing a node costs the passes after it."""
@@ -367,7 +409,8 @@ def redecoder(slot: KVSlot, prompt: list[int], new_chooser, is_stop, max_tokens:
                 if not chooser.allows(t):
                     return None
                 chooser.accept(t)
-            return greedy_decode(slot, prompt + forced, chooser, is_stop, max_tokens - len(forced), deadline, drafter)
+            return greedy_decode(slot, prompt + forced, chooser, is_stop, max_tokens - len(forced), deadline, drafter,
+                                 fast_forward=fast_forward)
         finally:
             chooser.close()
 
@@ -427,40 +470,71 @@ def auto_draft(slot: KVSlot, context: list[int], most: int = DEFAULT_DRAFT) -> t
     return choose_draft(costs), costs
 
 
+def common_prefix(a: list[int], b: list[int]) -> int:
+    """The length of the longest common prefix of ``a`` and ``b``."""
+    n = 0
+    for x, y in zip(a, b):
+        if x != y:
+            break
+        n += 1
+    return n
+
+
 def greedy_decode(slot: KVSlot, prompt: list[int], chooser, is_stop, max_tokens: int, deadline: float,
-                  drafter: Drafter | None = None, done=None) -> tuple[list[int], str]:
+                  drafter: Drafter | None = None, done=None, fast_forward: bool = True) -> tuple[list[int], str]:
     """Greedy decoding of ``prompt`` in ``slot``: the tokens written and the finish reason
     ("stop": an end-of-generation token, not included; "length"; "deadline").
 
     Only the prompt after the slot's common prefix is evaluated (its last token at least, for
-    the logits). With a ``drafter``, each pass (the prompt's included) also evaluates the tokens
-    it guesses come next, and keeps those the model would have written itself, checked one by
-    one with ``chooser`` (greedy, under the grammar or not): the output is the plain greedy
-    output, in fewer passes when the guesses are right (up to float rounding: a batch runs other
-    kernels than one token, so a near tie can fall the other way; 1 of 60 regression questions
-    differed on SmolLM2). ``done(tokens)``: true when the answer cannot go on (a perception
+    the logits). With ``fast_forward``, the tokens the grammar allows alone (``chooser.forced()``: the
+    "V" that opens a pattern, the rest of a word once begun) are written without a choice and
+    go into the next pass together with the token before them: one pass, and one row of
+    logits, for the run. With a ``drafter``, each pass (the prompt's included) also evaluates
+    the tokens it guesses come next, and keeps those the model would have written itself,
+    checked one by one with ``chooser`` (greedy, under the grammar or not). Either way the output
+    is the plain greedy output, in fewer passes (up to float rounding: a batch runs other kernels
+    than one token, so a near tie can fall the other way; 1 of 60 regression questions differed
+    with drafts on SmolLM2). ``done(tokens)``: true when the answer cannot go on (a perception
     class under its grammar), which saves the pass that would only write the end-of-turn token.
     """
     if not prompt or len(prompt) >= slot.n_ctx:
         raise ValueError(f"the prompt is {len(prompt)} tokens; the context holds {slot.n_ctx}")
     max_tokens = min(max_tokens, slot.n_ctx - len(prompt))
-    n_common = 0
-    for a, b in zip(slot.tokens, prompt):
-        if a != b:
-            break
-        n_common += 1
-    slot.keep(min(n_common, len(prompt) - 1))
+    slot.keep(min(common_prefix(slot.tokens, prompt), len(prompt) - 1))
     out: list[int] = []
 
     def finish(reason: str, n_cached: int) -> tuple[list[int], str]:
-        slot.keep(n_cached)
+        # the cache past what was written is a void draft (forced tokens write past a draft too)
+        slot.keep(min(n_cached, common_prefix(slot.tokens, prompt + out)))
         if drafter and reason == "stop":
             drafter.learn(out, prompt)
         return out, reason
 
+    def write(t: int) -> tuple[list[int], str] | None:
+        """Write ``t``; the result if the answer ends with it."""
+        chooser.accept(t)
+        out.append(t)
+        if done is not None and done(out):
+            return finish("stop", len(prompt) + len(out) - 1)
+        if len(out) >= max_tokens:
+            return finish("length", len(prompt) + len(out) - 1)
+        return None
+
+    def write_forced() -> tuple[list[int], str] | bool | None:
+        """Write what the grammar forces: the result if the answer ends, True if any was written."""
+        run = chooser.forced() if fast_forward else []
+        for t in run:
+            if is_stop(t):
+                return finish("stop", len(prompt) + len(out))
+            if (end := write(t)) is not None:
+                return end
+        return bool(run)
+
+    if isinstance(end := write_forced(), tuple):
+        return end
     while True:
-        # what the cache lacks: the prompt after the common prefix, then the last token written
-        # (all of prompt + out if a cache that cannot drop a tail had to start over)
+        # what the cache lacks: the prompt after the common prefix, then the tokens written since
+        # the last pass (all of prompt + out if a cache that cannot drop a tail had to start over)
         pending = (prompt + out)[len(slot.tokens):]
         while len(pending) > slot.n_batch:  # longer than a batch: the head in batch-sized passes
             slot.eval(pending[:slot.n_batch])
@@ -473,14 +547,13 @@ def greedy_decode(slot: KVSlot, prompt: list[int], chooser, is_stop, max_tokens:
             t = chooser.choose(row)
             if is_stop(t):
                 return finish("stop", len(prompt) + len(out))
-            chooser.accept(t)
-            out.append(t)
-            if done is not None and done(out):
-                return finish("stop", len(prompt) + len(out) - 1)
-            if len(out) >= max_tokens:
-                return finish("length", len(prompt) + len(out) - 1)
-            if i < len(draft) and t != draft[i]:
-                break  # the model disagrees with the draft here: the rest of the draft is void
+            if (end := write(t)) is not None:
+                return end
+            if isinstance(end := write_forced(), tuple):
+                return end
+            if end or (i < len(draft) and t != draft[i]):
+                break  # forced tokens follow, or the model disagrees with the draft: the rest of it is void
         if time.monotonic() > deadline:
             return finish("deadline", len(prompt) + len(out) - 1)
-        slot.keep(len(prompt) + len(out) - 1)  # the cache: the prompt and out[:-1]
+        # the cache: what agrees with the prompt and out[:-1], so the next pass has a token to evaluate
+        slot.keep(min(len(prompt) + len(out) - 1, common_prefix(slot.tokens, prompt + out)))

@@ -172,3 +172,39 @@ def test_prompts_longer_than_a_batch_and_the_context_guard(tiny_chat_gguf):
     finally:
         small.close()
         gen.close()
+
+
+@pytest.mark.llama
+def test_fast_forward_writes_the_same_answer_in_fewer_passes(tiny_chat_gguf):
+    """The tokens the grammar forces go into the next pass without a choice: the same tokens as
+    one choice per pass, in fewer passes, alone and with drafts (right or wrong) beside them."""
+    from ecqa.decoding import GreedyGrammar
+    from ecqa.inference.llama import LlamaModel
+
+    gen = LlamaModel(tiny_chat_gguf, n_threads=1, max_tokens=24, draft=0, levels="model")
+    slot: KVSlot = gen.slots["parse"]
+    saved = 0
+    try:
+        for q in [*QUESTIONS, "Which room is the fabric toy box in?", "What is on the gray filing cabinet?"]:
+            prompt = gen.prompt_tokens(parse_messages(q))
+
+            def decode(fast_forward, drafter=None, q=q, prompt=prompt):
+                chooser = GreedyGrammar(gen.guidance, gen._parse_grammar(q))
+                slot.keep(0)
+                before = slot.passes
+                out = greedy_decode(slot, prompt, chooser, gen.is_stop, 24, math.inf, drafter, fast_forward=fast_forward)
+                return out, slot.passes - before
+
+            plain, plain_passes = decode(False)
+            fast, fast_passes = decode(True)
+            assert fast == plain, q
+            assert fast_passes <= plain_passes
+            saved += plain_passes - fast_passes
+            for answer in (None, plain[0]):
+                guesser = Guesser(answer)
+                guesser.n_prompt = len(prompt)
+                assert decode(True, guesser)[0] == plain, (q, answer is None)
+            assert slot.tokens[:len(prompt)] == prompt
+        assert saved > 0, "no question had a forced token: the test cannot tell fast forward from plain decoding"
+    finally:
+        gen.close()

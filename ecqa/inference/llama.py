@@ -34,8 +34,10 @@ from ecqa.decoding import (
     digit_tokens,
     end_of_generation,
     greedy_decode,
-    parse_grammar,
+    guidance_tokenizer,
+    parse_regex,
     perceive_gbnf,
+    perceive_regex,
     redecoder,
     relevel,
     tokenizer_words,
@@ -45,7 +47,8 @@ from ecqa.inference.chat import ChatTemplate
 from ecqa.lexicon import load_lexicon
 from ecqa.prompts import PERCEPTION_CLASSES, parse_messages
 
-PERCEIVE_GBNF = perceive_gbnf()
+PERCEIVE_GBNF = perceive_gbnf()  # for an upstream server (ecqa.serving.engine.OpenAIEngine)
+PERCEIVE_REGEX = perceive_regex()
 _USER_SLOT = "\x00ecqa-user-text\x00"  # stands for the user's text while the template renders
 CONTEXT_MARGIN = 8  # tokens the answer needs at least after the prompt
 
@@ -74,7 +77,7 @@ class LlamaModel:
                  n_threads_batch: int | None = None, n_gpu_layers: int = 0, lora: str | Path | None = None,
                  grammar: Literal["none", "free", "question"] = "question",
                  levels: Literal["model", "lexicon"] = "lexicon", draft: int | Literal["auto"] = "auto",
-                 draft_max: int = DEFAULT_DRAFT, max_tokens: int = 64):
+                 draft_max: int = DEFAULT_DRAFT, max_tokens: int = 64, fast_forward: bool = True):
         from llama_cpp import Llama
 
         if grammar not in GRAMMARS:
@@ -86,6 +89,7 @@ class LlamaModel:
             check_gguf(lora, "LoRA adapter")
         self.name = str(path) if lora is None else f"{path}+{lora}"
         self.path, self.n_ctx, self.max_tokens, self.grammar, self.levels = path, n_ctx, max_tokens, grammar, levels
+        self.fast_forward = fast_forward  # the tokens the grammar forces, written without a choice (greedy_decode)
         # Default half the cores, for the prompt too (llama-cpp-python would take all of them
         # there). More threads than free cores is far slower, not faster: llama.cpp's threads
         # spin while they wait, and on a busy 2-core machine 2 threads were 40x slower than 1.
@@ -100,7 +104,7 @@ class LlamaModel:
         self.slots = {"parse": KVSlot.of(self.llm), "perceive": KVSlot.new(self.llm, n_ctx)}
         self.digits = digit_tokens(self.llm)  # levels: lexicon redoes a node from its level digit
         self.level_of = load_lexicon().level_of
-        self._buffers: dict = {}
+        self.guidance = guidance_tokenizer(self.llm) if grammar != "none" else None
         warm = self.prompt_tokens(parse_messages("What color is the vase?"))  # fails now if the template hides the user text
         if grammar != "none":
             self._parse_grammar("What color is the vase?")  # loads the lexicon now, not in a request
@@ -155,23 +159,23 @@ class LlamaModel:
         limit = max_tokens or (self.max_tokens if task == "parse" else PERCEIVE_MAX_TOKENS)
         # the parse grammar is the question's own: its words are the names a pattern may use
         grammar = None if self.grammar == "none" else (self._parse_grammar(messages[-1]["content"])
-                                                       if task == "parse" else PERCEIVE_GBNF)
+                                                       if task == "parse" else PERCEIVE_REGEX)
 
-        def new_chooser():
-            return Greedy() if grammar is None else GreedyGrammar(self.llm._model.vocab, grammar, self._buffers)
+        # relevel redoes a node with a fresh chooser: a copy of one compiled once
+        new_chooser = Greedy if grammar is None else GreedyGrammar(self.guidance, grammar).copy
 
         # under its grammar a perception answer ends with its class: no pass for the end of turn
         done = self._is_class if task == "perceive" and grammar is not None else None
         chooser = new_chooser()
         try:
             out, reason = greedy_decode(self.slots[task], tokens, chooser, self.is_stop, limit, deadline,
-                                        self.drafters[task], done)
+                                        self.drafters[task], done, self.fast_forward)
         finally:
             chooser.close()
         if task == "parse" and self.levels == "lexicon":
             out, reason, _ = relevel(out, reason, self._text, self.digits.get, self.level_of,
                                      redecoder(self.slots[task], tokens, new_chooser, self.is_stop, limit, deadline,
-                                               self.drafters[task]))
+                                               self.drafters[task], self.fast_forward))
         return Generation(self._text(out).strip(), reason, len(tokens), len(out), time.perf_counter() - t0)
 
     def generate(self, conversations: list[list[dict]], progress=None, task: Task = "parse") -> list[str]:
@@ -187,7 +191,7 @@ class LlamaModel:
         return out
 
     def _parse_grammar(self, question: str) -> str:
-        return parse_grammar(question, self.grammar, self.known_words)
+        return parse_regex(question, self.grammar, self.known_words)
 
     def _text(self, ids: list[int]) -> str:
         return self.llm.detokenize(ids).decode("utf-8", errors="replace")

@@ -1,8 +1,9 @@
 """What answers a request: three engines behind one ``complete(task, messages, deadline)``,
 and the two tasks built on it (:func:`parse_question`, :func:`perceive`).
 
-- ``llama-cpp``: llama-cpp-python over a GGUF, greedy, constrained by ``ecqa.pattern.gbnf()``
-  over the question's own words (``names: question``, ``ecqa.decoding.parse_grammar``).
+- ``llama-cpp``: llama-cpp-python over a GGUF, greedy, constrained by PATTERNS.md's grammar
+  over the question's own words (``names: question``, ``ecqa.decoding.parse_regex``, run by
+  llguidance).
   One ``Llama`` per instance; consecutive prompts share the fixed instruction prefix, which
   llama-cpp-python keeps in the KV cache (it evaluates only the tokens after the longest
   common prefix of the previous prompt).
@@ -58,7 +59,8 @@ class LlamaCppEngine(LlamaModel):
         draft = "auto" if s.prompt_lookup == "auto" else (s.prompt_lookup_tokens if s.prompt_lookup else 0)
         super().__init__(s.model, n_ctx=s.n_ctx, n_threads=s.threads, n_threads_batch=s.threads_batch,
                          n_gpu_layers=s.n_gpu_layers, lora=s.lora, grammar=s.names if s.grammar else "none",
-                         levels=s.levels, draft=draft, draft_max=s.prompt_lookup_tokens, max_tokens=s.max_tokens)
+                         levels=s.levels, draft=draft, draft_max=s.prompt_lookup_tokens, max_tokens=s.max_tokens,
+                         fast_forward=s.fast_forward)
         self.name = s.name
         self.settings = s
         self.perception_cache = PerceptionCache(s.perception_cache) if s.perception_cache else None

@@ -39,7 +39,8 @@ class ServeSettings:
     n_threads: int = 0               # 0: half the cores. More threads than free cores is far slower (they spin)
     n_threads_batch: int = 0         # 0: as n_threads. llama.cpp's own default (all cores) was 45x slower on a busy CPU
     n_ctx: int = 512                 # prompts are ~40 tokens, patterns ~30: 512 leaves room for 512-char questions
-    grammar: bool = True             # constrain decoding to ecqa.pattern.gbnf(); off only to measure it
+    grammar: bool = True             # constrain decoding to PATTERNS.md's grammar (ecqa.pattern.regex); off only to measure it
+    fast_forward: bool = True        # write the tokens the grammar forces without a choice, in one pass; off only to measure it
     names: Literal["question", "free"] = "question"  # under the grammar, names, qualifiers and relations are the question's (docs/pattern-readings.md)
     # llama-cpp: with "lexicon" a name the lexicon knows sits at its level (V3 sofa, V4 cup); where the
     # model put it elsewhere, its answer is redone from that node's level (ecqa.decoding.relevel).

@@ -98,9 +98,46 @@ def _gguf_parse(path: Path, rows: list[dict], lora: Path | None = None) -> tuple
         gen.close()
 
 
+@pytest.fixture(scope="module")
+def merged_gguf(short_run, tmp_path_factory) -> Path:
+    """The trained model, merged, as an f16 GGUF."""
+    from ecqa.export.convert import export
+
+    out = tmp_path_factory.mktemp("merged-gguf")
+    return out / next(iter(export(merge(short_run), out, "f16", progress=False)["files"]))
+
+
 @pytest.mark.slow
 @pytest.mark.llama
-def test_the_trained_model_as_gguf_writes_the_same_patterns_and_stops(results, short_run, tmp_path):
+def test_fast_forward_writes_what_one_choice_per_token_writes(merged_gguf):
+    """The tokens the grammar forces, written in one pass without a choice (the served default),
+    give the patterns that one choice per pass gives, under the served grammar and levels, on a
+    trained model: every third regression question (224). Not always byte for byte: a pass over
+    several tokens runs other kernels than a pass over one, its logits differ by up to ~0.2 (of
+    ~30), and a near tie falls the other way (the demo model: 10 of 1,046 regression and human
+    questions, exact match within one question on every split; docs/serving.md). Identical on
+    the tiny model, whose margins are wide (tests/test_decoding.py)."""
+    from ecqa.inference.llama import LlamaModel
+    from ecqa.prompts import parse_messages
+
+    conversations = [parse_messages(r["question"]) for r in load_rows(REGRESSION)[0][::3]]
+    answers, passes = {}, {}
+    for fast_forward in (True, False):
+        gen = LlamaModel(merged_gguf, n_threads=1, draft=0, fast_forward=fast_forward)
+        try:
+            answers[fast_forward] = gen.generate(conversations)
+            passes[fast_forward] = gen.slots["parse"].passes
+        finally:
+            gen.close()
+    assert len(conversations) == 224
+    differ = [(c[-1]["content"], a, b) for c, a, b in zip(conversations, answers[True], answers[False]) if a != b]
+    assert len(differ) <= 6, differ  # 3%: three times the rate of near ties measured on the demo model
+    assert passes[True] < 0.9 * passes[False], passes  # and it saves passes: the V of each pattern at least
+
+
+@pytest.mark.slow
+@pytest.mark.llama
+def test_the_trained_model_as_gguf_writes_the_same_patterns_and_stops(results, short_run, merged_gguf, tmp_path):
     """The trained model exported to GGUF (merged, and as base + LoRA adapter GGUF) answers as the
     HF model does under llama.cpp, and every answer ends at the end-of-turn token."""
     from ecqa.export.convert import export
@@ -108,10 +145,9 @@ def test_the_trained_model_as_gguf_writes_the_same_patterns_and_stops(results, s
 
     rows = load_rows(REGRESSION)[0][::42]  # 16 questions across the families
     want = [results["merged"]["predictions"]["parse"][r["id"]] for r in rows]
-    merged = export(merge(short_run), tmp_path / "merged", "f16", progress=False)
     base = export(REPO / "checkpoints/base/smollm2-135m", tmp_path / "base", "f16", progress=False)
     lora = export_lora(short_run, tmp_path / "lora", "f16", progress=False)
-    for model, adapter in [(tmp_path / "merged" / next(iter(merged["files"])), None),
+    for model, adapter in [(merged_gguf, None),
                            (tmp_path / "base" / next(iter(base["files"])), tmp_path / "lora" / next(iter(lora["files"])))]:
         got, finish = _gguf_parse(model, rows, adapter)
         assert finish == ["stop"] * len(rows), (model, adapter)  # no runaway output

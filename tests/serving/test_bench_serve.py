@@ -7,7 +7,7 @@ import json
 
 import pytest
 
-from ecqa.serving.bench import _summary, add_bench_serve_arguments, bench_serve, format_table
+from ecqa.serving.bench import PEER, _summary, add_bench_serve_arguments, bench_serve, format_table
 
 
 def test_a_runs_repeats_are_pooled():
@@ -36,11 +36,16 @@ def test_bench_serve_measures_every_run_and_writes_json(tiny_chat_gguf, tmp_path
     assert json.loads(out.read_text()) == json.loads(json.dumps(result))
     runs = result["runs"]
     assert [r["concurrency"] for r in runs["llama-cpp"]] == [1, 2]
-    assert {"llama-cpp prompt lookup on", "llama-cpp no prompt lookup", "llama-cpp no grammar"} <= set(runs)
+    assert {"llama-cpp prompt lookup on", "llama-cpp no prompt lookup", "llama-cpp no grammar",
+            "llama-cpp no fast forward"} <= set(runs)
+    # the peer: llama.cpp's own server on the same file, at the same levels (its answers are the
+    # random model's under the free grammar: valid or not, the row is there)
+    assert [r["concurrency"] for r in runs[PEER]] == [1, 2] and runs[PEER][0]["requests"] == 8
     for name, rows in runs.items():
         for r in rows:
             assert len(r["p50_ms_each_repeat"]) == 2, name
-            if name == "llama-cpp no grammar":  # unconstrained, the random model rambles: 422s, no latency
+            if name in ("llama-cpp no grammar", PEER):  # the random model rambles, or its free-grammar answer stops
+                # short of a pattern: not every request is an answer
                 assert r["requests"] == 8 and (r["ok"] or r["p50_ms"] is None)
                 continue
             assert r["ok"] == r["requests"] == 8 and 0 < r["p50_ms"] <= r["p95_ms"], name  # 4 requests, twice
@@ -49,4 +54,9 @@ def test_bench_serve_measures_every_run_and_writes_json(tiny_chat_gguf, tmp_path
     assert runs["llama-cpp no prompt lookup"][0]["draft_tokens"] == 0
     assert runs["llama-cpp"][0]["draft_tokens"] in (0, 1, 2, 3)  # auto: what this host's passes chose
     assert result["floor"]["p50_ms"] > 0 and result["ratios"]["p50_c1_over_floor"] > 0
+    ff = result["fast_forward"]
+    assert ff["questions"] == 4 and 0 < ff["forced_share"] < 1 and ff["same_patterns"] <= 4
+    assert 0 < ff["passes_per_answer"] <= ff["passes_per_answer_without"]
+    assert set(ff["pass_ms"]) == {1, 2, 3, 4}
+    assert {"p50_c1_over_peer", "rps_c2_over_peer", "p50_c1_over_no_fast_forward"} <= set(result["ratios"])
     assert "prompt lookup on" in format_table(result)

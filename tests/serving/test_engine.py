@@ -85,34 +85,40 @@ def test_a_lora_adapter_is_applied(engine, tiny_chat_gguf, tmp_path):
 
 
 @pytest.mark.slow
-def test_greedy_grammar_matches_llamas_grammar_sampler(tiny_chat_gguf):
-    """Our loop with GreedyGrammar (best-first checks) writes exactly what llama-cpp-python's own
-    completion writes under llama.cpp's grammar sampler, token for token, with the question's
-    own grammar (the default) and with the free one."""
-    from llama_cpp import Llama
+def test_greedy_grammar_chooses_what_llamas_grammar_sampler_chooses(tiny_chat_gguf):
+    """At every step of a greedy decode, llguidance's choice (GreedyGrammar) is a token
+    llama.cpp's grammar sampler allows, and is the sampler's own choice, the best token it
+    allows, except where the grammar forces the next bytes: there llguidance allows only their
+    canonical tokens (" cabinet" after "filing", not " " then "cabinet"), the way the model was
+    trained to write them. With the question's grammar (the default) and the free one."""
+    from ecqa.decoding import GreedyGrammar, parse_grammar
+    from ecqa.serving.bench_grammar import LlamaCppGrammar
 
-    reference = Llama(model_path=str(tiny_chat_gguf), n_ctx=512, n_threads=1, n_threads_batch=1, verbose=False)
+    steps = 0
     for names in ("question", "free"):
-        ours = _engine(tiny_chat_gguf, "max_tokens=24", "prompt_lookup=false", "levels=model", f"names={names}")
+        ours = _engine(tiny_chat_gguf, "prompt_lookup=false", f"names={names}")
+        slot, n_vocab = ours.slots["parse"], ours.llm.n_vocab()
         try:
-            _same_as_the_grammar_sampler(ours, reference, names)
+            for q in QUESTIONS:
+                mine = GreedyGrammar(ours.guidance, ours._parse_grammar(q))
+                theirs = LlamaCppGrammar(ours.llm._model.vocab, parse_grammar(q, names, ours.known_words), n_vocab)
+                slot.keep(0)
+                logits = slot.eval(ours.prompt_tokens(parse_messages(q)))[0]
+                for _ in range(24):
+                    t = mine.choose(logits)
+                    assert theirs.allowed()[t], (names, q, t)
+                    if not mine.matcher.compute_ff_bytes():
+                        assert t == theirs.full(logits), (names, q)
+                    steps += 1
+                    if ours.is_stop(t):
+                        break
+                    mine.accept(t)
+                    theirs.accept(t)
+                    logits = slot.eval([t])[0]
+                theirs.close()
         finally:
             ours.close()
-    reference.close()
-
-
-def _same_as_the_grammar_sampler(ours, reference, names):
-    from llama_cpp import LlamaGrammar
-
-    from ecqa.decoding import parse_grammar
-
-    for q in QUESTIONS:
-        grammar = LlamaGrammar.from_string(parse_grammar(q, names, ours.known_words), verbose=False)
-        got = ours.complete("parse", parse_messages(q), time.monotonic() + 30)
-        want = reference.create_completion(ours.prompt_tokens(parse_messages(q)), max_tokens=24, temperature=0.0,
-                                           top_k=1, top_p=1.0, min_p=0.0, repeat_penalty=1.0, grammar=grammar,
-                                           stop=["<|im_end|>"])["choices"][0]
-        assert (got.text, got.finish_reason) == (want["text"].strip(), want["finish_reason"]), (names, q)
+    assert steps > 50, steps  # enough choices to mean something
 
 
 def test_names_come_from_the_question(engine):
@@ -216,8 +222,13 @@ def test_the_prefix_stays_in_the_kv_cache(engine):
         engine.complete("parse", parse_messages("Where is the red table?"), time.monotonic() + 30)
     finally:
         del parse_slot.eval
-    # the first pass: only what follows the cached prefix, plus at most a draft
-    assert len(after) - n_common <= passes[0] <= len(after) - n_common + engine.settings.prompt_lookup_tokens
+    # the first pass: only what follows the cached prefix, the tokens the grammar forces first
+    # (the pattern's "V"), and at most a draft
+    from ecqa.decoding import GreedyGrammar
+
+    forced = len(GreedyGrammar(engine.guidance, engine._parse_grammar("Where is the red table?")).forced())
+    assert forced >= 1
+    assert len(after) - n_common + forced <= passes[0] <= len(after) - n_common + forced + engine.settings.prompt_lookup_tokens
     assert cached(parse_slot) == len(parse_slot.tokens) and parse_slot.tokens[:len(after)] == after
 
 
@@ -268,9 +279,11 @@ def test_a_question_too_long_for_the_context_is_the_requests_fault(engine):
 def test_deadline_stops_generation(engine):
     with pytest.raises(DeadlineExceeded):  # a deadline already past: the first pass is the last
         parse_question(engine, "What color is the vase?", time.monotonic() - 1)
+    slot = engine.slots["parse"]
+    before = slot.passes
     gen = engine.complete("parse", parse_messages("What color is the vase?"), time.monotonic() - 1)
-    # one pass writes one token and at most the draft's
-    assert gen.finish_reason == "deadline" and gen.completion_tokens <= 1 + engine.settings.prompt_lookup_tokens
+    # one pass: it writes its choices (one, and the draft's) and the tokens the grammar forces after them
+    assert gen.finish_reason == "deadline" and slot.passes - before == 1 and gen.completion_tokens >= 1
 
 
 def test_perception_cache_returns_the_models_own_answers(engine, tiny_chat_gguf):
