@@ -49,12 +49,21 @@ class GreedyGrammar:
     parse state.
     """
 
-    def __init__(self, tokenizer, grammar: str):
-        from llguidance import LLMatcher
+    # llguidance bounds the lexer's work per token ("fuel"). A 512-character one-word question,
+    # the longest the server takes, ran out of the default 200,000 after two tokens ("too many
+    # expressions constructed"); ten times that finished its 134 tokens in 58 ms.
+    STEP_LEXER_FUEL = 2_000_000
 
-        self.matcher = LLMatcher(tokenizer, LLMatcher.grammar_from_regex(grammar), log_level=0)
-        if self.matcher.is_error():
-            raise ValueError(f"llguidance rejected the grammar: {self.matcher.get_error()}")
+    def __init__(self, tokenizer, grammar: str):
+        from llguidance import LLMatcher, LLParserLimits
+
+        limits = LLParserLimits(step_lexer_fuel=self.STEP_LEXER_FUEL, initial_lexer_fuel=5 * self.STEP_LEXER_FUEL)
+        self.matcher = LLMatcher(tokenizer, LLMatcher.grammar_from_regex(grammar), log_level=0, limits=limits)
+        self._check("llguidance rejected the grammar")
+
+    def _check(self, what: str) -> None:
+        if self.matcher.is_error():  # its message ends with the whole grammar: the first line says why
+            raise RuntimeError(f"{what}: {self.matcher.get_error().splitlines()[0][:200]}")
 
     def copy(self) -> GreedyGrammar:
         """A chooser at this one's parse state: microseconds, where compiling the grammar again
@@ -64,7 +73,9 @@ class GreedyGrammar:
         return other
 
     def _bits(self) -> np.ndarray:
-        return np.frombuffer(self.matcher.compute_bitmask(), dtype=np.uint32)
+        bits = np.frombuffer(self.matcher.compute_bitmask(), dtype=np.uint32)
+        self._check("the grammar failed")
+        return bits
 
     def choose(self, logits: np.ndarray) -> int:
         bits = self._bits()
@@ -82,7 +93,8 @@ class GreedyGrammar:
 
     def accept(self, token: int) -> None:
         if not self.matcher.consume_token(token):
-            raise RuntimeError(f"the grammar refused token {token}: {self.matcher.get_error()}")
+            self._check(f"the grammar refused token {token}")
+            raise RuntimeError(f"the grammar refused token {token}")
 
     def forced(self) -> list[int]:
         """The tokens the grammar allows alone from here, in order (none: a choice comes next)."""

@@ -308,8 +308,7 @@ def bench_serve(args: argparse.Namespace) -> dict:
     from ecqa.inference.llama import check_gguf
     from ecqa.serving.settings import load_settings
 
-    settings = load_settings(args.config, environ={})
-    model = args.model or settings.model
+    model = args.model or load_settings(args.config, environ={}).model
     check_gguf(model, "--model")  # before any server starts: the child's error would come back as a traceback
     if args.lora:
         check_gguf(args.lora, "--lora")
@@ -341,7 +340,7 @@ def bench_serve(args: argparse.Namespace) -> dict:
         jobs["transformers"] = (args.hf_model, [*t, "engine=transformers"], questions, [1])
     if args.peer:
         jobs[PEER] = (model, [], questions, levels)
-    peer_settings = load_settings(args.config, t, environ={})
+    peer_settings = load_settings(args.config, t, environ={}) if args.peer else None
     names = [*jobs, "floor"]
     done: dict[str, list] = {name: [] for name in names}
     for repeat in range(args.repeats):
