@@ -393,20 +393,13 @@ def _be(m: Mention) -> str:
     return "are" if m.grammatical_plural else "is"
 
 
-def _storey_last(q: str, storey: str, nouns: list[str]) -> str:
-    """People say the storey last, after the verb: "What are the kids doing upstairs?". Only
-    where the question ends with a thing it names (one of ``nouns``, or its plural) or with
-    "doing": after "please" or a value ("Is the lamp red in color upstairs?") it reads badly."""
+def _storey_last(q: str, storey: str) -> str:
+    """People say the storey last, after the verb: "What are the kids doing upstairs?"."""
     if storey not in _FLOOR_ADVERBS or len(re.findall(rf"\b{storey}\b", q)) != 1:
         return q
     body = re.sub(rf" {storey}\b", "", q)
     m = re.match(r"(.*?)([?.!]*)$", body)
-    if not m.group(1) or body.endswith(storey):
-        return q
-    last = m.group(1).rsplit(" ", 1)[-1].lower()
-    if last != "doing" and not any(last in (n, n + "s", n + "es") for n in (x.split()[-1] for x in nouns)):
-        return q
-    return f"{m.group(1)} {storey}{m.group(2)}"
+    return f"{m.group(1)} {storey}{m.group(2)}" if m.group(1) and not body.endswith(storey) else q
 
 
 def _fill(template: str, **slots: str) -> str:
@@ -553,7 +546,7 @@ def attribute_family(name: str, group: str, attrs: tuple[str, ...], levels: tupl
             answer = value
             q = _fill(tpl, np=w.np(chain, det=det), be=_be(main), attr=attr)
         if chain[0].node.level == 1 and w.rng.random() < 0.35:
-            q = _storey_last(q, chain[0].word, [m.word for m in chain[1:]])
+            q = _storey_last(q, chain[0].word)
         perception = w.lex.perception[attr]
         return Written(q, Pattern(tuple(m.step() for m in chain), Attribute(attr, perception)), answer, tid)
 
@@ -561,7 +554,6 @@ def attribute_family(name: str, group: str, attrs: tuple[str, ...], levels: tupl
     return Family(name, group, write, (n_seen, len(HELDOUT_ATTR)))
 
 
-CARRIED_VERBS = ("leave", " go", "went")  # where frames for things that move: not for a sofa
 LOCATION_FRAMES = {
     2: (["What room is {np} located in?", "What room is {np} in?", "In which room {be} {np}?",
          "Which room {be} {np} in?", "Where in the house {be} {np}?", "In what room can I find {np}?",
@@ -623,14 +615,10 @@ def location_family(name: str, group: str, node_levels: tuple[int, ...], query_l
         where = qlevel == 2 and node.level == 3 and w.rng.random() < 0.5
         frames = LOCATION_FRAMES[3 if where else qlevel][1 if held else 0]
         i = w.rng.randrange(len(frames))
-        if where:  # a sofa is not left anywhere, nor does it go: the frames of carried things are out
-            i = w.rng.choice([k for k, f in enumerate(frames) if not any(v in f for v in CARRIED_VERBS)])
         be = _be(main)
         np = w.np(chain, det=det)
         tid = f"{fam.name}/{'h' if held else 't'}{'w' if where else ''}{i}"
-        storey = next((m.node for m in chain if m.node.level == 1), None)  # offered rooms on the storey it names
-        others = sorted({r.name for r in w.home.of_level(2)
-                         if storey is None or w.home.ancestor_at(r, 1) is storey} - {answer})
+        others = sorted({r.name for r in w.home.of_level(2)} - {answer})
         if qlevel == 2 and not held and others and w.rng.random() < 0.12:
             carried = node.level == 4 and not w.lex.beings.get(node.kind)  # "did I leave" the keys, not the sofa
             i = w.rng.randrange(len(LOCATION_ALTERNATIVES))
