@@ -4,8 +4,8 @@
 llama-cpp-python's ``create_completion`` is not used: it keeps one prompt per ``Llama``, and its
 speculative path computes the output layer for every prompt token (``logits_all``), which made
 prompt lookup slower than plain decoding here. This loop evaluates what follows the cached
-prefix, verifies prompt-lookup drafts in one batch, runs the grammar with llguidance (a
-vocabulary's mask in tens of microseconds), and writes the tokens the grammar forces without a
+prefix, verifies prompt-lookup drafts in one batch, runs the grammar with llguidance (the
+choice under a whole vocabulary's mask in 0.1-0.4 ms a token), and writes the tokens the grammar forces without a
 choice, in the next pass.
 """
 
@@ -41,9 +41,9 @@ class GreedyGrammar:
     starts every pattern), which :func:`greedy_decode` writes without a choice.
 
     The grammar is a regex (``ecqa.pattern.regex``, the same language as ``ecqa.pattern.gbnf``).
-    llguidance computes the mask of the whole vocabulary in tens of microseconds, where
-    llama.cpp's grammar sampler runs every token's text through the grammar (a few ms for
-    SmolLM2's 49k tokens, tens of ms for Qwen2's 151k): ``ecqa bench grammar`` measures both.
+    llguidance computes the mask of the whole vocabulary, and the choice under it takes 0.1-0.4 ms
+    a token, where llama.cpp's grammar sampler runs every token's text through the grammar (6 ms
+    for SmolLM2's 49k tokens, 19 ms for Qwen2's 151k): ``ecqa bench grammar`` measures both.
     A regex rather than the GBNF converted to Lark: llguidance's lexer is greedy, so a name
     lexeme that may go on with " " then refuses " > " (it did). One per request: it holds the
     parse state.
@@ -313,8 +313,9 @@ class Drafter:
     uses the same pair): the sequence itself (prompt lookup: a pattern copies the question's
     words), and a table of which token followed which one or two tokens in the answers this
     drafter has learned (a pattern's " > V3" and " > A" steps repeat across requests, not
-    within a question). A wrong guess costs little: on this CPU one pass over 2-4 tokens costs
-    about as much as a pass over one, and verification keeps the output exactly greedy."""
+    within a question). A wrong guess costs little where one pass over 2-4 tokens costs about as
+    much as a pass over one (the AVX-512 hosts; not the AVX2 one, hence ``auto_draft``), and
+    verification keeps the output exactly greedy."""
 
     def __init__(self, n_draft: int, max_keys: int = 1 << 16):
         self.n_draft, self.max_keys = n_draft, max_keys

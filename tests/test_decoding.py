@@ -193,6 +193,8 @@ def test_fast_forward_writes_the_same_answer_in_fewer_passes(tiny_chat_gguf):
                 slot.keep(0)
                 before = slot.passes
                 out = greedy_decode(slot, prompt, chooser, gen.is_stop, 24, math.inf, drafter, fast_forward=fast_forward)
+                # what the cache holds is the prompt and the answer, position by position
+                assert slot.tokens == (prompt + out[0])[:len(slot.tokens)] and len(slot.tokens) >= len(prompt)
                 return out, slot.passes - before
 
             plain, plain_passes = decode(False)

@@ -105,6 +105,8 @@ class LlamaModel:
         self.digits = digit_tokens(self.llm)  # levels: lexicon redoes a node from its level digit
         self.level_of = load_lexicon().level_of
         self.guidance = guidance_tokenizer(self.llm) if grammar != "none" else None
+        # the perception grammar is the same for every request: compiled once, copied per request
+        self._perceive = GreedyGrammar(self.guidance, PERCEIVE_REGEX) if grammar != "none" else None
         warm = self.prompt_tokens(parse_messages("What color is the vase?"))  # fails now if the template hides the user text
         if grammar != "none":
             self._parse_grammar("What color is the vase?")  # loads the lexicon now, not in a request
@@ -158,14 +160,15 @@ class LlamaModel:
                                 f"{self.n_ctx}, with room for the answer under {self.n_ctx - CONTEXT_MARGIN}")
         limit = max_tokens or (self.max_tokens if task == "parse" else PERCEIVE_MAX_TOKENS)
         # the parse grammar is the question's own: its words are the names a pattern may use
-        grammar = None if self.grammar == "none" else (self._parse_grammar(messages[-1]["content"])
-                                                       if task == "parse" else PERCEIVE_REGEX)
-
-        # relevel redoes a node with a fresh chooser: a copy of one compiled once
-        new_chooser = Greedy if grammar is None else GreedyGrammar(self.guidance, grammar).copy
+        if self.grammar == "none":
+            new_chooser = Greedy
+        else:  # relevel redoes a node with a fresh chooser: a copy of one compiled once
+            template = GreedyGrammar(self.guidance, self._parse_grammar(messages[-1]["content"])) \
+                if task == "parse" else self._perceive
+            new_chooser = template.copy
 
         # under its grammar a perception answer ends with its class: no pass for the end of turn
-        done = self._is_class if task == "perceive" and grammar is not None else None
+        done = self._is_class if task == "perceive" and self.grammar != "none" else None
         chooser = new_chooser()
         try:
             out, reason = greedy_decode(self.slots[task], tokens, chooser, self.is_stop, limit, deadline,

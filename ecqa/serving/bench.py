@@ -98,12 +98,15 @@ def _started(argv: list[str], ready: str, what: str):
     env = {k: v for k, v in os.environ.items() if not k.startswith("ECQA_")}
     log = tempfile.TemporaryFile()  # noqa: SIM115 - read on failure; a pipe nobody reads can fill and block the child
     proc = subprocess.Popen([*argv, "--port", str(port)], env=env, stdout=log, stderr=subprocess.STDOUT)
+    proc.log = log  # closed by _stop
     url = f"http://127.0.0.1:{port}"
     t_end = time.monotonic() + 600
     while time.monotonic() < t_end:
         if proc.poll() is not None:
             log.seek(0)
-            raise RuntimeError(f"{what} failed: {log.read().decode(errors='replace')[-2000:]}")
+            message = log.read().decode(errors="replace")[-2000:]
+            log.close()
+            raise RuntimeError(f"{what} failed: {message}")
         try:
             if httpx.get(url + ready, timeout=1).status_code == 200:
                 return proc, url
@@ -111,7 +114,14 @@ def _started(argv: list[str], ready: str, what: str):
             pass
         time.sleep(0.2)
     proc.kill()
+    _stop(proc)
     raise RuntimeError(f"{what} did not start")
+
+
+def _stop(proc) -> None:
+    proc.terminate()
+    proc.wait(60)
+    proc.log.close()
 
 
 def _server(model: str, config: str, overrides: list[str]):
@@ -212,8 +222,7 @@ def _measure(model: str, config: str, overrides: list[str], questions: list[str]
         draft = httpx.get(url + "/v1/models", timeout=10).json()["data"][0].get("draft_tokens")
         return [{**_load(url, questions, c), "draft_tokens": draft} for c in levels]
     finally:
-        proc.terminate()
-        proc.wait(60)
+        _stop(proc)
 
 
 def _measure_peer(model: str, settings, questions: list[str], levels: list[int], lora: str | None) -> list[dict]:
@@ -223,8 +232,7 @@ def _measure_peer(model: str, settings, questions: list[str], levels: list[int],
     try:
         return [_load(url, questions, c, partial(_ask_peer, max_tokens=settings.max_tokens)) for c in levels]
     finally:
-        proc.terminate()
-        proc.wait(60)
+        _stop(proc)
 
 
 def floor_ms(model: str, questions: list[str], threads: int, lora: str | None = None) -> dict:

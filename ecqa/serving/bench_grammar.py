@@ -6,7 +6,7 @@
 Decoding under a grammar asks one thing per token: the best token the grammar allows. Three
 ways to answer it, timed on the same logits over the gold patterns of the regression set:
 - ``llama.cpp sampler``: llama.cpp's grammar sampler over the whole vocabulary, then the best
-  (what ``llama_cpp.server`` and llama.cpp's server do for every token);
+  (what ``llama_cpp.server`` does for every token);
 - ``llama.cpp best first``: the 16 best tokens through that sampler one at a time, the whole
   vocabulary only when none is legal (what ecqa did until 2026-12-18, as llama.cpp's own
   ``common_sampler`` does);
@@ -115,9 +115,16 @@ def bench_vocab(path: Path, gold: list[tuple[str, str]]) -> dict:
     """Per-token seconds of each way and case, along the gold patterns, under the question's grammar."""
     from llama_cpp import Llama
 
+    llm = Llama(model_path=str(path), vocab_only=True, verbose=False)
+    try:
+        return _bench_vocab(llm, path, gold)
+    finally:
+        llm.close()
+
+
+def _bench_vocab(llm, path: Path, gold: list[tuple[str, str]]) -> dict:
     from ecqa.decoding import GreedyGrammar, guidance_tokenizer, parse_grammar, parse_regex, tokenizer_words
 
-    llm = Llama(model_path=str(path), vocab_only=True, verbose=False)
     n_vocab, vocab = llm.n_vocab(), llm._model.vocab
     t = time.perf_counter()
     tokenizer = guidance_tokenizer(llm)
@@ -141,12 +148,15 @@ def bench_vocab(path: Path, gold: list[tuple[str, str]]) -> dict:
         t = time.perf_counter()
         ours = GreedyGrammar(tokenizer, parse_regex(question, "question", known))
         setup["llguidance"].append(time.perf_counter() - t)
+        # the masks the cases need come from a copy, so that each timed choice computes its own
+        # (llguidance may keep the last mask of a state)
+        probe, ours_illegal = ours.copy(), ours.copy()
         t = time.perf_counter()
         theirs = LlamaCppGrammar(vocab, parse_grammar(question, "question", known), n_vocab)
         setup["llama.cpp"].append(time.perf_counter() - t)
         try:
             for gold_token in ids:
-                allowed = np.unpackbits(ours._bits().view(np.uint8), bitorder="little")[:n_vocab].astype(bool)
+                allowed = np.unpackbits(probe._bits().view(np.uint8), bitorder="little")[:n_vocab].astype(bool)
                 theirs_allowed = theirs.allowed()
                 if not (allowed[gold_token] and theirs_allowed[gold_token]):
                     raise DataError(f"{pattern!r} is not a pattern of its question's grammar ({question!r})")
@@ -158,14 +168,14 @@ def bench_vocab(path: Path, gold: list[tuple[str, str]]) -> dict:
                         logits[rng.choice(np.flatnonzero(~allowed & ~theirs_allowed), ILLEGAL, replace=False)] = 30.0
                     timed(f"llama.cpp sampler|{case}", theirs.full, logits, gold_token)
                     timed(f"llama.cpp best first|{case}", theirs.best_first, logits, gold_token)
-                    timed(f"llguidance|{case}", ours.choose, logits, gold_token)
-                ours.accept(gold_token)
+                    timed(f"llguidance|{case}", (ours if case == "best legal" else ours_illegal).choose, logits, gold_token)
+                for g in (ours, ours_illegal, probe):
+                    g.accept(gold_token)
                 theirs.accept(gold_token)
                 steps += 1
         finally:
             ours.close()
             theirs.close()
-    llm.close()
     rows = []
     for key, ts in times.items():
         way, case = key.split("|")

@@ -55,7 +55,8 @@ def test_bench_serve_measures_every_run_and_writes_json(tiny_chat_gguf, tmp_path
     assert runs["llama-cpp"][0]["draft_tokens"] in (0, 1, 2, 3)  # auto: what this host's passes chose
     assert result["floor"]["p50_ms"] > 0 and result["ratios"]["p50_c1_over_floor"] > 0
     ff = result["fast_forward"]
-    assert ff["questions"] == 4 and 0 < ff["forced_share"] < 1 and ff["same_patterns"] <= 4
+    # the tiny model's margins are wide: the same patterns with fast forward and without
+    assert ff["questions"] == 4 and 0 < ff["forced_share"] < 1 and ff["same_patterns"] == 4
     assert 0 < ff["passes_per_answer"] <= ff["passes_per_answer_without"]
     assert set(ff["pass_ms"]) == {1, 2, 3, 4}
     assert {"p50_c1_over_peer", "rps_c2_over_peer", "p50_c1_over_no_fast_forward"} <= set(result["ratios"])
