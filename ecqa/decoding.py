@@ -33,6 +33,11 @@ DEFAULT_DRAFT = 3
 DRAFT_YIELD = {0: 1.0, 1: 1.36, 2: 1.57, 3: 1.61}
 
 
+class GrammarError(RuntimeError):
+    """llguidance failed on a grammar: it rejected it, or ran out of its work bound ("fuel") on
+    an odd question. The server then decodes under the question-free pattern grammar."""
+
+
 class GreedyGrammar:
     """Greedy choice under a grammar, with llguidance: ``choose(logits)`` returns the
     highest-logit token the grammar accepts (the lowest id among ties, as llama.cpp's greedy
@@ -63,7 +68,7 @@ class GreedyGrammar:
 
     def _check(self, what: str) -> None:
         if self.matcher.is_error():  # its message ends with the whole grammar: the first line says why
-            raise RuntimeError(f"{what}: {self.matcher.get_error().splitlines()[0][:200]}")
+            raise GrammarError(f"{what}: {self.matcher.get_error().splitlines()[0][:200]}")
 
     def copy(self) -> GreedyGrammar:
         """A chooser at this one's parse state: microseconds, where compiling the grammar again
@@ -84,7 +89,7 @@ class GreedyGrammar:
             return best
         allowed = np.unpackbits(bits.view(np.uint8), bitorder="little")[:len(logits)].astype(bool)
         if not allowed.any():
-            raise RuntimeError("the grammar allows no token here")
+            raise GrammarError("the grammar allows no token here")
         return int(np.argmax(np.where(allowed, logits, -np.inf)))
 
     def allows(self, token: int) -> bool:
@@ -94,7 +99,7 @@ class GreedyGrammar:
     def accept(self, token: int) -> None:
         if not self.matcher.consume_token(token):
             self._check(f"the grammar refused token {token}")
-            raise RuntimeError(f"the grammar refused token {token}")
+            raise GrammarError(f"the grammar refused token {token}")
 
     def forced(self) -> list[int]:
         """The tokens the grammar allows alone from here, in order (none: a choice comes next)."""

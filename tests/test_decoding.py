@@ -189,7 +189,7 @@ def test_fast_forward_writes_the_same_answer_in_fewer_passes(tiny_chat_gguf):
             prompt = gen.prompt_tokens(parse_messages(q))
 
             def decode(fast_forward, drafter=None, q=q, prompt=prompt):
-                chooser = GreedyGrammar(gen.guidance, gen._parse_grammar(q))
+                chooser = GreedyGrammar(gen.guidance, gen.parse_grammar(q))
                 slot.keep(0)
                 before = slot.passes
                 out = greedy_decode(slot, prompt, chooser, gen.is_stop, 24, math.inf, drafter, fast_forward=fast_forward)

@@ -18,6 +18,7 @@ at another level is redone from that level, ``ecqa.decoding.relevel``: served) o
 
 from __future__ import annotations
 
+import logging
 import math
 import os
 import time
@@ -27,6 +28,7 @@ from typing import Literal
 from ecqa.decoding import (
     DEFAULT_DRAFT,
     Drafter,
+    GrammarError,
     Greedy,
     GreedyGrammar,
     KVSlot,
@@ -51,6 +53,7 @@ PERCEIVE_GBNF = perceive_gbnf()  # for an upstream server (ecqa.serving.engine.O
 PERCEIVE_REGEX = perceive_regex()
 _USER_SLOT = "\x00ecqa-user-text\x00"  # stands for the user's text while the template renders
 CONTEXT_MARGIN = 8  # tokens the answer needs at least after the prompt
+log = logging.getLogger("ecqa.inference")
 
 
 def check_gguf(path: str | Path, what: str = "model", fix: str = "`ecqa export` writes one") -> Path:
@@ -109,11 +112,12 @@ class LlamaModel:
         self._perceive = GreedyGrammar(self.guidance, PERCEIVE_REGEX) if grammar != "none" else None
         warm = self.prompt_tokens(parse_messages("What color is the vase?"))  # fails now if the template hides the user text
         if grammar != "none":
-            self._parse_grammar("What color is the vase?")  # loads the lexicon now, not in a request
+            self.parse_grammar("What color is the vase?")  # loads the lexicon now, not in a request
         self.pass_ms: dict[int, float] = {}  # draft "auto": what a pass over n tokens took here
         self.draft_tokens = self._draft_tokens(draft, draft_max, warm)
         self.drafters = {task: Drafter(self.draft_tokens) if self.draft_tokens else None for task in self.slots}
         self.finish_reasons: list[str] = []  # generate(): "stop" or "length", one per conversation of the last call
+        self.grammar_fallbacks = 0  # parses decoded under the free grammar after the question's failed
 
     @staticmethod
     def _chat_of(llm, path: Path) -> ChatTemplate:
@@ -159,11 +163,25 @@ class LlamaModel:
             raise PromptTooLong(f"the text makes a prompt of {len(tokens)} tokens; the context (n_ctx) holds "
                                 f"{self.n_ctx}, with room for the answer under {self.n_ctx - CONTEXT_MARGIN}")
         limit = max_tokens or (self.max_tokens if task == "parse" else PERCEIVE_MAX_TOKENS)
+        try:
+            out, reason = self._decode(task, tokens, messages[-1]["content"], self.grammar, limit, deadline)
+        except GrammarError as e:
+            if task != "parse" or self.grammar != "question":
+                raise
+            # llguidance gave up on this question's grammar (its work bound, on an odd question):
+            # the pattern grammar without the question's words still makes every answer valid
+            log.warning("the question's grammar failed (%s); decoding under the pattern grammar alone", e)
+            self.grammar_fallbacks += 1
+            out, reason = self._decode(task, tokens, messages[-1]["content"], "free", limit, deadline)
+        return Generation(self._text(out).strip(), reason, len(tokens), len(out), time.perf_counter() - t0)
+
+    def _decode(self, task: Task, tokens: list[int], question: str, grammar: str, limit: int,
+                deadline: float) -> tuple[list[int], str]:
         # the parse grammar is the question's own: its words are the names a pattern may use
-        if self.grammar == "none":
+        if grammar == "none":
             new_chooser = Greedy
         else:  # relevel redoes a node with a fresh chooser: a copy of one compiled once
-            template = GreedyGrammar(self.guidance, self._parse_grammar(messages[-1]["content"])) \
+            template = GreedyGrammar(self.guidance, self.parse_grammar(question, grammar)) \
                 if task == "parse" else self._perceive
             new_chooser = template.copy
 
@@ -179,7 +197,7 @@ class LlamaModel:
             out, reason, _ = relevel(out, reason, self._text, self.digits.get, self.level_of,
                                      redecoder(self.slots[task], tokens, new_chooser, self.is_stop, limit, deadline,
                                                self.drafters[task], self.fast_forward))
-        return Generation(self._text(out).strip(), reason, len(tokens), len(out), time.perf_counter() - t0)
+        return out, reason
 
     def generate(self, conversations: list[list[dict]], progress=None, task: Task = "parse") -> list[str]:
         """One answer per conversation (the interface ``HFGenerator`` shares); their finish
@@ -193,8 +211,9 @@ class LlamaModel:
                 progress.update(1)
         return out
 
-    def _parse_grammar(self, question: str) -> str:
-        return parse_regex(question, self.grammar, self.known_words)
+    def parse_grammar(self, question: str, grammar: str | None = None) -> str:
+        """The regex a parse of ``question`` decodes under (``grammar``: this model's by default)."""
+        return parse_regex(question, grammar or self.grammar, self.known_words)
 
     def _text(self, ids: list[int]) -> str:
         return self.llm.detokenize(ids).decode("utf-8", errors="replace")

@@ -235,14 +235,21 @@ def _measure_peer(model: str, settings, questions: list[str], levels: list[int],
         _stop(proc)
 
 
-def floor_ms(model: str, questions: list[str], threads: int, lora: str | None = None) -> dict:
-    """Median time of one pass over prompt + pattern tokens, on an emptied KV cache (and the
-    times of every pass, to pool over repeats)."""
+def _engine_here(model: str, config: str | None, threads: int, lora: str | None, *overrides: str):
+    """The served engine in this process, with the benchmark's settings file and threads (what
+    the server rows run, without HTTP)."""
     from ecqa.serving.engine import LlamaCppEngine
     from ecqa.serving.settings import load_settings
 
-    overrides = [f"n_threads={threads}", *([f"lora={lora}"] if lora else [])]
-    engine = LlamaCppEngine(load_settings(None, overrides, environ={}, model=model))
+    extra = [f"n_threads={threads}", f"n_threads_batch={threads}", *([f"lora={lora}"] if lora else []), *overrides]
+    return LlamaCppEngine(load_settings(config, [*extra, "engine=llama-cpp"], environ={}, model=model))
+
+
+def floor_ms(model: str, questions: list[str], threads: int, lora: str | None = None,
+             config: str | None = None) -> dict:
+    """Median time of one pass over prompt + pattern tokens, on an emptied KV cache (and the
+    times of every pass, to pool over repeats)."""
+    engine = _engine_here(model, config, threads, lora)
     slot = engine.slots["parse"]
     times, n_tokens = [], []
     for q in questions:
@@ -258,7 +265,8 @@ def floor_ms(model: str, questions: list[str], threads: int, lora: str | None = 
     return {"p50_ms": _ms(statistics.median(times)), "tokens_median": statistics.median(n_tokens), "times": times}
 
 
-def fast_forward_stats(model: str, questions: list[str], threads: int, lora: str | None = None) -> dict:
+def fast_forward_stats(model: str, questions: list[str], threads: int, lora: str | None = None,
+                       config: str | None = None) -> dict:
     """The grammar's forced tokens (``ecqa.decoding.GreedyGrammar.forced``) in the served answers:
     their share of the tokens written (the end of turn counted), and the passes per answer with
     them written in the next pass and without, on one engine in this process without drafts
@@ -271,11 +279,8 @@ def fast_forward_stats(model: str, questions: list[str], threads: int, lora: str
     ``passes_ratio`` (with / without) predicts the time ratio. On a 2-core CPU a pass over k
     tokens costs more than one (``pass_ms``), which the server rows measure."""
     from ecqa.decoding import GreedyGrammar, pass_costs
-    from ecqa.serving.engine import LlamaCppEngine
-    from ecqa.serving.settings import load_settings
 
-    overrides = [f"n_threads={threads}", "prompt_lookup=false", *([f"lora={lora}"] if lora else [])]
-    engine = LlamaCppEngine(load_settings(None, overrides, environ={}, model=model))
+    engine = _engine_here(model, config, threads, lora, "prompt_lookup=false")
     slot = engine.slots["parse"]
     passes: dict[bool, list[int]] = {True: [], False: []}
     texts: dict[bool, list[str]] = {True: [], False: []}
@@ -290,7 +295,7 @@ def fast_forward_stats(model: str, questions: list[str], threads: int, lora: str
                 passes[on].append(slot.passes - before)
         for q, text in zip(questions, texts[True]):  # which of the answer's tokens the grammar forced
             ids = engine.llm.tokenize(text.encode(), add_bos=False, special=False)
-            grammar, i = GreedyGrammar(engine.guidance, engine._parse_grammar(q)), 0
+            grammar, i = GreedyGrammar(engine.guidance, engine.parse_grammar(q)), 0
             while i < len(ids):
                 run = grammar.forced()
                 step = run if run and ids[i:i + len(run)] == run else ids[i:i + 1]
@@ -354,7 +359,7 @@ def bench_serve(args: argparse.Namespace) -> dict:
     for repeat in range(args.repeats):
         for name in names if repeat % 2 == 0 else reversed(names):
             if name == "floor":
-                done[name].append(floor_ms(model, questions[:16], args.threads, args.lora))
+                done[name].append(floor_ms(model, questions[:16], args.threads, args.lora, args.config))
             elif name == PEER:
                 done[name].append(_measure_peer(model, peer_settings, questions, levels, args.lora))
             else:
@@ -367,7 +372,7 @@ def bench_serve(args: argparse.Namespace) -> dict:
     result["floor"] = {"p50_ms": _ms(statistics.median(x for f in floors for x in f["times"])),
                        "tokens_median": floors[0]["tokens_median"],
                        "p50_ms_each_repeat": [f["p50_ms"] for f in floors]}
-    result["fast_forward"] = fast_forward_stats(model, questions, args.threads, args.lora)
+    result["fast_forward"] = fast_forward_stats(model, questions, args.threads, args.lora, args.config)
 
     def ratios(k: int | None) -> dict:
         """The targets' ratios, over the pooled rows (k None) or the k-th repeat's p50s."""

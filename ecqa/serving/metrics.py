@@ -26,6 +26,8 @@ class Metrics:
         self.in_flight = Gauge("ecqa_in_flight", "Requests a model instance is working on.", registry=r)
         self.instances = Gauge("ecqa_instances", "Model instances loaded.", registry=r)
         self.ready = Gauge("ecqa_ready", "1 when the model is loaded and the server takes requests.", registry=r)
+        self.grammar_fallbacks = Gauge("ecqa_grammar_fallbacks", "Parses decoded under the pattern grammar alone "
+                                       "after the question's grammar failed (llguidance's work bound).", registry=r)
         for kind in ("prompt", "generated"):
             self.tokens.labels(kind)  # present at 0 from the start
 
@@ -47,4 +49,5 @@ class Metrics:
         self.in_flight.set(pool.in_flight if pool else 0)
         self.instances.set(len(pool.engines) if pool else 0)
         self.ready.set(int(ready))
+        self.grammar_fallbacks.set(sum(getattr(e, "grammar_fallbacks", 0) for e in pool.engines) if pool else 0)
         return generate_latest(self.registry)

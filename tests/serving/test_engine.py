@@ -100,7 +100,7 @@ def test_greedy_grammar_chooses_what_llamas_grammar_sampler_chooses(tiny_chat_gg
         slot, n_vocab = ours.slots["parse"], ours.llm.n_vocab()
         try:
             for q in QUESTIONS:
-                mine = GreedyGrammar(ours.guidance, ours._parse_grammar(q))
+                mine = GreedyGrammar(ours.guidance, ours.parse_grammar(q))
                 theirs = LlamaCppGrammar(ours.llm._model.vocab, parse_grammar(q, names, ours.known_words), n_vocab)
                 slot.keep(0)
                 logits = slot.eval(ours.prompt_tokens(parse_messages(q)))[0]
@@ -226,7 +226,7 @@ def test_the_prefix_stays_in_the_kv_cache(engine):
     # (the pattern's "V"), and at most a draft
     from ecqa.decoding import GreedyGrammar
 
-    forced = len(GreedyGrammar(engine.guidance, engine._parse_grammar("Where is the red table?")).forced())
+    forced = len(GreedyGrammar(engine.guidance, engine.parse_grammar("Where is the red table?")).forced())
     assert forced >= 1
     assert len(after) - n_common + forced <= passes[0] <= len(after) - n_common + forced + engine.settings.prompt_lookup_tokens
     assert cached(parse_slot) == len(parse_slot.tokens) and parse_slot.tokens[:len(after)] == after
@@ -312,3 +312,21 @@ def test_perception_cache_is_bounded():
     assert cache.get(("a", None)) == "remote"  # now the most recently used
     cache.put(("c", None), "close")
     assert cache.get(("b", None)) is None and cache.get(("a", None)) == "remote" and len(cache.items) == 2
+
+
+def test_a_question_grammar_llguidance_gives_up_on_falls_back_to_the_pattern_grammar(tiny_chat_gguf, monkeypatch):
+    """With llguidance's own work bound per token (200,000, a tenth of ours), a 512-character
+    one-word question's grammar runs out of it: the parse is decoded again under the pattern
+    grammar without the question's words, a valid pattern, counted; a usual question is not."""
+    from ecqa.decoding import GreedyGrammar
+
+    monkeypatch.setattr(GreedyGrammar, "STEP_LEXER_FUEL", 200_000)
+    e = _engine(tiny_chat_gguf, "max_tokens=24")
+    try:
+        e.complete("parse", parse_messages("Where is the cup?"))
+        assert e.grammar_fallbacks == 0
+        gen = e.complete("parse", parse_messages("x" * 512))
+        assert e.grammar_fallbacks == 1
+        assert gen.finish_reason == "length" or parse(gen.text)
+    finally:
+        e.close()
