@@ -122,6 +122,8 @@ def test_simplified_question(pattern, question):
     ("What is the state of the book on the table?", "V3 table > V4 book > A state", []),
     ("Is the oven on or off?", "V3 oven > A state", ["on", "off"]),
     ("Is it awake or asleep, the woman?", "V4 woman > A state", ["awake", "asleep"]),
+    ("first dimmer of the wall down in the pantry - state ?", "V2 pantry > V3 wall > V3 dimmer (first) > A state", []),
+    ("Is the switch down in the hall down?", "V2 hall > V3 switch > A state", ["down"]),
 ])
 def test_tested_values_read_the_question_through_its_pattern(question, pattern, tested):
     assert said_values(question, parse(pattern), parse(pattern).target.name) == tested
