@@ -30,4 +30,5 @@ def test_the_gpu_check_runs_end_to_end_at_the_tiny_shape(qwen2_tokenizer_dir, da
     assert decode["tokens"] == 8 and decode["tokens_per_second"] > 0
     # the tensors only: the file also holds the 151,936-token vocabulary (about 6 MB here)
     assert 0.5 * export["files"]["Q4_K_M"]["bytes"] < decode["bytes_per_token"] < export["files"]["Q4_K_M"]["bytes"]
-    assert decode["orin_projection_tokens_per_second"] > decode["tokens"]
+    # the bandwidth bound: the Orin's 204.8 GB/s over the bytes a token reads
+    assert decode["orin_projection_tokens_per_second"] == pytest.approx(204.8e9 / decode["bytes_per_token"], abs=0.06)

@@ -45,7 +45,9 @@ def test_bench_train_runs_the_config_and_the_baseline_on_the_tiny_shape(qwen2_to
         assert 0 <= row["padding_share"] < 1
     # the baseline pads every example to the longest; length batches pad less
     assert ours["padding_share"] < base["padding_share"]
-    assert result["speedup_over_baseline"] > 0
+    # the ratio is the rows' own (how fast is the benchmark's to say, not a test's)
+    assert result["speedup_over_baseline"] == pytest.approx(ours["tokens_per_second"] / base["tokens_per_second"],
+                                                            abs=0.006)
     printed = capsys.readouterr().out
     assert format_table(result) in printed and "non-padding tokens/s over the baseline" in printed
 

@@ -27,5 +27,10 @@ def test_throughput_benchmark_runs_every_row_each_repeat(tiny_qwen2_dir, dataset
         assert len(row["tokens_per_second_each_repeat"]) == 2 and all(x > 0 for x in row["tokens_per_second_each_repeat"])
     # ecqa's rows train on the same batches (the baseline's random ones hold other examples)
     assert result["runs"][0]["tokens_non_padding"] == result["runs"][2]["tokens_non_padding"]
-    assert set(result["gains"]) == {"share_prefix"} and result["speedup_over_baseline"] > 0
+    ours, base, without = result["runs"]
+    assert set(result["gains"]) == {"share_prefix"}
+    assert result["speedup_over_baseline"] == pytest.approx(ours["tokens_per_second"] / base["tokens_per_second"],
+                                                            abs=0.006)
+    assert result["gains"]["share_prefix"] == pytest.approx(ours["tokens_per_second"] / without["tokens_per_second"],
+                                                            abs=0.006)
     assert "non-padding tokens/s over the baseline" in proc.stdout and "share_prefix adds" in proc.stdout
