@@ -9,6 +9,9 @@ from typing import Any
 
 HOME_FORMAT = "ecqa-home/1"
 NODE_KEYS = ("id", "level", "name", "kind", "parent", "relation", "known", "attributes")
+# A part's place among the whole's alike parts, one above another ("the top drawer", "the third
+# step"): geometry, so the map knows it, as it knows which chair is left of which.
+PLACE_ATTRIBUTES = ("position", "rank")
 
 
 @dataclass(frozen=True)

@@ -70,7 +70,7 @@ def test_no_duplicate_mapping_keys():
 
 def test_no_yaml_booleans_or_stray_scalars(raw):
     """Bare on/off/yes/no would load as booleans and reach the homes as 'True'/'False'."""
-    flags, numbers = {"person", "structural", "holdable"}, {"weight", "max"}
+    flags, numbers = {"person", "structural", "holdable"}, {"weight", "max", "count"}
     bad = []
 
     def walk(node, path: tuple):
@@ -335,6 +335,28 @@ def test_noun_in_two_kinds_is_named(raw):
     doc = fresh(raw)
     doc["items"]["cup"]["names"].append("couch/couches")
     with pytest.raises(LexiconError, match=r"items\.cup.*couch.*big\.sofa"):
+        parse_lexicon(doc)
+
+
+def test_a_part_and_a_big_kind_may_share_a_noun_but_not_a_part_and_an_item(raw):
+    """Both V3, "shelf" reads the same pattern either way; a V4 name may not be a part's."""
+    lex = parse_lexicon(fresh(raw))
+    assert lex.kind_of("shelf") == ("big", "shelf") and lex.parts["inner_shelf"].nouns[0].singular == "shelf"
+    doc = fresh(raw)
+    doc["parts"]["knob"]["names"].append("cup/cups")
+    with pytest.raises(LexiconError, match=r"items\.cup.*'cups?'.*parts\.knob"):
+        parse_lexicon(doc)
+
+
+@pytest.mark.parametrize("field, value, message", [
+    ("count", [3, 2], r"parts\.drawer\.count.*least"), ("count", 2, r"parts\.drawer\.count"),
+    ("count", [1, 9], r"parts\.drawer\.count.*6"), ("stack", "sideways", r"parts\.drawer\.stack"),
+    ("stack", None, r"parts\.drawer\.stack.*several"), ("holds", ["under"], r"parts\.drawer\.holds"),
+])
+def test_a_part_s_count_stack_and_holds_are_checked(raw, field, value, message):
+    doc = fresh(raw)
+    doc["parts"]["drawer"][field] = value
+    with pytest.raises(LexiconError, match=message):
         parse_lexicon(doc)
 
 

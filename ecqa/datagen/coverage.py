@@ -128,6 +128,11 @@ def _constructions() -> list[tuple[str, str, Callable[[Row], bool]]]:
          lambda r: bool(_quals(r)) and " with the " in r.q),
         ("a qualifier: a side (\"the chair on the left\")", "5", lambda r: bool({"left", "right"} & set(_quals(r)))),
         ("a qualifier: an ordinal (\"the second chair\")", "5", lambda r: bool({"first", "second"} & set(_quals(r)))),
+        ("a part's place among its whole's alike parts (\"the top drawer of the desk\", \"the third step\")", "5, 7",
+         lambda r: any(n.name in parts and {"top", "bottom", "middle", "first", "second", "third", "fourth"}
+                       & set(n.qualifiers) for n in r.p.steps)),
+        ("what is in or on a part (`V3 desk > V3 drawer (top) > V4 ? (in)`)", "6, 7",
+         lambda r: _query(4)(r) and len(r.p.steps) > 0 and r.p.steps[-1].name in parts),
         ("a part follows its whole (`V3 dresser > V3 knob`)", "7",
          lambda r: any(a.level == 3 and b.level == 3 and b.name in parts for a, b in zip(r.p.steps, r.p.steps[1:]))),
         ("a person told apart by what they hold (\"the man with the umbrella\")", "5",

@@ -148,10 +148,9 @@ class HomeBuilder:
                                                         weights=[3] + [1] * (kind.max - 1))[0]
             for _ in range(count):
                 node = self.add(3, key, kind.nouns[0].singular, room.id, "in", kind.attributes)
-                for part_key in kind.parts:
-                    part = lex.parts[part_key]
-                    self.add(3, part_key, part.nouns[0].singular, node.id, "part of", part.attributes)
                 self.fill(node)
+                for part_key in kind.parts:
+                    self.add_parts(node, part_key)
                 if not kind.structural:
                     placed.append(node)
         # Neighbours in a row along the room: each next to the following one.
@@ -163,13 +162,33 @@ class HomeBuilder:
             if rng.random() < 0.5:
                 self.relate(a, rng.choice(["behind", "in front of", "above", "below"]), b)
 
-    def fill(self, host: HomeNode) -> None:
-        """Put small objects on, in and under a big object."""
+    def add_parts(self, whole: HomeNode, part_key: str) -> None:
+        """A whole's parts: one, or several one above another, each with its place (the
+        qualifier that tells them apart, PATTERNS.md rule 5: "the top drawer", "the third
+        step"); a part that holds things gets some of what its whole would hold."""
+        part = self.lex.parts[part_key]
+        n = self.rng.randint(*part.count)
+        for i in range(n):
+            node = self.add(3, part_key, part.nouns[0].singular, whole.id, "part of", part.attributes)
+            if part.stack is not None and n > 1:
+                node.attributes.update(stack_place(i if part.stack == "down" else n - 1 - i, n, part.stack))
+            if part.holds:
+                self.fill(node, like=whole.kind, at=part.holds[0], most=2)
+
+    def fill(self, host: HomeNode, like: str | None = None, at: str | None = None,
+             most: int | None = None) -> None:
+        """Put small objects on, in and under a big object; at a part, those its whole (``like``)
+        would hold, all ``at`` the one relation the part holds things by, at most ``most`` kinds."""
         rng, lex = self.rng, self.lex
-        fitting = [k for k, item in lex.items.items() if host.kind in item.hosts]
+        if like is None:
+            fitting = [k for k, item in lex.items.items() if host.kind in item.hosts]
+        else:  # in a drawer what goes in the dresser (not its lamp); on a shelf what goes in or on the whole
+            fits = {"in"} if at == "in" else {"in", "on"}
+            fitting = [k for k, item in lex.items.items() if fits & set(item.hosts.get(like, ()))]
         if not fitting:
             return
-        n = rng.randint(*self.items_per_host)
+        lo, hi = self.items_per_host
+        n = rng.randint(0 if most else lo, min(hi, most or hi))
         kinds = []  # n kinds without replacement, household kinds less often (lexicon.HOUSEHOLD_WEIGHT)
         for _ in range(min(n, len(fitting))):
             key = rng.choices(fitting, weights=[lex.items[k].weight for k in fitting])[0]
@@ -178,7 +197,7 @@ class HomeBuilder:
         prev = None
         for key in kinds:
             item = lex.items[key]
-            relation = rng.choice(item.hosts[host.kind])
+            relation = at or rng.choice(item.hosts[host.kind])
             count = rng.choices(range(1, item.max + 1), weights=[4] + [1] * (item.max - 1))[0]
             for _ in range(count):
                 node = self.add(4, key, item.nouns[0].singular, host.id, relation, item.attributes)
@@ -221,6 +240,25 @@ class HomeBuilder:
                 if being.is_person and holdable and rng.random() < 0.5:
                     held = lex.items[rng.choices(holdable, weights=[lex.items[k].weight for k in holdable])[0]]
                     self.add(4, held.key, held.nouns[0].singular, node.id, "held by", held.attributes)
+
+
+def stack_place(i: int, n: int, stack: str) -> dict[str, str]:
+    """The place of the ``i``-th of ``n`` parts one above another, counted from where people
+    count (the top drawer is the first; the bottom step is the first): its ordinal, and where it
+    has one its position word ("top", "middle", "bottom"). Both are ways to say it: the qualifier
+    of the question's word (PATTERNS.md rule 5)."""
+    place = {"rank": ORDINALS[i]}
+    first, last = ("top", "bottom") if stack == "down" else ("bottom", "top")
+    if i == 0:
+        place["position"] = first
+    elif i == n - 1:
+        place["position"] = last
+    elif n == 3:
+        place["position"] = "middle"
+    return place
+
+
+ORDINALS = ("first", "second", "third", "fourth", "fifth", "sixth")
 
 
 def home_from_json(doc: dict[str, Any]) -> Home:

@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 from ecqa.datagen.homes import Home, HomeNode
 from ecqa.lexicon import Lexicon, Noun
 from ecqa.pattern import Attribute, Node, Pattern, Query
-from ecqa.words import real_words
+from ecqa.words import default_speller, real_words
 
 # ---------------------------------------------------------------------------------------
 # Mentions and noun phrases
@@ -127,7 +127,14 @@ class Writer:
     def single_out(self, chain: list[Mention], m: Mention, avoid: tuple[str, ...] = (), extra: float = 0.15) -> bool:
         """Add qualifiers to ``m`` until the chain picks out its node alone; False if it cannot."""
         node = m.node
-        if node.level == 3 and self.rng.random() < 0.5 and self._side(chain, m):
+        if "rank" in node.attributes and len(self.candidates(chain, node.kind, node.level, m.quals)) > 1:
+            # one of a whole's drawers, shelves or steps: its place says which (rule 5), "the
+            # top drawer", "the second shelf", "the bottom step"
+            if "position" in node.attributes and self.rng.random() < 0.6:
+                m.quals.append(("position", node.attributes["position"]))
+            else:
+                m.quals.append(("rank", node.attributes["rank"]))
+        elif node.level == 3 and self.rng.random() < 0.5 and self._side(chain, m):
             return True
         options = [a for a in (*QUALIFIER_BEFORE, "state", "pose", "clothing")
                    if a in node.attributes and a not in avoid and self.qualifier_ok(a, node.attributes[a])]
@@ -141,7 +148,7 @@ class Writer:
                 m.quals.append((attr, node.attributes[attr]))
         if len(self.candidates(chain, node.kind, node.level, m.quals)) != 1 and not self._side(chain, m):
             return False
-        if node.relation == "part of" and self.rng.random() < 0.2:
+        if node.relation == "part of" and "rank" not in node.attributes and self.rng.random() < 0.2:
             # "the top drawer of the dresser", "the third step": an ordinal of a part (rule 5)
             m.quals.insert(0, ("ordinal", self.rng.choice(PART_ORDINALS)))
         # Keep the question's order: adjectives first, then what stands after the noun.
@@ -212,7 +219,8 @@ class Writer:
     @staticmethod
     def _before(q: tuple[str, str]) -> bool:
         attr, value = q
-        return attr in QUALIFIER_BEFORE or attr == "ordinal" or (attr == "state" and value in QUALIFIER_STATES_BEFORE)
+        return attr in (*QUALIFIER_BEFORE, "ordinal", "position", "rank") or \
+            (attr == "state" and value in QUALIFIER_STATES_BEFORE)
 
     # -- context chains -------------------------------------------------------------------
     def context(self, node: HomeNode, room: float, floor: float, host: float = 1.0) -> list[HomeNode] | None:
@@ -228,8 +236,13 @@ class Writer:
             hosts.append(a)
         if hosts and self.rng.random() < host:
             chain = list(reversed(hosts))
-        # A held item's holder, a part's whole must be said with it (no skipping within V3/V4).
-        elif node.relation in ("held by", "part of"):
+            # A part that holds things may stand without its whole (rule 7: a part follows the
+            # whole when the whole is named): "the tin on the top shelf in the pantry".
+            if len(chain) >= 2 and self.holds_things(chain[-1]) and self.rng.random() < 0.3:
+                chain = chain[-1:]
+        # A held item's holder, a part's whole must be said with it (no skipping within V3/V4),
+        # but for a part that holds things: "what's in the top drawer in the study?".
+        elif node.relation == "held by" or (node.relation == "part of" and not self.holds_things(node)):
             return None
         room_node = self.home.ancestor_at(node, 2)
         floor_node = self.home.ancestor_at(node, 1)
@@ -239,6 +252,10 @@ class Writer:
         if room_node is not None and node.level > 2 and self.rng.random() < room:
             pre.append(room_node)
         return pre + chain
+
+    def holds_things(self, node: HomeNode) -> bool:
+        """A part that things are in or on: a drawer, a shelf of a bookcase, a step."""
+        return node.relation == "part of" and bool(self.lex.parts[node.kind].holds)
 
     def mentions(self, nodes: list[HomeNode]) -> list[Mention] | None:
         out = []
@@ -393,13 +410,20 @@ def _be(m: Mention) -> str:
     return "are" if m.grammatical_plural else "is"
 
 
-def _storey_last(q: str, storey: str) -> str:
-    """People say the storey last, after the verb: "What are the kids doing upstairs?"."""
+def _storey_last(q: str, storey: str, nouns: list[str]) -> str:
+    """People say the storey last, after the verb: "What are the kids doing upstairs?". Only
+    where the question ends with a thing it names (one of ``nouns``, or its plural) or with
+    "doing": after "please" or a value ("Is the lamp red in color upstairs?") it reads badly."""
     if storey not in _FLOOR_ADVERBS or len(re.findall(rf"\b{storey}\b", q)) != 1:
         return q
     body = re.sub(rf" {storey}\b", "", q)
     m = re.match(r"(.*?)([?.!]*)$", body)
-    return f"{m.group(1)} {storey}{m.group(2)}" if m.group(1) and not body.endswith(storey) else q
+    if not m.group(1) or body.endswith(storey):
+        return q
+    last = m.group(1).rsplit(" ", 1)[-1].lower()
+    if last != "doing" and not any(last in (n, n + "s", n + "es") for n in (x.split()[-1] for x in nouns)):
+        return q
+    return f"{m.group(1)} {storey}{m.group(2)}"
 
 
 def _fill(template: str, **slots: str) -> str:
@@ -546,7 +570,7 @@ def attribute_family(name: str, group: str, attrs: tuple[str, ...], levels: tupl
             answer = value
             q = _fill(tpl, np=w.np(chain, det=det), be=_be(main), attr=attr)
         if chain[0].node.level == 1 and w.rng.random() < 0.35:
-            q = _storey_last(q, chain[0].word)
+            q = _storey_last(q, chain[0].word, [m.word for m in chain[1:]])
         perception = w.lex.perception[attr]
         return Written(q, Pattern(tuple(m.step() for m in chain), Attribute(attr, perception)), answer, tid)
 
@@ -554,6 +578,7 @@ def attribute_family(name: str, group: str, attrs: tuple[str, ...], levels: tupl
     return Family(name, group, write, (n_seen, len(HELDOUT_ATTR)))
 
 
+CARRIED_VERBS = ("leave", " go", "went")  # where frames for things that move: not for a sofa
 LOCATION_FRAMES = {
     2: (["What room is {np} located in?", "What room is {np} in?", "In which room {be} {np}?",
          "Which room {be} {np} in?", "Where in the house {be} {np}?", "In what room can I find {np}?",
@@ -615,10 +640,14 @@ def location_family(name: str, group: str, node_levels: tuple[int, ...], query_l
         where = qlevel == 2 and node.level == 3 and w.rng.random() < 0.5
         frames = LOCATION_FRAMES[3 if where else qlevel][1 if held else 0]
         i = w.rng.randrange(len(frames))
+        if where:  # a sofa is not left anywhere, nor does it go: the frames of carried things are out
+            i = w.rng.choice([k for k, f in enumerate(frames) if not any(v in f for v in CARRIED_VERBS)])
         be = _be(main)
         np = w.np(chain, det=det)
         tid = f"{fam.name}/{'h' if held else 't'}{'w' if where else ''}{i}"
-        others = sorted({r.name for r in w.home.of_level(2)} - {answer})
+        storey = next((m.node for m in chain if m.node.level == 1), None)  # offered rooms on the storey it names
+        others = sorted({r.name for r in w.home.of_level(2)
+                         if storey is None or w.home.ancestor_at(r, 1) is storey} - {answer})
         if qlevel == 2 and not held and others and w.rng.random() < 0.12:
             carried = node.level == 4 and not w.lex.beings.get(node.kind)  # "did I leave" the keys, not the sofa
             i = w.rng.randrange(len(LOCATION_ALTERNATIVES))
@@ -659,7 +688,8 @@ def count_family(name: str, group: str, level: int, anchor_levels: tuple[int, ..
     """How many / is there: ``context > Vk kind > A count|existence`` over one anchor."""
 
     def write(fam: Family, w: Writer, split_kind: str) -> Written | None:
-        anchors = [n for n in w.home.nodes.values() if n.level in anchor_levels and n.relation != "part of"]
+        anchors = [n for n in w.home.nodes.values() if n.level in anchor_levels
+                   and (n.relation != "part of" or (level == 4 and not beings and w.holds_things(n)))]
         if beings:  # people and pets sit on furniture, not on ceilings
             seats = {k for b in w.lex.beings.values() for hosts in b.poses.values() for k in hosts}
             anchors = [n for n in anchors if n.level < 3 or n.kind in seats]
@@ -746,17 +776,21 @@ def relation_family(name: str, group: str, anchor_levels: tuple[int, ...], min_c
     """What is on / in / next to X: ``... > X > Vk ? (relation)``."""
 
     def write(fam: Family, w: Writer, split_kind: str) -> Written | None:
-        anchors = [n for n in w.home.nodes.values() if n.level in anchor_levels and n.relation != "part of"
-                   and not w.lex.beings.get(n.kind)]
+        anchors = [n for n in w.home.nodes.values() if n.level in anchor_levels and not w.lex.beings.get(n.kind)
+                   and (n.relation != "part of" or w.holds_things(n))]
         if not anchors:
             return None
         # walls and floors are many and hold only "on": pick furniture more often
         anchor = w.rng.choices(anchors, [0.3 if (w.lex.big.get(n.kind) and w.lex.big[n.kind].structural) else 1.0
                                          for n in anchors])[0]
-        big = w.lex.big.get(anchor.kind)
-        rels = [r for r in ("on", "in", "under") if (big and r in big.holds)]
+        part = anchor.relation == "part of"
+        big = w.lex.big.get(anchor.kind) if not part else None
+        holds = w.lex.parts[anchor.kind].holds if part else big.holds if big else ()
+        rels = [r for r in ("on", "in", "under") if r in holds]
         # Only the spatial relations the homes record, so that every answer is real.
-        if anchor.level == 4:
+        if part:  # the homes relate no part to its neighbours
+            pass
+        elif anchor.level == 4:
             rels += ["next to", "near", "left of", "right of", "behind", "in front of"]
         elif not (big and big.structural):  # the homes relate furniture, not walls and ceilings
             rels += ["next to", "left of", "right of", "near", "behind", "in front of", "above", "below"]
@@ -932,8 +966,9 @@ def add_noise(q: str, rng: random.Random, noise: NoiseRates, held: bool) -> str:
         if idx:
             i = rng.choice(idx)
             wrong = typo(words[i], rng)
-            # a "typo" that spells another word ("back" for "black") is no obvious misspelling
-            if wrong.lower() not in real_words():
+            # a "typo" that spells another word ("back" for "black") is no obvious misspelling,
+            # nor is one the server's speller cannot take back ("teethes": teethe? teethers?)
+            if wrong.lower() not in real_words() and default_speller().word(wrong.lower()) == words[i].lower():
                 words[i] = wrong
             q = " ".join(words)
     if rng.random() < noise.politeness:

@@ -69,9 +69,16 @@ class Room:
 
 @dataclass(frozen=True)
 class Part:
+    """A V3 part of a big object: a knob, a drawer, a shelf of a bookcase."""
+
     key: str
     nouns: tuple[Noun, ...]
     attributes: dict[str, tuple[str, ...]]
+    holds: tuple[str, ...] = ()  # how small objects sit at it: "in" a drawer, "on" a shelf or a step
+    count: tuple[int, int] = (1, 1)  # how many of it one whole has (drawers, shelves, steps)
+    # Several of it stand one above another, told apart by their place: "the top drawer", "the
+    # third step". Counted from the top ("down": drawers, shelves) or from the bottom ("up": steps).
+    stack: str | None = None
 
 
 @dataclass(frozen=True)
@@ -141,14 +148,16 @@ class Lexicon:
 
     def level_of(self, noun: str) -> int | None:
         """The scene-graph level (1-4) of what a surface noun names, None for a noun the lexicon
-        lacks. One noun names one kind (see lexicon.yaml), so it has one level."""
+        lacks. One noun names one kind (see lexicon.yaml), or a part and a big kind, both V3, so
+        it has one level."""
         kind = self._noun_index.get(noun)
         return None if kind is None else SECTION_LEVELS[kind[0]]
 
     @functools.cached_property
     def _noun_index(self) -> dict[str, tuple[str, str]]:
         index: dict[str, tuple[str, str]] = {}
-        for section in ("floors", "rooms", "parts", "big", "items", "beings"):
+        # big before parts: "shelf" names the big kind (a shelf on a wall) and a bookcase's part
+        for section in ("floors", "rooms", "big", "parts", "items", "beings"):
             for key, kind in getattr(self, section).items():
                 for noun in kind.nouns:
                     index.setdefault(noun.singular, (section, key))
@@ -243,9 +252,21 @@ def parse_lexicon(doc: dict) -> Lexicon:
     parts = {}
     for key, raw in doc["parts"].items():
         w = f"parts.{key}"
-        _check_keys(w, raw, {"names"}, {"attributes"})
+        _check_keys(w, raw, {"names"}, {"attributes", "holds", "count", "stack"})
+        holds = tuple(raw.get("holds") or ())
+        if any(rel not in ("on", "in") for rel in holds):
+            raise _fail(f"{w}.holds", f"{list(holds)}: a part holds things 'on' or 'in' it")
+        count = raw.get("count", [1, 1])
+        if (not isinstance(count, list) or len(count) != 2 or not all(isinstance(c, int) for c in count)
+                or not 1 <= count[0] <= count[1] <= 6):
+            raise _fail(f"{w}.count", f"{count!r}: write [least, most], 1 <= least <= most <= 6")
+        stack = raw.get("stack")
+        if stack not in (None, "down", "up") or (stack is None) != (count[1] == 1):
+            raise _fail(f"{w}.stack", f"{stack!r}: a part of which a whole has several says 'down' "
+                        "(counted from the top) or 'up' (from the bottom); a single part says none")
         parts[key] = Part(key, _nouns(f"{w}.names", raw["names"]),
-                          _attributes(f"{w}.attributes", raw.get("attributes"), values))
+                          _attributes(f"{w}.attributes", raw.get("attributes"), values),
+                          holds, (count[0], count[1]), stack)
 
     big = {}
     for key, raw in doc["big"].items():
@@ -321,7 +342,9 @@ def parse_lexicon(doc: dict) -> Lexicon:
 
 
 def _check_nouns_unique(lex: Lexicon, where: str = "") -> None:
-    """A surface noun names one kind only, so that a question maps to one pattern name.
+    """A surface noun names one kind only, so that a question maps to one pattern name and
+    level. One exception: a part and a big kind may share a noun ("shelf": a shelf of a bookcase,
+    and a shelf on a wall), since both are V3 and so the pattern reads the same.
     ``where``: a prefix for the message ("household" when the household vocabulary was added)."""
     seen: dict[str, str] = {}
     for section in ("floors", "rooms", "parts", "big", "items", "beings"):
@@ -329,8 +352,9 @@ def _check_nouns_unique(lex: Lexicon, where: str = "") -> None:
             for noun in kind.nouns:
                 for form in {noun.singular, noun.plural}:
                     owner = f"{section}.{key}"
-                    if seen.setdefault(form, owner) != owner:
-                        raise _fail(f"{where}{owner}", f"noun {form!r} already names {seen[form]}")
+                    first = seen.setdefault(form, owner)
+                    if first != owner and not (first.startswith("parts.") and section == "big"):
+                        raise _fail(f"{where}{owner}", f"noun {form!r} already names {first}")
 
 
 def _check_attributes_classified(lex: Lexicon) -> None:

@@ -8,7 +8,8 @@
 # - Nouns are written 'singular/plural'; one word alone is plural-only (stairs, scissors) and for
 #   floors simply "no plural". The first noun of a kind is its canonical name (the one a home
 #   file stores); the others are synonyms that users say, kept as said in a pattern.
-# - A surface noun (either form) names ONE kind across floors, rooms, parts, big, items, beings.
+# - A surface noun (either form) names ONE kind across floors, rooms, parts, big, items, beings,
+#   but that a part may share one with a big kind, both V3 ("shelf": a bookcase's, or on a wall).
 #   No noun starts with a room word used as a modifier ("kitchen island", "office chair",
 #   "bathroom scale"): PATTERNS.md rule 4 reads those as room + object.
 # - Every value is a lowercase phrase of [a-z0-9'-] words, so that it can be a qualifier.
@@ -233,13 +234,16 @@ rooms:
             floors: [upper, ground], weight: 0.3, max: 1}
 
 # --- parts: parts of big objects (V3, follow the whole: "the knobs on the white dresser") -----
-# Every part a big kind lists is built once for each object of that kind.
+# Every part a big kind lists is built for each object of that kind: once, or `count: [least,
+# most]` times, one above another (`stack`: counted from the top, "down", or from the bottom,
+# "up"), each with its place ("the top drawer", "the second shelf", "the bottom step"). A part
+# that `holds` things has small objects in or on it, those its whole would hold.
 parts:
   handle: {names: [handle/handles], attributes: {color: '@metal_colors',
            material: [metal, brass, steel, chrome, plastic, wood, glass, ceramic]}}
   knob: {names: [knob/knobs, doorknob/doorknobs], attributes: {color: '@metal_colors',
          material: [metal, brass, chrome, ceramic, glass, wood, plastic], shape: [round, square, oval]}}
-  drawer: {names: [drawer/drawers], attributes: {color: '@furniture_colors',
+  drawer: {names: [drawer/drawers], holds: [in], count: [1, 3], stack: down, attributes: {color: '@furniture_colors',
            material: '@wood_materials', state: [open, closed]}}
   leg: {names: [leg/legs], attributes: {color: '@furniture_colors',
         material: [wood, metal, steel, chrome, plastic, oak], shape: [straight, tapered, curved]}}
@@ -265,9 +269,11 @@ parts:
                 attributes: {color: '@metal_colors', state: [running, 'off']}}
   toilet_seat: {names: [toilet seat/toilet seats], attributes: {color: [white, black, beige, natural],
                 state: [up, down]}}
+  inner_shelf: {names: [shelf/shelves], holds: ['on'], count: [2, 4], stack: down,
+                attributes: {color: '@furniture_colors', material: [wood, glass, metal, wire, plastic]}}
   mantel: {names: [mantel/mantels, mantelpiece/mantelpieces], attributes: {color: '@wood_colors',
            material: [wood, stone, marble, brick]}}
-  step: {names: [step/steps], attributes: {color: '@wood_colors', material: [wood, carpet, stone,
+  step: {names: [step/steps], holds: ['on'], count: [3, 4], stack: up, attributes: {color: '@wood_colors', material: [wood, carpet, stone,
          concrete, metal, tile]}}
   railing: {names: [railing/railings, banister/banisters, handrail/handrails],
             attributes: {color: '@furniture_colors', material: [wood, metal, iron, glass, steel]}}
@@ -361,7 +367,7 @@ big:
       entertainment center/entertainment centers],
     rooms: {living_room: 2.5, family_room: 2.5, bedroom: 0.4, playroom: 0.3},
     attributes: {color: '@furniture_colors', material: '@furniture_materials', size: '@sizes'}}
-  bookcase: {names: [bookcase/bookcases, bookshelf/bookshelves], holds: ['on', in], max: 2,
+  bookcase: {names: [bookcase/bookcases, bookshelf/bookshelves], holds: ['on', in], parts: [inner_shelf], max: 2,
     rooms: {study: 3, living_room: 1.5, family_room: 1, bedroom: 0.8, playroom: 1, nursery: 0.5,
       guest_room: 0.5, hallway: 0.3, attic: 0.3},
     attributes: {color: '@furniture_colors', material: '@wood_materials', height: [tall, short],
@@ -441,7 +447,7 @@ big:
     rooms: {kitchen: 1.5},
     attributes: {color: [white, black, gray, beige, brown, navy, green], material: '@counter_materials',
       texture: '@hard_textures'}}
-  fridge: {names: [fridge/fridges, refrigerator/refrigerators], holds: [in, 'on'], parts: [handle],
+  fridge: {names: [fridge/fridges, refrigerator/refrigerators], holds: [in, 'on'], parts: [handle, inner_shelf],
     rooms: {kitchen: 4, garage: 0.5, pantry: 0.2},
     attributes: {color: '@appliance_colors', brand: '@appliance_brands', state: [open, closed],
       size: '@sizes'}}
@@ -467,7 +473,7 @@ big:
     rooms: {kitchen: 4, bathroom: 4, laundry_room: 1.5, garage: 0.3},
     attributes: {color: [white, silver, black, gray, beige, cream], material: '@fixture_materials',
       shape: [round, oval, rectangular, square]}}
-  cabinet: {names: [cabinet/cabinets, cupboard/cupboards], holds: [in, 'on'], parts: [handle], max: 3,
+  cabinet: {names: [cabinet/cabinets, cupboard/cupboards], holds: [in, 'on'], parts: [handle, inner_shelf], max: 3,
     rooms: {kitchen: 4, bathroom: 2, laundry_room: 2, garage: 1.5, pantry: 1.5, dining_room: 1,
       storage_room: 1, living_room: 0.8, study: 0.5, hallway: 0.5},
     attributes: {color: '@furniture_colors', material: '@furniture_materials', state: [open, closed],
@@ -513,7 +519,7 @@ big:
     names: [chest of drawers/chests of drawers],
     rooms: {bedroom: 1.5, guest_room: 1, nursery: 1, closet: 0.5, hallway: 0.3, attic: 0.3},
     attributes: {color: '@furniture_colors', material: '@wood_materials', size: '@sizes'}}
-  wardrobe: {names: [wardrobe/wardrobes, armoire/armoires], holds: [in, 'on'], parts: [handle],
+  wardrobe: {names: [wardrobe/wardrobes, armoire/armoires], holds: [in, 'on'], parts: [handle, inner_shelf],
     rooms: {bedroom: 2, guest_room: 1.5, nursery: 0.8, hallway: 0.3, attic: 0.3},
     attributes: {color: '@furniture_colors', material: '@wood_materials', state: [open, closed],
       size: '@sizes'}}
@@ -563,7 +569,7 @@ big:
     names: [towel rack/towel racks, towel rail/towel rails, towel bar/towel bars],
     rooms: {bathroom: 3, kitchen: 0.5, laundry_room: 0.5, gym: 0.5},
     attributes: {color: '@metal_colors', material: [chrome, stainless steel, brass, wood, metal]}}
-  medicine_cabinet: {names: [medicine cabinet/medicine cabinets], holds: [in, 'on'], parts: [handle],
+  medicine_cabinet: {names: [medicine cabinet/medicine cabinets], holds: [in, 'on'], parts: [handle, inner_shelf],
     rooms: {bathroom: 2.5},
     attributes: {color: [white, silver, brown, black], material: [wood, metal, glass],
       state: [open, closed]}}

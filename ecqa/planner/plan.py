@@ -23,6 +23,7 @@ import functools
 from dataclasses import dataclass, field
 from typing import Any
 
+from ecqa.home import PLACE_ATTRIBUTES
 from ecqa.lexicon import load_lexicon
 from ecqa.pattern import Attribute, Node, Pattern, Query
 from ecqa.planner.answers import format_count, format_names, format_yesno, none_in, not_found
@@ -240,11 +241,12 @@ class _Episode:
 
     def sides(self, node_id: str) -> set[str]:
         """The sides and ordinals a big object has among its alike neighbours, from the map's
-        relations (docs/pattern-readings.md, reading 10: "the left chair", "the second chair")."""
+        relations (docs/pattern-readings.md, reading 10: "the left chair", "the second chair"),
+        and a part's place among its whole's alike parts ("the top drawer"), from the map."""
         if node_id not in self.map:
             return set()
         kind = self.map[node_id].kind
-        out = set()
+        out = {v for a, v in self.map[node_id].attributes.items() if a in PLACE_ATTRIBUTES}  # "the top drawer"
         for s, r, o in self.map.relations:
             if s == node_id and r in ("left of", "right of") and o in self.map and self.map[o].kind == kind:
                 out |= {"left", "first"} if r == "left of" else {"right", "second"}

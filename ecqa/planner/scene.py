@@ -18,7 +18,7 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
-from ecqa.home import HOME_FORMAT, NODE_KEYS, HomeNode
+from ecqa.home import HOME_FORMAT, NODE_KEYS, PLACE_ATTRIBUTES, HomeNode
 from ecqa.lexicon import load_lexicon
 
 
@@ -158,9 +158,11 @@ class SceneGraph:
 
     # -- what the robot may know ---------------------------------------------------------
     def known(self) -> SceneGraph:
-        """The map: V1-V3 nodes without their attributes (attributes must be observed), and the
-        relations between known nodes. V4 nodes are not in it."""
-        nodes = [replace(n, attributes={}) for n in self.nodes.values() if n.known]
+        """The map: V1-V3 nodes without their attributes (attributes must be observed) but for
+        a part's place (``PLACE_ATTRIBUTES``), and the relations between known nodes. V4 nodes
+        are not in it."""
+        nodes = [replace(n, attributes={a: v for a, v in n.attributes.items() if a in PLACE_ATTRIBUTES})
+                 for n in self.nodes.values() if n.known]
         ids = {n.id for n in nodes}
         rels = [(s, r, o) for s, r, o in self.relations if s in ids and o in ids]
         return SceneGraph(self.scene_id, nodes, rels)

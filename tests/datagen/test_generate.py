@@ -17,6 +17,7 @@ from ecqa.home import HOME_FORMAT
 from ecqa.io import OutputExistsError, read_jsonl
 from ecqa.lexicon import load_lexicon
 from ecqa.pattern import from_json, parse
+from ecqa.prompts import normalize_question
 
 REPO = Path(__file__).resolve().parents[2]
 CONFIG = REPO / "configs" / "data" / "ecqa.yaml"
@@ -229,3 +230,38 @@ def test_cli_generate_and_errors(tmp_path):
     st = subprocess.run([sys.executable, "-m", "ecqa", "data", "stats", str(out)], capture_output=True, text=True,
                         cwd=REPO)
     assert st.returncode == 0 and "eqa_color" in st.stdout and "total" in st.stdout
+
+
+def test_drawers_shelves_and_steps_have_places_and_hold_things(small):
+    """A whole's several drawers, shelves or steps stand one above another, each with its place
+    (rank, and position where it has one), and things are in or on them; questions name them by
+    their place, after the whole or without it ("the tin on the top shelf in the pantry")."""
+    lex = load_lexicon()
+    held = places = 0
+    for path in sorted((small / "homes").glob("*.json")):
+        nodes = {n["id"]: n for n in json.loads(path.read_text())["nodes"]}
+        for n in nodes.values():
+            part = lex.parts.get(n["kind"]) if n["relation"] == "part of" else None
+            if part is None or part.stack is None:
+                continue
+            alike = [m for m in nodes.values() if m["parent"] == n["parent"] and m["kind"] == n["kind"]]
+            ranks = [m["attributes"].get("rank") for m in alike]
+            assert (len(alike) > 1) == ("rank" in n["attributes"]), n
+            if len(alike) > 1:
+                places += 1
+                assert len(set(ranks)) == len(alike), alike  # each its own place
+                positions = [m["attributes"].get("position") for m in alike]
+                assert positions.count("top") == 1 and positions.count("bottom") == 1, alike
+            inside = [m for m in nodes.values() if m["parent"] == n["id"]]
+            assert all(m["level"] == 4 and m["relation"] in part.holds for m in inside), inside
+            held += len(inside)
+    assert places > 50 and held > 50, (places, held)
+    train = rows(small, "train")
+    said = [r for r in train if re.search(r"V3 (drawer|shelf|step) \((top|bottom|middle|first|second|third|fourth)",
+                                          r["pattern"])]
+    assert len(said) > 0.01 * len(train), len(said)
+    for r in said:
+        for place in re.findall(r"V3 (?:drawer|shelf|step) \((\w+)", r["pattern"]):
+            assert place in normalize_question(r["question"]), r  # the question's own word (rule 5), typos mended
+    assert any(re.search(r"V3 (drawer|shelf|step) \([^)]*\) > V4 \? \((in|on)\)", r["pattern"]) for r in said)
+    assert any(re.match(r"V2 [a-z ]+ > V3 (drawer|shelf|step) \(", r["pattern"]) for r in said)  # no whole said

@@ -279,3 +279,23 @@ def test_a_remote_attribute_with_nothing_before_is_observed_from_the_room():
     trace = run_question(SceneGraph.from_json(two_tables()), "What is the cup made of?", parser, visibility=1.0)
     assert trace.answer == "ceramic"
     assert [look.at for look in trace.steps[-1].observed] == ["lr", "c1"]  # the room holding it, then closer
+
+
+def test_a_part_s_place_is_on_the_map():
+    """The top drawer is told from the bottom one by the map, as the left chair from the right
+    one: no look needed to choose it."""
+    doc = home(
+        node("f", 1, "ground floor", None, kind="ground"),
+        node("s", 2, "study", "f"),
+        node("d", 3, "desk", "s", color="white"),
+        node("d1", 3, "drawer", "d", "part of", rank="first", position="top"),
+        node("d2", 3, "drawer", "d", "part of", rank="second", position="bottom"),
+        node("k", 4, "key", "d2", "in", color="silver"),
+        node("p", 4, "pen", "d1", "in", color="blue"),
+    )
+    for pattern, answer in (("V3 desk > V3 drawer (top) > V4 ? (in)", "pen"),
+                            ("V3 desk > V3 drawer (bottom) > V4 ? (in)", "key"),
+                            ("V3 desk > V3 drawer (second) > V4 ? (in)", "key")):
+        trace = _run(doc, pattern)
+        assert trace.answer == answer and trace.found, (pattern, trace.answer)
+    assert SceneGraph.from_json(doc).known()["d1"].attributes == {"rank": "first", "position": "top"}
