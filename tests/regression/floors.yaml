@@ -18,6 +18,9 @@
 # many more constructions and 1,087 more kinds of things, and 1,200 examples reach fewer of
 # each (the old data gave test 62.2 / 56.2% for seeds 0 / 1). The shipped config trained on it
 # gains 25 points on human_dev as served and loses 3.5 on the generated test (README, Results).
+# The data with parts that hold things (2026-12-18 evening, same host), seed 0: exact 43.9%
+# (human_dev 35.2, human_test 31.7, test 48.8, unseen phrasing 50.0, unseen vocab 49.4), valid
+# 96.1%, target 82.5%, step F1 68.0%, perception 96.5%: every floor held; none raised on one seed.
 # Floors: about 3-4 points under the lower of the two (the run is deterministic on one host;
 # the data or the seed alone moves exact match by 7 points: run `train.seed=1` before blaming
 # a change that fails by a little).
