@@ -343,6 +343,10 @@ def test_a_part_and_a_big_kind_may_share_a_noun_but_not_a_part_and_an_item(raw):
     lex = parse_lexicon(fresh(raw))
     assert lex.kind_of("shelf") == ("big", "shelf") and lex.parts["inner_shelf"].nouns[0].singular == "shelf"
     doc = fresh(raw)
+    doc["big"]["bookcase"]["names"].append("shelf/shelves")  # a second big kind: "shelf" names big.shelf
+    with pytest.raises(LexiconError, match=r"big\.(bookcase|shelf).*'shel(f|ves)'.*big\.(shelf|bookcase)"):
+        parse_lexicon(doc)
+    doc = fresh(raw)
     doc["parts"]["knob"]["names"].append("cup/cups")
     with pytest.raises(LexiconError, match=r"items\.cup.*'cups?'.*parts\.knob"):
         parse_lexicon(doc)

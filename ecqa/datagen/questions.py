@@ -730,10 +730,13 @@ def count_family(name: str, group: str, level: int, anchor_levels: tuple[int, ..
             return None  # "how many bread"
         if probe.id != "probe" and w.rng.random() < 0.2 and "color" in probe.attributes:
             main.quals.append(("color", probe.attributes["color"]))  # "how many red cups"
-        # "on the table" counts what is on it, not what is under it.
+        # "on the table" counts what is on it, not what is under it; what is on a cupboard's
+        # shelves or in a dresser's drawers is in it (the question says "in" for those).
+        said = probe.relation if probe.parent == anchor.id else "in"
         matching = [n for n in inside if n.kind == probe.kind
                     and all(n.attributes.get(a) == v for a, v in main.quals)
-                    and (anchor.level != 3 or n.relation == probe.relation)]
+                    and (anchor.level != 3 or (n.parent == anchor.id and n.relation == said)
+                         or (said == "in" and n.parent != anchor.id and w.holds_things(w.home.nodes[n.parent])))]
         held = split_kind == "heldout_phrasing"
         frames = (EXIST_FRAMES if existence else COUNT_FRAMES)[1 if held else 0]
         i = w.rng.randrange(len(frames))

@@ -347,14 +347,18 @@ def _check_nouns_unique(lex: Lexicon, where: str = "") -> None:
     and a shelf on a wall), since both are V3 and so the pattern reads the same.
     ``where``: a prefix for the message ("household" when the household vocabulary was added)."""
     seen: dict[str, str] = {}
+    shared: dict[str, str] = {}  # a part's noun -> the one big kind that shares it
     for section in ("floors", "rooms", "parts", "big", "items", "beings"):
         for key, kind in getattr(lex, section).items():
             for noun in kind.nouns:
                 for form in {noun.singular, noun.plural}:
                     owner = f"{section}.{key}"
                     first = seen.setdefault(form, owner)
-                    if first != owner and not (first.startswith("parts.") and section == "big"):
-                        raise _fail(f"{where}{owner}", f"noun {form!r} already names {first}")
+                    if first == owner:
+                        continue
+                    if first.startswith("parts.") and section == "big" and shared.setdefault(form, owner) == owner:
+                        continue
+                    raise _fail(f"{where}{owner}", f"noun {form!r} already names {shared.get(form, first)}")
 
 
 def _check_attributes_classified(lex: Lexicon) -> None:

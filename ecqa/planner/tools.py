@@ -125,11 +125,12 @@ def qualifier_attributes(value: str) -> frozenset[str]:
     return frozenset(out)
 
 
-# A value that is also a preposition ("on", "off", "in") is one when a determiner follows it,
-# or another preposition and then a determiner: "the book on the table", "the cup off the
-# shelf", "the fridge down in the garage".
+# A value that is also a preposition ("on", "off", "in") is one when a determiner follows it:
+# "the book on the table", "the cup off the shelf"; so are "out", "up", "down" and "over"
+# before "in the": "the fridge down in the garage".
 _DETERMINERS = frozenset({"the", "a", "an", "my", "your", "our", "his", "her", "their", "this", "that", "top", "some"})
 _PREPOSITIONS = frozenset({"on", "off", "in", "out", "up", "down", "over", "under"})
+_CONNECTORS = frozenset({"out", "up", "down", "over"})  # "the fridge out in the garage"; but "is the light on in the hall" tests on
 
 
 def said_values(question: str, pattern: Pattern, attribute: str, observed: str | None = None) -> list[str]:
@@ -153,7 +154,7 @@ def said_values(question: str, pattern: Pattern, attribute: str, observed: str |
         for m in re.finditer(re.escape(f" {value} "), q):
             rest = q[m.end():].split()
             if value in _PREPOSITIONS and rest and (rest[0] in _DETERMINERS or (
-                    rest[0] in _PREPOSITIONS and len(rest) > 1 and rest[1] in _DETERMINERS)):
+                    value in _CONNECTORS and rest[0] == "in" and len(rest) > 1 and rest[1] in _DETERMINERS)):
                 continue
             found.append((m.start(), value))
             q = q[:m.start()] + " " + "_" * (m.end() - m.start() - 2) + " " + q[m.end():]

@@ -124,6 +124,8 @@ def test_simplified_question(pattern, question):
     ("Is it awake or asleep, the woman?", "V4 woman > A state", ["awake", "asleep"]),
     ("first dimmer of the wall down in the pantry - state ?", "V2 pantry > V3 wall > V3 dimmer (first) > A state", []),
     ("Is the switch down in the hall down?", "V2 hall > V3 switch > A state", ["down"]),
+    ("is the lamp on in the downstairs study", "V1 downstairs > V2 study > V3 lamp > A state", ["on"]),
+    ("are the blinds up on the first floor", "V1 first floor > V3 blind > A state", ["up"]),
 ])
 def test_tested_values_read_the_question_through_its_pattern(question, pattern, tested):
     assert said_values(question, parse(pattern), parse(pattern).target.name) == tested
