@@ -19,6 +19,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from ecqa.datagen.homes import Home, HomeNode
+from ecqa.home import PLACE_ATTRIBUTES
 from ecqa.lexicon import Lexicon, Noun
 from ecqa.pattern import Attribute, Node, Pattern, Query
 from ecqa.words import default_speller, real_words
@@ -219,7 +220,7 @@ class Writer:
     @staticmethod
     def _before(q: tuple[str, str]) -> bool:
         attr, value = q
-        return attr in (*QUALIFIER_BEFORE, "ordinal", "position", "rank") or \
+        return attr in (*QUALIFIER_BEFORE, "ordinal", *PLACE_ATTRIBUTES) or \
             (attr == "state" and value in QUALIFIER_STATES_BEFORE)
 
     # -- context chains -------------------------------------------------------------------
@@ -743,7 +744,7 @@ def count_family(name: str, group: str, level: int, anchor_levels: tuple[int, ..
         if "{ctxnp}" in frames[i] and anchor.level != 2 and (existence or anchor.level != 3):
             return None  # "Does the kitchen have a kettle?", "How many drawers does the desk have?"
         anchor_m = chain[-1]
-        rel = w.relation_word(probe.relation if probe.parent == anchor.id and probe.relation in ("on", "in", "under") else "in", anchor)
+        rel = w.relation_word(said, anchor)
         if anchor.level == 1:
             ctx = w.floor_phrase(anchor_m)
         else:
@@ -791,11 +792,10 @@ def relation_family(name: str, group: str, anchor_levels: tuple[int, ...], min_c
         holds = w.lex.parts[anchor.kind].holds if part else big.holds if big else ()
         rels = [r for r in ("on", "in", "under") if r in holds]
         # Only the spatial relations the homes record, so that every answer is real.
-        if part:  # the homes relate no part to its neighbours
-            pass
-        elif anchor.level == 4:
+        # (no part: the homes relate no part to its neighbours)
+        if anchor.level == 4:
             rels += ["next to", "near", "left of", "right of", "behind", "in front of"]
-        elif not (big and big.structural):  # the homes relate furniture, not walls and ceilings
+        elif big and not big.structural:  # the homes relate furniture, not walls and ceilings
             rels += ["next to", "left of", "right of", "near", "behind", "in front of", "above", "below"]
         if not rels:
             return None
