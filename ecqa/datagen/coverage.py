@@ -105,9 +105,12 @@ def _constructions() -> list[tuple[str, str, Callable[[Row], bool]]]:
          lambda r: _query()(r) and bool(re.search(r"\b(thing|things|object|item|something)\b", r.q))),
         ("a storey: a V1 node", "2, 7", lambda r: any(n.level == 1 for n in r.p.steps)),
         ("a storey said as a modifier (\"the upstairs bathroom\")", "4",
-         lambda r: bool(re.search(r"\bthe (upstairs|downstairs|basement) [a-z]", r.q))
-         and any(n.level == 1 for n in r.p.steps)),
+         lambda r: any(a.level == 1 and f"{a.name} {b.name}" in r.q for a, b in zip(r.p.steps, r.p.steps[1:]))),
+        ("a room told apart by its storey (`V1 upstairs > V2 bathroom`)", "2, 4",
+         lambda r: any(a.level == 1 and b.level == 2 for a, b in zip(r.p.steps, r.p.steps[1:]))),
         ("a room word as a modifier (\"the kitchen cabinets\")", "4", room_modifier),
+        ("the whole home, which no node names (\"do we have an X anywhere?\")", "3, 6",
+         lambda r: _attr("count", "existence")(r) and len(r.p.steps) == 1 and r.p.steps[0].level >= 3),
         ("no room said: no V2", "3", lambda r: not any(n.level == 2 for n in r.p.steps)
          and not _query(2, None)(r) and not any(w in r.q for w in rooms)),
         ("a plural made singular", "4", made_singular),
@@ -142,6 +145,8 @@ def _constructions() -> list[tuple[str, str, Callable[[Row], bool]]]:
                        for a, b in zip(r.p.steps, r.p.steps[1:]))),
         ("what a person holds, in a relative clause (\"the cup the boy is holding\")", "2",
          lambda r: bool(re.search(r" is holding\b| has\b", r.q)) and any(n.name in beings for n in r.p.steps)),
+        ("what a person wears, a thing of its own (`V4 man > V4 jumper > A colour`)", "2",
+         lambda r: r.template.startswith("person_worn/")),
         ("people and pets are V4", "7", lambda r: any(n.name in beings for n in r.p.steps)),
         ("the floor one walks on is V3 `floor`", "7", lambda r: any(n.level == 3 and n.name == "floor" for n in r.p.steps)),
         ("a long chain: storey or room, furniture and a thing (4+ nodes)", "2", lambda r: len(r.p.steps) >= 4),

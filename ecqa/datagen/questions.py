@@ -226,7 +226,7 @@ class Writer:
     # -- context chains -------------------------------------------------------------------
     def context(self, node: HomeNode, room: float, floor: float, host: float = 1.0) -> list[HomeNode] | None:
         """Coarser nodes to mention for ``node``, coarse to fine: floor?, room?, hosts..."""
-        floor = max(floor, 0.12)  # people say the storey often ("the kids upstairs"), whatever else they say
+        floor = max(floor, 0.18)  # people say the storey often ("the kids upstairs"), whatever else they say
         anc = self.home.ancestors(node)  # fine to coarse
         chain: list[HomeNode] = []
         # Direct hosts up to the room: a V4 on a V3 (or held by a V4), a part on its whole.
@@ -247,10 +247,15 @@ class Writer:
             return None
         room_node = self.home.ancestor_at(node, 2)
         floor_node = self.home.ancestor_at(node, 1)
+        say_room = room_node is not None and node.level > 2 and self.rng.random() < room
+        # A room whose kind is also on another storey is told apart by its storey, as people do:
+        # "the upstairs bathroom", "the bedroom downstairs" (without it, no question names it).
+        twin = say_room and any(r.kind == room_node.kind and self.home.ancestor_at(r, 1) is not floor_node
+                                for r in self.home.of_level(2))
         pre = []
-        if floor_node is not None and self.rng.random() < floor and len(self.home.of_level(1)) > 1:
+        if floor_node is not None and len(self.home.of_level(1)) > 1 and self.rng.random() < (0.85 if twin else floor):
             pre.append(floor_node)
-        if room_node is not None and node.level > 2 and self.rng.random() < room:
+        if say_room:
             pre.append(room_node)
         return pre + chain
 
@@ -330,8 +335,8 @@ class Writer:
         # A storey said as a modifier of the next mention: "the upstairs bathroom", "the
         # basement freezer" -> V1 upstairs > V2 bathroom (PATTERNS.md rule 4's room words, for floors).
         storey = None
-        if (len(chain) >= 2 and chain[0].node.level == 1 and chain[0].word in (*_FLOOR_ADVERBS, "basement")
-                and not chain[1].quals and self.rng.random() < 0.4):
+        if (len(chain) >= 2 and chain[0].node.level == 1 and chain[0].word != "cellar"
+                and not chain[1].quals and self.rng.random() < (0.6 if chain[1].node.level == 2 else 0.3)):
             storey, chain = chain[0], chain[1:]
         if (len(chain) >= 2 and chain[-2].node.level == 2 and main.node.level == 3
                 and main.node.parent == chain[-2].node.id and not main.quals and self.rng.random() < 0.2):
@@ -579,6 +584,57 @@ def attribute_family(name: str, group: str, attrs: tuple[str, ...], levels: tupl
     return Family(name, group, write, (n_seen, len(HELDOUT_ATTR)))
 
 
+# What a person wears, asked as a thing of its own: "What colour jumper is the man by the door
+# wearing?" -> ``V3 door > V4 man > V4 jumper > A colour`` (rule 2: V4 after V4, as a thing held).
+# The garment is the noun of the person's clothing value ("black shirt"); the value's first word
+# is its colour. People say some garments their own way, kept as said (rule 4).
+WORN_FRAMES = (["What {attr} {garment} {pbe} {np} wearing?", "What {attr} {gbe} the {garment} {np} {pbe} wearing?",
+                "What {attr} {gbe} the {garment} on {np}?", "What {attr} {garment} does {np} have on?",
+                "What {attr} {gbe} the {garment} {np} {has} on?", "What {attr} {gbe} {np}'s {garment}?",
+                "{Np}'s {garment} - what {attr}?"],
+               ["Tell me the {attr} of the {garment} {np} {pbe} wearing.", "Which {attr} {garment} has {np} got on?"])
+GARMENT_WORDS = {"sweater": ("sweater", "jumper", "pullover"), "pajamas": ("pajamas", "pyjamas")}  # lexicon synonyms
+PLURAL_GARMENTS = ("pajamas", "pyjamas", "jeans", "overalls", "shorts")
+
+
+def worn_family(name: str, group: str) -> Family:
+    """The colour of what a person wears: ``... > V4 person > V4 garment > A color``."""
+
+    def write(fam: Family, w: Writer, split_kind: str) -> Written | None:
+        colors = w.lex.values["colors"]
+        people = []
+        for n in w.home.nodes.values():
+            value = n.attributes.get("clothing", "") if w.lex.beings.get(n.kind) else ""
+            color = next((c for c in sorted(colors, key=len, reverse=True) if value.startswith(c + " ")), None)
+            if color:
+                people.append((n, color, value[len(color) + 1:]))
+        if not people:
+            return None
+        node, color, garment = w.rng.choice(people)
+        ctx = w.context(node, room=0.4, floor=0.0, host=0.6)
+        if ctx is None:
+            return None
+        chain = w.mentions(ctx)
+        main = w.mention(node, main=True)
+        if chain is None or main is None or not w.single_out(chain, main, avoid=("clothing",)):
+            return None  # (never "the man in the black shirt": the question would say its own answer)
+        chain.append(main)
+        word = w.rng.choice(GARMENT_WORDS.get(garment, (garment,)))
+        held = split_kind == "heldout_phrasing"
+        frames = WORN_FRAMES[1 if held else 0]
+        i = w.rng.randrange(len(frames))
+        np = w.np(chain)
+        if "'s" in frames[i] and (len(chain) > 1 or main.quals):
+            return None  # "the man sitting on the sofa's jumper" reads badly
+        q = _fill(frames[i], attr="color", garment=word, np=np, Np=np[0].upper() + np[1:], pbe=_be(main),
+                  gbe="are" if word in PLURAL_GARMENTS else "is", has="have" if _be(main) == "are" else "has")
+        steps = (*(m.step() for m in chain), Node(4, word, ()))
+        return Written(q, Pattern(steps, Attribute("color", w.lex.perception["color"])), color,
+                       f"{fam.name}/{'h' if held else 't'}{i}")
+
+    return Family(name, group, write, (len(WORN_FRAMES[0]), len(WORN_FRAMES[1])))
+
+
 CARRIED_VERBS = ("leave", " go", "went")  # where frames for things that move: not for a sofa
 LOCATION_FRAMES = {
     2: (["What room is {np} located in?", "What room is {np} in?", "In which room {be} {np}?",
@@ -680,13 +736,22 @@ EXIST_FRAMES = (["Is there {ind} {ctx}?", "Are there any {pl} {ctx}?", "Do we ha
                  "Any {pl} {ctx}?"])
 
 
+# The whole home, as people say it when no room is meant; "" says nothing: "How many chairs do we have?"
+WHOLE_HOME = {"existence": ("anywhere", "anywhere", "in the house", "at home", "anywhere in the house",
+                            "in the flat", "around the house", "somewhere in the house"),
+              "count": ("in the house", "at home", "in the whole house", "in total", "altogether", "in the flat",
+                        "")}
+
+
 def _indefinite(word: str) -> str:
     return ("an " if word[0] in "aeiou" else "a ") + word
 
 
 def count_family(name: str, group: str, level: int, anchor_levels: tuple[int, ...], existence: bool = False,
-                 beings: bool | None = None) -> Family:
-    """How many / is there: ``context > Vk kind > A count|existence`` over one anchor."""
+                 beings: bool | None = None, whole: float = 0.0) -> Family:
+    """How many / is there: ``context > Vk kind > A count|existence`` over one anchor, or, at rate
+    ``whole``, over the whole home, which no node names: "Do we have an extension lead anywhere?"
+    -> ``V4 extension lead > A existence`` (PATTERNS.md rule 3: no room said, no V2)."""
 
     def write(fam: Family, w: Writer, split_kind: str) -> Written | None:
         anchors = [n for n in w.home.nodes.values() if n.level in anchor_levels
@@ -694,12 +759,15 @@ def count_family(name: str, group: str, level: int, anchor_levels: tuple[int, ..
         if beings:  # people and pets sit on furniture, not on ceilings
             seats = {k for b in w.lex.beings.values() for hosts in b.poses.values() for k in hosts}
             anchors = [n for n in anchors if n.level < 3 or n.kind in seats]
-        if not anchors:
-            return None
-        anchor = w.rng.choice(anchors)
-        if anchor.level == 1 and len(w.home.of_level(1)) < 2:
-            return None  # "how many beds are downstairs" in a one-storey home
-        inside = [n for n in w.home.nodes.values() if n.level == level and anchor in w.home.ancestors(n)
+        anchor = None  # None: the whole home
+        if w.rng.random() >= whole:
+            if not anchors:
+                return None
+            anchor = w.rng.choice(anchors)
+            if anchor.level == 1 and len(w.home.of_level(1)) < 2:
+                return None  # "how many beds are downstairs" in a one-storey home
+        inside = [n for n in w.home.nodes.values() if n.level == level
+                  and (anchor is None or anchor in w.home.ancestors(n))
                   and n.relation != "held by" and n.relation != "part of" and n.kind not in NOT_COUNTED
                   and (beings is None or bool(w.lex.beings.get(n.kind)) == beings)]
         # The asked kind: present (most often), or a plausible absent one for a "no".
@@ -707,25 +775,32 @@ def count_family(name: str, group: str, level: int, anchor_levels: tuple[int, ..
             if beings:
                 kinds = dict(w.lex.beings)
             elif level == 4:
-                kinds = {k: it for k, it in w.lex.items.items() if anchor.kind in it.hosts or anchor.level < 3}
+                kinds = {k: it for k, it in w.lex.items.items()
+                         if anchor is None or anchor.kind in it.hosts or anchor.level < 3}
             else:
-                kinds = {k: b for k, b in w.lex.big.items() if anchor.kind in b.rooms and not b.structural}
+                kinds = {k: b for k, b in w.lex.big.items()
+                         if (anchor is None or anchor.kind in b.rooms) and not b.structural}
             pool = [k for k in kinds if all(n.kind != k for n in inside)]
             if not pool:
                 return None
             kind_key = w.rng.choice(pool)
-            rel = kinds[kind_key].hosts[anchor.kind][0] if level == 4 and anchor.level == 3 and not beings else "in"
-            if beings and anchor.level == 3:
+            on_host = anchor is not None and anchor.level == 3
+            rel = kinds[kind_key].hosts[anchor.kind][0] if level == 4 and on_host and not beings else "in"
+            if beings and on_host:
                 rel = "on"
-            probe = HomeNode("probe", level, kinds[kind_key].nouns[0].singular, kind_key, anchor.id, rel, {})
+            probe = HomeNode("probe", level, kinds[kind_key].nouns[0].singular, kind_key,
+                             anchor.id if anchor else None, rel, {})
         else:
             if not inside:
                 return None
             probe = w.rng.choice(inside)
-        ctx_nodes = w.context(anchor, room=0.6 if anchor.level > 2 else 0.0, floor=0.1) if anchor.level > 1 else []
+        if anchor is None:
+            ctx_nodes = []
+        else:
+            ctx_nodes = w.context(anchor, room=0.6 if anchor.level > 2 else 0.0, floor=0.1) if anchor.level > 1 else []
         if ctx_nodes is None:
             return None
-        chain = w.mentions([*ctx_nodes, anchor])
+        chain = w.mentions([*ctx_nodes, anchor]) if anchor is not None else []
         main = w.mention(probe, main=True)
         if chain is None or main is None or main.mass:
             return None  # "how many bread"
@@ -733,27 +808,28 @@ def count_family(name: str, group: str, level: int, anchor_levels: tuple[int, ..
             main.quals.append(("color", probe.attributes["color"]))  # "how many red cups"
         # "on the table" counts what is on it, not what is under it; what is on a cupboard's
         # shelves or in a dresser's drawers is in it (the question says "in" for those).
-        said = probe.relation if probe.parent == anchor.id else "in"
+        said = probe.relation if anchor is not None and probe.parent == anchor.id else "in"
         matching = [n for n in inside if n.kind == probe.kind
                     and all(n.attributes.get(a) == v for a, v in main.quals)
-                    and (anchor.level != 3 or (n.parent == anchor.id and n.relation == said)
+                    and (anchor is None or anchor.level != 3 or (n.parent == anchor.id and n.relation == said)
                          or (said == "in" and n.parent != anchor.id and w.holds_things(w.home.nodes[n.parent])))]
         held = split_kind == "heldout_phrasing"
         frames = (EXIST_FRAMES if existence else COUNT_FRAMES)[1 if held else 0]
         i = w.rng.randrange(len(frames))
-        if "{ctxnp}" in frames[i] and anchor.level != 2 and (existence or anchor.level != 3):
+        if "{ctxnp}" in frames[i] and (anchor is None or anchor.level != 2 and (existence or anchor.level != 3)):
             return None  # "Does the kitchen have a kettle?", "How many drawers does the desk have?"
-        anchor_m = chain[-1]
-        rel = w.relation_word(said, anchor)
-        if anchor.level == 1:
-            ctx = w.floor_phrase(anchor_m)
+        if anchor is None:
+            ctx = w.rng.choice(WHOLE_HOME["existence" if existence else "count"])
+        elif anchor.level == 1:
+            ctx = w.floor_phrase(chain[-1])
         else:
-            ctx = f"{rel} {w.np(chain)}"
+            ctx = f"{w.relation_word(said, anchor)} {w.np(chain)}"
         pre = " ".join(v for _, v in main.quals)
         pl = (pre + " " if pre else "") + main.noun.plural
         sg = (pre + " " if pre else "") + main.noun.singular
         q = _fill(frames[i], pl=pl, sg=sg, ind=_indefinite(sg) if not main.noun.plural_only else f"any {pl}",
-                  ctx=ctx, ctxnp=w.np(chain))
+                  ctx=ctx, ctxnp=w.np(chain) if chain else "")
+        q = re.sub(r" +([?.])", r"\1", q)  # "How many chairs do we have?": the whole home said by no word
         target = Attribute("existence" if existence else "count", w.lex.perception["existence" if existence else "count"])
         answer = ("yes" if matching else "no") if existence else str(len(matching))
         return Written(q, Pattern(tuple([*(m.step() for m in chain), main.step()]), target), answer,
@@ -843,8 +919,8 @@ def build_families() -> dict[str, Family]:
         attribute_family("eqa_color_room", "eqa", ("color",), (3,), room=1.0, floor=0.0, host=0.0, min_chain=2,
                          max_chain=2, yesno=0.1),
         relation_family("eqa_preposition", "eqa", (3,), room=0.8),
-        count_family("eqa_existence", "eqa", 3, (2,), existence=True),
-        count_family("eqa_count", "eqa", 3, (2,)),
+        count_family("eqa_existence", "eqa", 3, (2,), existence=True, whole=0.2),
+        count_family("eqa_count", "eqa", 3, (2,), whole=0.15),
         # Template-based: richer context, more attributes.
         location_family("tpl_location", "template", (3, 4), beings=False, room=0.3),
         count_family("tpl_quantity", "template", 4, (3,)),
@@ -861,7 +937,7 @@ def build_families() -> dict[str, Family]:
                          (3, 4), room=0.9, floor=0.3, host=1.0, min_chain=3, max_chain=5),
         relation_family("multi_relation", "multi_step", (4,), min_chain=3, room=1.0),
         # Small objects.
-        count_family("small_number", "small_object", 4, (2, 3)),
+        count_family("small_number", "small_object", 4, (2, 3), whole=0.15),
         attribute_family("small_color", "small_object", ("color",), (4,), room=0.3, floor=0.0, host=0.7, beings=False),
         attribute_family("small_state", "small_object", ("state",), (4,), room=0.3, floor=0.0, host=0.7,
                          beings=False, yesno=0.5),
@@ -869,13 +945,14 @@ def build_families() -> dict[str, Family]:
         # "What's next to the router?": a small thing's neighbours, said with little or no context
         # (multi_relation says the same with a room and a holder).
         relation_family("small_relation", "small_object", (4,), room=0.2, host=0.5),
-        count_family("small_existence", "small_object", 4, (2, 3), existence=True),
+        count_family("small_existence", "small_object", 4, (2, 3), existence=True, whole=0.25),
         # People and pets.
         attribute_family("person_state", "people", ("state",), (4,), room=0.4, floor=0.0, host=0.8, beings=True,
                          yesno=0.6),
         location_family("person_location", "people", (4,), beings=True),
-        count_family("person_existence", "people", 4, (2, 3), existence=True, beings=True),
+        count_family("person_existence", "people", 4, (2, 3), existence=True, beings=True, whole=0.1),
         attribute_family("person_activity", "people", ("activity",), (4,), room=0.5, floor=0.0, host=0.8, beings=True),
+        worn_family("person_worn", "people"),
         attribute_family("person_clothing", "people", ("clothing", "expression"), (4,), room=0.5, floor=0.0,
                          host=0.8, beings=True),
         # Floor level (V1).

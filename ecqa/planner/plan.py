@@ -142,6 +142,11 @@ def _names_a_part(name: str) -> bool:
     return hit is not None and hit[0] == "parts"
 
 
+@functools.cache
+def _is_being(kind: str) -> bool:
+    return kind in load_lexicon().beings
+
+
 def _collective_answer(target: Attribute, n: int) -> str:
     return format_yesno(n > 0) if target.name == "existence" else format_count(n)
 
@@ -175,6 +180,8 @@ class _Episode:
         """Move to ``pos`` (None: stay) and observe. The home does not change while the robot
         works, so a place already looked from is remembered, not looked at again."""
         pos = self.obs.position if pos is None else pos
+        if pos in self.memory and self.memory[pos].relation == "worn by":
+            pos = self.memory[pos].parent  # what a person wears is looked at on them
         if pos in self.views:
             view = self.views[pos]
             if not any(look.at == pos for look in self.step.observed):
@@ -274,9 +281,15 @@ class _Episode:
         """What a node stands in or on: a big object's room (or its whole), a thing's host."""
         return self.parent_of(node_id)
 
+    def on_map(self, node_id: str | None) -> str | None:
+        """The node, or where it is when the map does not hold it (the robot standing at a cup)."""
+        while node_id is not None and node_id not in self.map:
+            node_id = self.parent_of(node_id)
+        return node_id
+
     def rank(self, ids: list[str], quals: tuple[str, ...], scope: str | None) -> list[str]:
         order = {"match": 0, "unknown": 1, "mismatch": 2}
-        here = self.obs.position
+        here = self.on_map(self.obs.position)
         return sorted(ids, key=lambda i: (order[self.qualifiers(i, quals)[0]], not self.inside(i, scope),
                                           self.map.distance(here, i) if i in self.map else 0))
 
@@ -306,7 +319,7 @@ class _Episode:
             rooms = [scope]
         else:
             left = [n.id for n in self.map.of_level(2) if self.map.is_inside(n.id, scope)]
-            rooms, here = [], self.obs.position
+            rooms, here = [], self.on_map(self.obs.position)
             while left:  # greedy: the nearest room from the last one
                 here = min(left, key=lambda r, at=here: self.map.distance(at, r))
                 rooms.append(here)
@@ -422,6 +435,8 @@ class _Episode:
         cands = candidates()
         if exclude:  # a best guess was tried already: one refuted up close is no better
             cands = [c for c in cands if self.qualifiers(c, step.qualifiers)[0] != "mismatch"]
+        if not cands and not exclude and scope is not None and (worn := self.worn(scope, step)) is not None:
+            return worn
         if not cands:
             self.note(f"no {'other ' if exclude else ''}{step.name} seen{where}", ok=False)
             return None
@@ -532,6 +547,27 @@ class _Episode:
                 return "floor", True  # on a room's floor: the V3 floor (PATTERNS.md rule 7)
         what = "floor room thing".split()[level - 1]
         return f"I found the {self.name_of(node_id)} but could not tell which {what} it is in", False
+
+    def worn(self, person: str, step: Node) -> str | None:
+        """What a person wears, as a thing seen on them ("what colour jumper is the man
+        wearing?" -> ``V4 man > V4 jumper > A colour``, rule 2): the home holds no node for it,
+        but the person's clothing says it ("green sweater": a colour, then the garment, of the
+        step's name or of its kind). Returns its id, None when they wear no such thing."""
+        seen = self.memory.get(person)
+        if seen is None or not _is_being(seen.kind):
+            return None
+        self.look(person)
+        value = self.attrs(person).get("clothing", "")
+        color = next((c for c in sorted(load_lexicon().values["colors"], key=len, reverse=True)
+                      if value.startswith(c + " ")), None)
+        garment = value[len(color) + 1:] if color else ""
+        kind = kind_of_name(step.name)
+        if not garment or (garment != step.name and (kind is None or kind_of_name(garment) != kind)):
+            return None
+        worn = f"{person}/worn"
+        self.memory[worn] = Seen(worn, 4, garment, kind or garment, person, "worn by", {"color": color}, close=True)
+        self.note(f"not held but worn: the {self.name_of(person)} is in a {value}")
+        return worn
 
     def attribute_answer(self, question: str, pattern: Pattern, node_id: str, attribute: str) -> tuple[str, bool]:
         said = attribute

@@ -265,3 +265,69 @@ def test_drawers_shelves_and_steps_have_places_and_hold_things(small):
             assert place in normalize_question(r["question"]), r  # the question's own word (rule 5), typos mended
     assert any(re.search(r"V3 (drawer|shelf|step) \([^)]*\) > V4 \? \((in|on)\)", r["pattern"]) for r in said)
     assert any(re.match(r"V2 [a-z ]+ > V3 (drawer|shelf|step) \(", r["pattern"]) for r in said)  # no whole said
+
+
+def _home(d: Path, scene_id: str) -> dict:
+    return json.loads((d / "homes" / f"{scene_id}.json").read_text())
+
+
+def test_whole_home_counts_and_existence_are_answered_from_the_home(small):
+    """"Do we have an extension lead anywhere?", "How many chairs do we have?": the whole home,
+    which no node names, so the pattern is the thing and its target (rule 3), and the answer
+    counts every one of its kind in the home."""
+    lex = load_lexicon()
+    whole = [r for r in rows(small, "train") if re.fullmatch(r"V[34] [^>]+ > A (count|existence)", r["pattern"])]
+    assert len(whole) > 40, len(whole)
+    assert {r["pattern"].rsplit(" ", 1)[1] for r in whole} == {"count", "existence"}
+    answers = set()
+    for r in whole:
+        node = r["pattern_json"]["steps"][0]
+        found = lex.kind_of(node["name"])
+        assert found is not None, r
+        nodes = _home(small, r["scene_id"])["nodes"]
+        same = [n for n in nodes if n["kind"] == found[1] and n["relation"] not in ("held by", "part of")
+                and all(q in n["attributes"].values() for q in node["qualifiers"])]
+        if r["pattern"].endswith("count"):
+            assert r["answer"] == str(len(same)), r
+        else:
+            assert r["answer"] == ("yes" if same else "no"), r
+        answers.add(r["answer"])
+    assert {"yes", "no"} <= answers
+
+
+def test_a_room_on_two_storeys_is_told_apart_by_its_storey(small):
+    """"the upstairs bathroom", "the bedroom downstairs": a room whose kind the home has on another
+    storey is named with its storey (V1 before V2), often as a modifier before the room word."""
+    lex = load_lexicon()
+    modifier = told = 0
+    for r in rows(small, "train"):
+        steps = r["pattern_json"]["steps"]
+        rooms = [s for s in steps if s["level"] == 2]
+        if not rooms or (lex.kind_of(rooms[0]["name"]) or ("", ""))[0] != "rooms":
+            continue
+        nodes = _home(small, r["scene_id"])["nodes"]
+        kind = lex.kind_of(rooms[0]["name"])[1]
+        by_id = {n["id"]: n for n in nodes}
+        storeys = {n["parent"] for n in nodes if n["kind"] == kind and by_id[n["parent"]]["level"] == 1}
+        if len(storeys) < 2:
+            continue
+        assert steps[0]["level"] == 1, r  # without its storey the room says nothing
+        told += 1
+        q = normalize_question(r["question"])
+        modifier += f"{steps[0]['name']} {rooms[0]['name']}" in q
+    assert told >= 8 and modifier > 0.2 * told, (told, modifier)
+
+
+def test_what_a_person_wears_is_a_node_of_its_own(small):
+    """"What colour jumper is the man by the door wearing?" -> ... > V4 man > V4 jumper > A colour:
+    the garment is the question's word, and the answer the colour of the person's clothing."""
+    lex = load_lexicon()
+    worn = [r for r in rows(small, "train") if r["family"] == "person_worn"]
+    assert len(worn) > 10, len(worn)
+    for r in worn:
+        *_, person, garment = r["pattern_json"]["steps"]
+        assert person["level"] == 4 and (lex.kind_of(person["name"]) or ("", ""))[0] == "beings", r
+        assert garment["level"] == 4 and garment["name"] in normalize_question(r["question"]), r
+        assert re.search(r"> A colou?r$", r["pattern"]) and r["answer"] in lex.values["colors"], r
+        nodes = _home(small, r["scene_id"])["nodes"]
+        assert any(n["attributes"].get("clothing", "").startswith(r["answer"] + " ") for n in nodes), r

@@ -152,6 +152,19 @@ def test_locations_and_relations():
     assert _run(doc, "V3 table (oak) > V4 cup > A color", "Is the cup on the oak table blue?").answer == "no"
 
 
+def test_what_a_person_wears_is_read_off_their_clothing():
+    """"What colour shirt is the person on the sofa wearing?": the shirt is no node of the home
+    (a held one would be): the person's clothing, "green shirt", says its colour."""
+    doc = two_tables()
+    next(n for n in doc["nodes"] if n["id"] == "p1")["attributes"]["clothing"] = "green shirt"
+    trace = _run(doc, "V3 sofa > V4 person > V4 shirt > A colour", "What colour shirt is the person wearing?")
+    assert trace.answer == "green" and trace.found and any("worn" in s.check for s in trace.steps)
+    assert _run(doc, "V4 person > V4 blouse > A color").answer == "green"  # a synonym of shirt (the lexicon's)
+    assert _run(doc, "V4 person > V4 phone > A color").answer == "black"  # held: the phone's own colour
+    for other in ("V4 person > V4 jumper > A color", "V4 person > V4 shirt > A material"):
+        assert not _run(doc, other).found, other  # not what they wear; and a colour only
+
+
 def test_an_empty_home():
     for pattern in ("V4 cup > A color", "V2 kitchen > V4 cup > A count", "V4 key > V3 ?"):
         trace = _run(home(), pattern)
