@@ -437,3 +437,11 @@ def test_household_kinds_are_placed_in_homes(lex):
 def test_household_errors_name_the_file_and_key(kind, message):
     with pytest.raises(LexiconError, match=message):
         add_household(load_lexicon(household=None), {"kinds": {"grinder": kind}})
+
+
+def test_what_clothing_says_is_worn():
+    lex = load_lexicon()
+    assert lex.worn("green sweater") == ("green", "sweater")
+    assert lex.worn("black leather jacket") == ("black", "jacket")  # the longest tail the lexicon knows
+    assert lex.worn("dark blue jeans") == ("dark blue", "pants")  # the longest colour
+    assert lex.worn("striped pajamas") is None and lex.worn("orange vest") is None  # no colour; no garment

@@ -15,11 +15,13 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
+from ecqa.datagen.homes import ORDINALS
 from ecqa.io import DataError, read_jsonl
 from ecqa.lexicon import load_lexicon
 from ecqa.pattern import Attribute, Pattern, PatternError, Query, parse
 
 MIN_PHRASINGS = 5
+PLACES = ("top", "middle", "bottom", *ORDINALS)  # a part's place among its whole's alike parts (homes.stack_place)
 
 
 @dataclass(frozen=True)
@@ -132,8 +134,7 @@ def _constructions() -> list[tuple[str, str, Callable[[Row], bool]]]:
         ("a qualifier: a side (\"the chair on the left\")", "5", lambda r: bool({"left", "right"} & set(_quals(r)))),
         ("a qualifier: an ordinal (\"the second chair\")", "5", lambda r: bool({"first", "second"} & set(_quals(r)))),
         ("a part's place among its whole's alike parts (\"the top drawer of the desk\", \"the third step\")", "5, 7",
-         lambda r: any(n.name in parts and {"top", "bottom", "middle", "first", "second", "third", "fourth"}
-                       & set(n.qualifiers) for n in r.p.steps)),
+         lambda r: any(n.name in parts and set(PLACES) & set(n.qualifiers) for n in r.p.steps)),
         ("what is in or on a part (`V3 desk > V3 drawer (top) > V4 ? (in)`)", "6, 7",
          lambda r: _query(4)(r) and len(r.p.steps) > 0 and r.p.steps[-1].name in parts),
         ("a part follows its whole (`V3 dresser > V3 knob`)", "7",
@@ -145,7 +146,7 @@ def _constructions() -> list[tuple[str, str, Callable[[Row], bool]]]:
                        for a, b in zip(r.p.steps, r.p.steps[1:]))),
         ("what a person holds, in a relative clause (\"the cup the boy is holding\")", "2",
          lambda r: bool(re.search(r" is holding\b| has\b", r.q)) and any(n.name in beings for n in r.p.steps)),
-        ("what a person wears, a thing of its own (`V4 man > V4 jumper > A colour`)", "2",
+        ("what a person wears, a thing of its own (`V4 man > V4 jacket > A colour`)", "2",
          lambda r: r.template.startswith("person_worn/")),
         ("people and pets are V4", "7", lambda r: any(n.name in beings for n in r.p.steps)),
         ("the floor one walks on is V3 `floor`", "7", lambda r: any(n.level == 3 and n.name == "floor" for n in r.p.steps)),

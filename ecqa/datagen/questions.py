@@ -249,11 +249,11 @@ class Writer:
         floor_node = self.home.ancestor_at(node, 1)
         say_room = room_node is not None and node.level > 2 and self.rng.random() < room
         # A room whose kind is also on another storey is told apart by its storey, as people do:
-        # "the upstairs bathroom", "the bedroom downstairs" (without it, no question names it).
+        # "the upstairs bathroom", "the bedroom downstairs" (without it the room is ambiguous).
         twin = say_room and any(r.kind == room_node.kind and self.home.ancestor_at(r, 1) is not floor_node
                                 for r in self.home.of_level(2))
         pre = []
-        if floor_node is not None and len(self.home.of_level(1)) > 1 and self.rng.random() < (0.85 if twin else floor):
+        if floor_node is not None and len(self.home.of_level(1)) > 1 and (twin or self.rng.random() < floor):
             pre.append(floor_node)
         if say_room:
             pre.append(room_node)
@@ -335,7 +335,7 @@ class Writer:
         # A storey said as a modifier of the next mention: "the upstairs bathroom", "the
         # basement freezer" -> V1 upstairs > V2 bathroom (PATTERNS.md rule 4's room words, for floors).
         storey = None
-        if (len(chain) >= 2 and chain[0].node.level == 1 and chain[0].word != "cellar"
+        if (len(chain) >= 2 and chain[0].node.level == 1 and chain[0].word != "cellar" and chain[1].node.level in (2, 3)
                 and not chain[1].quals and self.rng.random() < (0.6 if chain[1].node.level == 2 else 0.3)):
             storey, chain = chain[0], chain[1:]
         if (len(chain) >= 2 and chain[-2].node.level == 2 and main.node.level == 3
@@ -586,31 +586,26 @@ def attribute_family(name: str, group: str, attrs: tuple[str, ...], levels: tupl
 
 # What a person wears, asked as a thing of its own: "What colour jumper is the man by the door
 # wearing?" -> ``V3 door > V4 man > V4 jumper > A colour`` (rule 2: V4 after V4, as a thing held).
-# The garment is the noun of the person's clothing value ("black shirt"); the value's first word
-# is its colour. People say some garments their own way, kept as said (rule 4).
+# The garment is the item kind of the person's clothing value ("green sweater", Lexicon.worn),
+# said with one of its nouns; its colour is the answer.
 WORN_FRAMES = (["What {attr} {garment} {pbe} {np} wearing?", "What {attr} {gbe} the {garment} {np} {pbe} wearing?",
                 "What {attr} {gbe} the {garment} on {np}?", "What {attr} {garment} does {np} have on?",
                 "What {attr} {gbe} the {garment} {np} {has} on?", "What {attr} {gbe} {np}'s {garment}?",
                 "{Np}'s {garment} - what {attr}?"],
-               ["Tell me the {attr} of the {garment} {np} {pbe} wearing.", "Which {attr} {garment} has {np} got on?"])
-GARMENT_WORDS = {"sweater": ("sweater", "jumper", "pullover"), "pajamas": ("pajamas", "pyjamas")}  # lexicon synonyms
-PLURAL_GARMENTS = ("pajamas", "pyjamas", "jeans", "overalls", "shorts")
+               ["Tell me the {attr} of the {garment} {np} {pbe} wearing.", "Which {attr} {garment} {has} {np} got on?"])
+# Said of no man or boy (their clothing values come from shared pools)
+NOT_FOR_MEN = ("dress", "sundress", "blouse")
 
 
 def worn_family(name: str, group: str) -> Family:
     """The colour of what a person wears: ``... > V4 person > V4 garment > A color``."""
 
     def write(fam: Family, w: Writer, split_kind: str) -> Written | None:
-        colors = w.lex.values["colors"]
-        people = []
-        for n in w.home.nodes.values():
-            value = n.attributes.get("clothing", "") if w.lex.beings.get(n.kind) else ""
-            color = next((c for c in sorted(colors, key=len, reverse=True) if value.startswith(c + " ")), None)
-            if color:
-                people.append((n, color, value[len(color) + 1:]))
+        people = [(n, found) for n in w.home.nodes.values() if w.lex.beings.get(n.kind)
+                  and (found := w.lex.worn(n.attributes.get("clothing", ""))) is not None]
         if not people:
             return None
-        node, color, garment = w.rng.choice(people)
+        node, (color, kind) = w.rng.choice(people)
         ctx = w.context(node, room=0.4, floor=0.0, host=0.6)
         if ctx is None:
             return None
@@ -618,17 +613,20 @@ def worn_family(name: str, group: str) -> Family:
         main = w.mention(node, main=True)
         if chain is None or main is None or not w.single_out(chain, main, avoid=("clothing",)):
             return None  # (never "the man in the black shirt": the question would say its own answer)
+        garment = w.mention(HomeNode("worn", 4, w.lex.items[kind].nouns[0].singular, kind, node.id, "worn by", {}))
+        if garment is None or garment.noun.singular.startswith("pair of") or \
+                (node.kind in ("man", "boy") and garment.noun.singular in NOT_FOR_MEN):
+            return None
         chain.append(main)
-        word = w.rng.choice(GARMENT_WORDS.get(garment, (garment,)))
         held = split_kind == "heldout_phrasing"
         frames = WORN_FRAMES[1 if held else 0]
         i = w.rng.randrange(len(frames))
         np = w.np(chain)
         if "'s" in frames[i] and (len(chain) > 1 or main.quals):
             return None  # "the man sitting on the sofa's jumper" reads badly
-        q = _fill(frames[i], attr="color", garment=word, np=np, Np=np[0].upper() + np[1:], pbe=_be(main),
-                  gbe="are" if word in PLURAL_GARMENTS else "is", has="have" if _be(main) == "are" else "has")
-        steps = (*(m.step() for m in chain), Node(4, word, ()))
+        q = _fill(frames[i], attr="color", garment=garment.word, np=np, Np=np[0].upper() + np[1:], pbe=_be(main),
+                  gbe=_be(garment), has="have" if _be(main) == "are" else "has")
+        steps = (*(m.step() for m in chain), garment.step())
         return Written(q, Pattern(steps, Attribute("color", w.lex.perception["color"])), color,
                        f"{fam.name}/{'h' if held else 't'}{i}")
 
@@ -741,6 +739,7 @@ WHOLE_HOME = {"existence": ("anywhere", "anywhere", "in the house", "at home", "
                             "in the flat", "around the house", "somewhere in the house"),
               "count": ("in the house", "at home", "in the whole house", "in total", "altogether", "in the flat",
                         "")}
+NO_PLACE = ("in total", "altogether", "")  # not after "are": "How many chairs are altogether?"
 
 
 def _indefinite(word: str) -> str:
@@ -820,6 +819,8 @@ def count_family(name: str, group: str, level: int, anchor_levels: tuple[int, ..
             return None  # "Does the kitchen have a kettle?", "How many drawers does the desk have?"
         if anchor is None:
             ctx = w.rng.choice(WHOLE_HOME["existence" if existence else "count"])
+            if ctx in NO_PLACE and "are {ctx}" in frames[i]:
+                ctx = "in the house"
         elif anchor.level == 1:
             ctx = w.floor_phrase(chain[-1])
         else:
@@ -829,7 +830,7 @@ def count_family(name: str, group: str, level: int, anchor_levels: tuple[int, ..
         sg = (pre + " " if pre else "") + main.noun.singular
         q = _fill(frames[i], pl=pl, sg=sg, ind=_indefinite(sg) if not main.noun.plural_only else f"any {pl}",
                   ctx=ctx, ctxnp=w.np(chain) if chain else "")
-        q = re.sub(r" +([?.])", r"\1", q)  # "How many chairs do we have?": the whole home said by no word
+        q = re.sub(r" +([?.])", r"\1", re.sub(r"  +", " ", q))  # the whole home said by no word: "How many chairs do we have?"
         target = Attribute("existence" if existence else "count", w.lex.perception["existence" if existence else "count"])
         answer = ("yes" if matching else "no") if existence else str(len(matching))
         return Written(q, Pattern(tuple([*(m.step() for m in chain), main.step()]), target), answer,

@@ -146,6 +146,20 @@ class Lexicon:
         """(section, key) of the kind a surface noun (singular or plural) names."""
         return self._noun_index.get(noun)
 
+    def worn(self, clothing: str) -> tuple[str, str] | None:
+        """What a person's clothing value says they wear: its colour and the item kind of the
+        garment, the longest known tail of its words ("black leather jacket" -> ("black",
+        "jacket")); None when it starts with no colour or names no garment the lexicon knows.
+        The generator asks of it ("what colour jacket is he wearing?"), the planner reads it."""
+        color = next((c for c in sorted(self.values.get("colors", ()), key=len, reverse=True)
+                      if clothing.startswith(c + " ")), None)
+        words = clothing[len(color) + 1:].split() if color else []
+        for i in range(len(words)):
+            hit = self.kind_of(" ".join(words[i:]))
+            if hit is not None and hit[0] == "items":
+                return color, hit[1]
+        return None
+
     def level_of(self, noun: str) -> int | None:
         """The scene-graph level (1-4) of what a surface noun names, None for a noun the lexicon
         lacks. One noun names one kind (see lexicon.yaml), or a part and a big kind, both V3, so

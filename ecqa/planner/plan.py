@@ -551,21 +551,21 @@ class _Episode:
     def worn(self, person: str, step: Node) -> str | None:
         """What a person wears, as a thing seen on them ("what colour jumper is the man
         wearing?" -> ``V4 man > V4 jumper > A colour``, rule 2): the home holds no node for it,
-        but the person's clothing says it ("green sweater": a colour, then the garment, of the
-        step's name or of its kind). Returns its id, None when they wear no such thing."""
+        but the person's clothing says it (``Lexicon.worn``: "green sweater" is a green thing of
+        the jumper's kind). Returns its id, None when they wear no such thing."""
         seen = self.memory.get(person)
         if seen is None or not _is_being(seen.kind):
             return None
         self.look(person)
         value = self.attrs(person).get("clothing", "")
-        color = next((c for c in sorted(load_lexicon().values["colors"], key=len, reverse=True)
-                      if value.startswith(c + " ")), None)
-        garment = value[len(color) + 1:] if color else ""
-        kind = kind_of_name(step.name)
-        if not garment or (garment != step.name and (kind is None or kind_of_name(garment) != kind)):
+        found = load_lexicon().worn(value)
+        if found is None or found[1] != kind_of_name(step.name):
             return None
         worn = f"{person}/worn"
-        self.memory[worn] = Seen(worn, 4, garment, kind or garment, person, "worn by", {"color": color}, close=True)
+        self.memory[worn] = Seen(worn, 4, step.name, found[1], person, "worn by", {"color": found[0]}, close=True)
+        if self.qualifiers(worn, step.qualifiers)[0] != "match":
+            del self.memory[worn]
+            return None
         self.note(f"not held but worn: the {self.name_of(person)} is in a {value}")
         return worn
 
@@ -717,7 +717,7 @@ class OneStepPlanner(_Planner):
             if not cands:
                 ep.note(f"no {node.name} on the map", ok=False)
                 return not_found(node.name, []), False
-            here = self.obs.position
+            here = ep.on_map(self.obs.position)
             scope = min(cands, key=lambda c: self.map.distance(here, c.id)).id
         ep.note(f"go to the {ep.name_of(scope)}" if scope else "the pattern names no node of the map: look from here")
         ep.begin(target.to_text(), f"look once; final question: {simplified_question(pattern)!r}")

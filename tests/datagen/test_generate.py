@@ -281,6 +281,7 @@ def test_whole_home_counts_and_existence_are_answered_from_the_home(small):
     assert {r["pattern"].rsplit(" ", 1)[1] for r in whole} == {"count", "existence"}
     answers = set()
     for r in whole:
+        assert "  " not in r["question"] and not re.search(r"\b(are|of) *[?.]|are (altogether|in total)", r["question"]), r
         node = r["pattern_json"]["steps"][0]
         found = lex.kind_of(node["name"])
         assert found is not None, r
@@ -320,7 +321,8 @@ def test_a_room_on_two_storeys_is_told_apart_by_its_storey(small):
 
 def test_what_a_person_wears_is_a_node_of_its_own(small):
     """"What colour jumper is the man by the door wearing?" -> ... > V4 man > V4 jumper > A colour:
-    the garment is the question's word, and the answer the colour of the person's clothing."""
+    the garment is said in the question, of the kind the person's clothing names, and the answer
+    is that clothing's colour."""
     lex = load_lexicon()
     worn = [r for r in rows(small, "train") if r["family"] == "person_worn"]
     assert len(worn) > 10, len(worn)
@@ -328,6 +330,8 @@ def test_what_a_person_wears_is_a_node_of_its_own(small):
         *_, person, garment = r["pattern_json"]["steps"]
         assert person["level"] == 4 and (lex.kind_of(person["name"]) or ("", ""))[0] == "beings", r
         assert garment["level"] == 4 and garment["name"] in normalize_question(r["question"]), r
-        assert re.search(r"> A colou?r$", r["pattern"]) and r["answer"] in lex.values["colors"], r
-        nodes = _home(small, r["scene_id"])["nodes"]
-        assert any(n["attributes"].get("clothing", "").startswith(r["answer"] + " ") for n in nodes), r
+        assert re.search(r"> A colou?r$", r["pattern"]), r
+        who, what = lex.kind_of(person["name"])[1], lex.kind_of(garment["name"])[1]
+        wearers = [n for n in _home(small, r["scene_id"])["nodes"] if n["kind"] == who
+                   and lex.worn(n["attributes"].get("clothing", "")) == (r["answer"], what)]
+        assert wearers, r  # someone of that kind wears a garment of that kind in that colour
