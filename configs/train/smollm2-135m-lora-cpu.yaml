@@ -9,9 +9,9 @@ model:
 
 data:
   dir: data/ecqa
-  # 5,400 questions, 2026-12-18 on the AMD host, served Q8_0 (grammar and lexicon levels):
-  # human_dev 78.9%, human_test 75.0%, generated test 96.7% (3,600: 72.2 / 66.3 / 92.9%). 8,000
-  # gave +1.5 on human_dev for +54% training time (docs/dataset.md, the learning curve).
+  # 5,400 questions, 2026-12-22 on the AMD host, served Q8_0 (grammar and lexicon levels), seeds
+  # 0 / 1: human_dev 86.3 / 85.6%, human_test 80.8 / 79.8%, generated test 95.8 / 95.2%. On an
+  # older generator 8,000 gave +1.5 on human_dev for +54% training time (docs/dataset.md).
   # A parse example is about 50 tokens, a perception pair about 37.
   parse_examples: 5400    # of 24,000
   perceive_examples: 500  # perception table pairs: every attribute (80 of them) about equally often

@@ -53,7 +53,10 @@ def test_one_step_baseline_is_well_behind(results):
     seq, one = _accuracy(results["sequential"]), _accuracy(results["one-step"])
     assert one <= seq - 0.3, (seq, one)
     assert one >= 0.3, one  # ... but it does answer what one look at a known node shows
-    assert all(t.observations == 1 for _, t in results["one-step"])
+    # One look at most: none when the map already shows the named place lacks the next node
+    # (of two hatstands it went to the nearer, iron one, from the map alone: no sofa table by it).
+    looks = [t.observations for _, t in results["one-step"]]
+    assert set(looks) <= {0, 1} and looks.count(1) >= 0.95 * len(looks), sorted(set(looks))
 
 
 def test_traces_are_json_and_round_trip(results):

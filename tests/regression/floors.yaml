@@ -21,6 +21,11 @@
 # The data with parts that hold things (2026-12-18 evening, same host), seed 0: exact 43.9%
 # (human_dev 35.2, human_test 31.7, test 48.8, unseen phrasing 50.0, unseen vocab 49.4), valid
 # 96.1%, target 82.5%, step F1 68.0%, perception 96.5%: every floor held; none raised on one seed.
+# The data with storeys, the whole home and what people wear (2026-12-22, same host), seed 0:
+# exact 39.0% (human_dev 31.5, human_test 26.0, test 43.5, unseen phrasing 43.5, unseen vocab
+# 45.8), valid 94.7%, target 78.0%, step F1 64.5%, perception 99.1%: every floor held, human_test
+# the closest (floor 24%). The shipped config's full training on the same data gained 4.8 points
+# on human_dev over two seeds (README): the 106-step run reads a data change poorly.
 # Floors: about 3-4 points under the lower of the two (the run is deterministic on one host;
 # the data or the seed alone moves exact match by 7 points: run `train.seed=1` before blaming
 # a change that fails by a little).
