@@ -793,13 +793,12 @@ def count_family(name: str, group: str, level: int, anchor_levels: tuple[int, ..
             if not inside:
                 return None
             probe = w.rng.choice(inside)
-        if anchor is None:
-            ctx_nodes = []
-        else:
+        chain: list[Mention] | None = []  # the whole home: no node said
+        if anchor is not None:
             ctx_nodes = w.context(anchor, room=0.6 if anchor.level > 2 else 0.0, floor=0.1) if anchor.level > 1 else []
-        if ctx_nodes is None:
-            return None
-        chain = w.mentions([*ctx_nodes, anchor]) if anchor is not None else []
+            if ctx_nodes is None:
+                return None
+            chain = w.mentions([*ctx_nodes, anchor])
         main = w.mention(probe, main=True)
         if chain is None or main is None or main.mass:
             return None  # "how many bread"
