@@ -39,9 +39,9 @@ def test_every_gold_pattern_is_valid_and_labelled():
 
 
 def test_covers_every_family_and_the_constructions_people_use():
-    # small_relation and person_worn came after the set was frozen; their questions are labelled
-    # multi_relation and person_clothing
-    assert {r["family"] for r in ROWS} == set(FAMILIES) - {"small_relation", "person_worn"}
+    # small_relation, person_worn and tpl_text came after the set was frozen; their questions are
+    # labelled multi_relation, person_clothing and multi_step
+    assert {r["family"] for r in ROWS} == set(FAMILIES) - {"small_relation", "person_worn", "tpl_text"}
     tags = Counter(t for r in ROWS for t in r["tags"])
     for tag in ("generic_head", "relation_query", "with_qualifier", "storey_modifier", "room_modifier",
                 "quantified", "alternative", "plural", "possessive", "terse", "british", "typo", "of_name",

@@ -22,8 +22,9 @@ def test_covers_every_family_and_both_held_out_kinds():
     by_split = Counter(r["split"] for r in rows)
     assert by_split["test_unseen_phrasing"] >= 100 and by_split["test_unseen_vocab"] >= 100
     for split in ("test", "test_unseen_phrasing", "test_unseen_vocab"):
-        # every family but small_relation and person_worn, written after the set was frozen
-        assert {r["family"] for r in rows if r["split"] == split} == set(FAMILIES) - {"small_relation", "person_worn"}, split
+        # every family but small_relation, person_worn and tpl_text, written after the set was frozen
+        assert {r["family"] for r in rows if r["split"] == split} == \
+            set(FAMILIES) - {"small_relation", "person_worn", "tpl_text"}, split
     assert len({r["question"] for r in rows}) == len(rows)
 
 

@@ -26,7 +26,7 @@ questions:
   # training questions the demo samples (ecqa data coverage).
   families: {eqa_location: 1, eqa_color: 1, eqa_color_room: 1, eqa_preposition: 4, eqa_existence: 1,
              eqa_count: 1, tpl_location: 1, tpl_quantity: 1, tpl_material: 1, tpl_color: 1,
-             tpl_existence: 1, tpl_state: 1, tpl_texture: 1, multi_step: 1, multi_relation: 1.5,
+             tpl_existence: 1, tpl_state: 1, tpl_texture: 1, tpl_text: 1, multi_step: 1, multi_relation: 1.5,
              small_number: 1, small_color: 1, small_state: 1, small_location: 1, small_relation: 1,
              small_existence: 1,
              person_state: 1, person_location: 1, person_existence: 1, person_activity: 1,
@@ -39,7 +39,7 @@ questions:
                   stepladder, kettlebell, recliner, thermostat, yoga mat, exercise mat, foyer, storeroom,
                   workout room, lady, bunny]
   noise:
-    british: 0.15       # "colour", "grey": the pattern keeps the word as said
+    british: 0.25       # "colour", "grey": the pattern keeps the word as said (28% of human_dev is British)
     chat: 0.1           # "wheres", "r u", "rn"
     remark: 0.08        # an afterthought after the question ("I need it for work.")
     contraction: 0.3    # "what's", "where's"

@@ -144,8 +144,10 @@ class HomeBuilder:
         placed: list[HomeNode] = []
         for key in chosen:
             kind = lex.big[key]
+            # Alike big things side by side are common (two bedside tables, two armchairs) and
+            # people tell them apart by side ("the left bedside table"): one in three is a pair or more.
             count = 1 if kind.max <= 1 else rng.choices(range(1, kind.max + 1),
-                                                        weights=[3] + [1] * (kind.max - 1))[0]
+                                                        weights=[2] + [1] * (kind.max - 1))[0]
             for _ in range(count):
                 node = self.add(3, key, kind.nouns[0].singular, room.id, "in", kind.attributes)
                 self.fill(node)

@@ -37,7 +37,10 @@ QUALIFIER_STATES_CLAUSE = ("on", "off", "running", "lit", "unlit", "locked", "un
 CLAUSES = ("that's", "that is", "which is")  # "the book that's open"
 _FLOOR_ADVERBS = ("upstairs", "downstairs")  # said without a preposition
 HANGING_HOSTS = ("wall", "door", "whiteboard", "bulletin board", "coat rack", "towel rack", "clothes rack")
-NOT_COUNTED = ("floor", "ceiling", "wall")  # "how many floors are in the study" asks nothing
+NOT_COUNTED = ("floor", "ceiling", "wall")
+# How often a room directly holding a big thing is said as its modifier ("the kitchen counter",
+# "the bottle in the bathroom cabinet"): 18 of the 270 human_dev questions do it (6.7%).
+ROOM_MODIFIER = 0.3  # "how many floors are in the study" asks nothing
 
 
 @dataclass
@@ -135,7 +138,7 @@ class Writer:
                 m.quals.append(("position", node.attributes["position"]))
             else:
                 m.quals.append(("rank", node.attributes["rank"]))
-        elif node.level == 3 and self.rng.random() < 0.5 and self._side(chain, m):
+        elif node.level == 3 and self.rng.random() < 0.7 and self._side(chain, m):
             return True
         options = [a for a in (*QUALIFIER_BEFORE, "state", "pose", "clothing")
                    if a in node.attributes and a not in avoid and self.qualifier_ok(a, node.attributes[a])]
@@ -209,6 +212,11 @@ class Writer:
         holds = ("held by",) if being else ("on", "in")
         held = [c for c in self.home.children(m.node.id) if c.relation in holds and c.kind not in kinds
                 and c.level == 4]
+        parts = [] if being else [c for c in self.home.children(m.node.id) if c.relation == "part of"
+                                  and c.kind not in kinds and c.kind in self.lex.parts]
+        if parts and (not held or self.rng.random() < 0.5):
+            self._with_part(m, self.rng.choice(parts))
+            return
         if not held:
             return
         child = self.rng.choice(held)
@@ -216,6 +224,20 @@ class Writer:
         if noun.singular in self.heldout_nouns or noun.plural_only:
             return
         m.quals.append(("with", noun.singular))
+
+    def _with_part(self, m: Mention, part: HomeNode) -> None:
+        """A part said with its look: "the dresser with the brass knobs" -> ``V3 dresser (brass
+        knobs)``, "the cabinet with the glass door" (rule 5: the words that single it out, as said).
+        The look is one all its alike parts share, so that the plural says the truth."""
+        noun = self.kind_nouns(part)[0]
+        if noun.singular in self.heldout_nouns or noun.plural_only:
+            return
+        alike = [c for c in self.home.children(m.node.id) if c.relation == "part of" and c.kind == part.kind]
+        word = noun.plural if len(alike) > 1 else noun.singular
+        looks = [part.attributes[a] for a in ("color", "material", "shape") if a in part.attributes
+                 and all(c.attributes.get(a) == part.attributes[a] for c in alike)]
+        if looks:  # a bare part says little ("the chair with the leg")
+            m.quals.append(("with", f"{self.rng.choice(looks)} {word}"))
 
     @staticmethod
     def _before(q: tuple[str, str]) -> bool:
@@ -339,7 +361,7 @@ class Writer:
                 and not chain[1].quals and self.rng.random() < (0.6 if chain[1].node.level == 2 else 0.3)):
             storey, chain = chain[0], chain[1:]
         if (len(chain) >= 2 and chain[-2].node.level == 2 and main.node.level == 3
-                and main.node.parent == chain[-2].node.id and not main.quals and self.rng.random() < 0.2):
+                and main.node.parent == chain[-2].node.id and not main.quals and self.rng.random() < ROOM_MODIFIER):
             text = f"{det + ' ' if det else ''}{chain[-2].word} {main.word}"
             if storey is not None and len(chain) == 2:
                 text = f"{det + ' ' if det else ''}{storey.word} {chain[-2].word} {main.word}"
@@ -355,16 +377,32 @@ class Writer:
             rest = chain[:-1]
             finer = main
         clause = ""  # "the cup the boy on the sofa is holding": the holder's phrase, then the verb
-        for i, c in reversed(list(enumerate(rest))):
+        i = len(rest) - 1
+        while i >= 0:
+            c = rest[i]
             if c.node.level == 1:
                 text += " " + self.floor_phrase(c)
+                i -= 1
+                finer = c
+                continue
+            modifier = storey.word if storey is not None and i == 0 else ""
+            connector = self.connector(finer, c)
+            if finer is main and main.node.relation == "held by" and self.rng.random() < 0.5:
+                connector, clause = self.rng.choice([("", " is holding"), ("that", " is holding"),
+                                                     ("", " has")])
+            room = rest[i - 1] if i >= 1 else None
+            if (room is not None and room.node.level == 2 and not room.quals and c.node.level == 3 and c.node.parent == room.node.id
+                    and not c.quals and not c.via and not modifier and self.rng.random() < ROOM_MODIFIER):
+                # The room word as a modifier of a big thing further up the chain too: "the
+                # bottle in the bathroom cabinet", "the towels in the hall cupboard" (rule 4).
+                storey_word = storey.word + " " if storey is not None and i == 1 else ""
+                text += (" " + connector if connector else "") + f" the {storey_word}{room.word} {c.word}"
+                if storey_word:
+                    storey = None
+                i -= 2
             else:
-                modifier = storey.word if storey is not None and i == 0 else ""
-                connector = self.connector(finer, c)
-                if finer is main and main.node.relation == "held by" and self.rng.random() < 0.5:
-                    connector, clause = self.rng.choice([("", " is holding"), ("that", " is holding"),
-                                                         ("", " has")])
                 text += (" " + connector if connector else "") + " " + self.own_words(c, modifier=modifier)
+                i -= 1
             finer = c
         return text + clause
 
@@ -443,15 +481,20 @@ ATTR_PHRASES: dict[str, list[str]] = {
     "material": ["What {be} {np} made of?", "What material {be} {np} made of?", "What material is used for {np}?"],
     "texture": ["What texture does {np} have?", "How does {np} feel?", "What does {np} feel like?"],
     "state": ["What state {be} {np} in?", "What is the state of {np}?"],
-    "title": ["What is the title of {np}?", "Which title does {np} have?", "What title is on {np}?"],
+    "title": ["What is the title of {np}?", "Which title does {np} have?", "What title is on {np}?",
+              "What is {np} called?"],
     "brand": ["What brand {be} {np}?", "Which brand made {np}?", "Who makes {np}?"],
-    "label": ["What does the label of {np} say?", "What label does {np} have?"],
-    "writing": ["What is written on {np}?", "What does {np} say?", "What does the writing on {np} say?"],
-    "time shown": ["What time does {np} show?", "What time is it on {np}?", "What time is shown on {np}?"],
+    "label": ["What does the label of {np} say?", "What label does {np} have?", "What does the label on {np} say?",
+              "What does the label say on {np}?"],
+    "writing": ["What is written on {np}?", "What does {np} say?", "What does the writing on {np} say?",
+                "What does it say on {np}?"],
+    "time shown": ["What time does {np} show?", "What time is it on {np}?", "What time is shown on {np}?",
+                   "What time does {np} say?"],
     "number shown": ["What number does {np} show?", "What number is shown on {np}?"],
     "contents": ["What are the contents of {np}?", "What does {np} contain?"],
     "pattern": ["What pattern does {np} have?", "What is the pattern on {np}?"],
-    "activity": ["What is {np} doing?", "What activity is {np} doing?", "What are the activities of {np}?"],
+    "activity": ["What is {np} doing?", "What activity is {np} doing?", "What are the activities of {np}?",
+                 "What {be} {np} up to?"],
     "clothing": ["What is {np} wearing?", "What clothes is {np} wearing?", "What does {np} have on?"],
     "expression": ["What expression does {np} have?", "What is the facial expression of {np}?"],
     "size": ["How big {be} {np}?", "What size {be} {np}?"],
@@ -467,6 +510,7 @@ YESNO = {  # yes/no frames test one value: "Is the mug red?" -> A color
     "material": ["{Be} {np} made of {val}?"],
     "texture": ["Does {np} feel {val}?"],
     "expression": ["{Be} {np} {val}?"],
+    "pattern": ["{Be} {np} {val}?"],  # "Is the duvet stripy?"
 }
 YESNO_HELDOUT = {"color": ["Would you say {np} {be} {val}?"], "state": ["Check if {np} {be} {val}, please."]}
 # Yes/no the way people also ask it; each still tests the attribute (PATTERNS.md rule 6):
@@ -483,6 +527,7 @@ TERSE_YESNO = ["{np} {val}?", "{np} {val}??"]
 PLURAL_ATTR = {"color": ["What {attrs} are {np}?", "Which {attrs} are {np}?"],
                "material": ["What are {np} made of?"], "size": ["How big are {np}?"],
                "state": ["What {attrs} are {np} in?"]}
+TEXT_ATTRIBUTES = ("title", "brand", "label", "writing", "time shown", "number shown", "contents")
 PART_ORDINALS = ("top", "bottom", "first", "second", "third", "middle")
 GENERIC_ADJECTIVES = ("shiny", "small", "big", "little", "round", "long", "weird", "square", "tall")
 OWNERS = ("my", "our", "your")  # "my mug": the owner is no node (PATTERNS.md rule 4)
@@ -931,9 +976,12 @@ def build_families() -> dict[str, Family]:
                          yesno=0.5),
         attribute_family("tpl_texture", "template", ("texture", "pattern", "shape", "size"), (3, 4), room=0.5,
                          floor=0.0, host=0.5, beings=False),
+        # What a label, a note, a clock or a book says, with the short context people give:
+        # "What does the note on the fridge say?" (multi_step asks it only in chains of 3-5).
+        attribute_family("tpl_text", "template", TEXT_ATTRIBUTES, (3, 4), room=0.4, floor=0.0, host=0.7,
+                         beings=False),
         # Multi-step: chains of 3-5 nodes with qualifiers.
-        attribute_family("multi_step", "multi_step", ("title", "brand", "label", "writing", "time shown",
-                                                      "number shown", "contents", "color", "state", "material"),
+        attribute_family("multi_step", "multi_step", (*TEXT_ATTRIBUTES, "color", "state", "material"),
                          (3, 4), room=0.9, floor=0.3, host=1.0, min_chain=3, max_chain=5),
         relation_family("multi_relation", "multi_step", (4,), min_chain=3, room=1.0),
         # Small objects.
@@ -1004,7 +1052,7 @@ def respell(written: Written, spellings: dict[str, str], rng: random.Random, rat
 
 def typo(word: str, rng: random.Random) -> str:
     """An obvious misspelling: a dropped, doubled or swapped letter (never the first)."""
-    if len(word) < 5 or not word.isalpha():
+    if len(word) < 4 or not word.isalpha():
         return word
     i = rng.randrange(1, len(word) - 1)
     op = rng.choice(["drop", "double", "swap"])
@@ -1042,15 +1090,15 @@ def add_noise(q: str, rng: random.Random, noise: NoiseRates, held: bool) -> str:
             q = re.sub(pat, rep, q)
     if rng.random() < noise.typo:
         words = q.split(" ")
-        idx = [i for i, w in enumerate(words) if len(w) >= 5 and w.isalpha()]
-        if idx:
-            i = rng.choice(idx)
+        idx = [i for i, w in enumerate(words) if len(w) >= 4 and w.isalpha()]
+        # people who type one slip often type two ("is the bak door lockd")
+        for i in rng.sample(idx, min(len(idx), 2 if rng.random() < 0.3 else 1)):
             wrong = typo(words[i], rng)
             # a "typo" that spells another word ("back" for "black") is no obvious misspelling,
             # nor is one the server's speller cannot take back ("teethes": teethe? teethers?)
             if wrong.lower() not in real_words() and default_speller().word(wrong.lower()) == words[i].lower():
                 words[i] = wrong
-            q = " ".join(words)
+        q = " ".join(words)
     if rng.random() < noise.politeness:
         if rng.random() < 0.6:
             prefix = rng.choice(POLITE_PREFIX[1 if held else 0])
@@ -1072,7 +1120,7 @@ def add_noise(q: str, rng: random.Random, noise: NoiseRates, held: bool) -> str:
 
 @dataclass(frozen=True)
 class NoiseRates:
-    british: float = 0.15  # a question's words of lexicon.spellings in their British form (respell)
+    british: float = 0.25  # a question's words of lexicon.spellings in their British form (respell)
     chat: float = 0.1  # "wheres", "r u", "rn"
     remark: float = 0.08  # an afterthought after the question ("I need it for work.")
     contraction: float = 0.3

@@ -182,13 +182,13 @@ kinds:
   duct: {level: 3, like: radiator, names: [duct/ducts, air duct/air ducts, ventilation duct/ventilation ducts], sources: [common]}
   pipe: {level: 3, like: radiator, names: [pipe/pipes, water pipe/water pipes, heating pipe/heating pipes, drainpipe/drainpipes], sources: [scannet200, ade20k]}
   valve: {level: 3, like: sink, names: [stopcock/stopcocks, shut-off valve/shut-off valves, shutoff valve/shutoff valves, valve/valves, water valve/water valves], sources: [ade20k]}
+  feature_wall: {level: 3, like: wall, names: [feature wall/feature walls, accent wall/accent walls], sources: [common]}
   chandelier: {level: 3, like: light, names: [chandelier/chandeliers], sources: [lvis, ade20k]}
   pendant_light: {level: 3, like: light, names: [pendant light/pendant lights, pendant lamp/pendant lamps, hanging lamp/hanging lamps, hanging light/hanging lights], sources: [common]}
   wall_light: {level: 3, like: light, names: [wall light/wall lights, sconce/sconces, wall lamp/wall lamps, wall sconce/wall sconces], sources: [ade20k]}
   recessed_light: {level: 3, like: light, names: [recessed light/recessed lights, downlight/downlights, can light/can lights, pot light/pot lights], sources: [common]}
   spotlight: {level: 3, like: light, names: [spotlight/spotlights, spot light/spot lights, track light/track lights, rail light/rail lights], sources: [lvis, ade20k]}
   fluorescent_light: {level: 3, like: light, names: [fluorescent light/fluorescent lights, strip light/strip lights, fluorescent tube/fluorescent tubes, tube light/tube lights, fluorescent lamp/fluorescent lamps], sources: [ade20k]}
-  night_light: {level: 3, like: lamp, names: [night light/night lights, nightlight/nightlights], sources: [ade20k]}
   outdoor_light: {level: 3, like: light, names: [outdoor light/outdoor lights, floodlight/floodlights, security light/security lights, wall lantern/wall lanterns], sources: [common]}
   lamppost: {level: 3, like: plant_stand, names: [lamppost/lampposts, lamp post/lamp posts, lamp standard/lamp standards], sources: [lvis]}
   smoke_alarm: {level: 3, like: light, names: [smoke alarm/smoke alarms, smoke detector/smoke detectors, fire alarm/fire alarms, smoke sensor/smoke sensors], sources: [scannet200, lvis, ade20k]}
@@ -657,6 +657,9 @@ kinds:
   glasses_case: {level: 4, like: glasses, names: [glasses case/glasses cases, spectacle case/spectacle cases, eyeglass case/eyeglass cases], sources: [common]}
   sunglasses: {level: 4, like: glasses, names: [sunglasses, shades, pair of sunglasses/pairs of sunglasses], sources: [lvis]}
   walking_stick: {level: 4, like: umbrella, names: [walking stick/walking sticks, cane/canes], sources: [lvis, objects365]}
+  night_light: {level: 4, like: desk_lamp, names: [night light/night lights, nightlight/nightlights, plug-in light/plug-in lights], sources: [ade20k]}
+  duvet_cover: {level: 4, like: blanket, names: [duvet cover/duvet covers, quilt cover/quilt covers], sources: [common]}
+  walking_frame: {level: 4, like: umbrella, names: [walking frame/walking frames, zimmer frame/zimmer frames, walker/walkers], sources: [common]}
   crutch: {level: 4, like: umbrella, names: [crutch/crutches], sources: [lvis]}
   face_mask: {level: 4, like: medicine_bottle, names: [face mask/face masks, surgical mask/surgical masks, mask/masks], sources: [lvis, objects365]}
   dentures: {level: 4, like: toothbrush, names: [denture/dentures, false teeth], sources: [common]}
@@ -1184,6 +1187,8 @@ synonyms:
   trash_can: [bin/bins, rubbish bin/rubbish bins, dustbin/dustbins, pedal bin/pedal bins]
   water_bottle: [waterbottle/waterbottles, drinks bottle/drinks bottles]
   blanket: [duvet/duvets, comforter/comforters, quilt/quilts, bedspread/bedspreads]
+  cable: [extension lead/extension leads]
+  remote: [tv remote/tv remotes, telly remote/telly remotes]
   phone: [mobile/mobiles, telephone/telephones]
   sweater: [pullover/pullovers]
   shoe: [trainer/trainers]

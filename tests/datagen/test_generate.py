@@ -335,3 +335,76 @@ def test_what_a_person_wears_is_a_node_of_its_own(small):
         wearers = [n for n in _home(small, r["scene_id"])["nodes"] if n["kind"] == who
                    and lex.worn(n["attributes"].get("clothing", "")) == (r["answer"], what)]
         assert wearers, r  # someone of that kind wears a garment of that kind in that colour
+
+
+def test_a_room_word_modifies_a_big_thing_anywhere_in_the_chain(small):
+    """"the label on the bottle in the bathroom cabinet" -> V2 bathroom > V3 cabinet > V4 bottle:
+    the room said as a modifier of a big thing that is not the target's node too (rule 4), and
+    that big thing stands in that room in the home."""
+    lex = load_lexicon()
+    further_up = 0
+    for r in rows(small, "train"):
+        steps = r["pattern_json"]["steps"]
+        q = normalize_question(r["question"])
+        for i, (room, big) in enumerate(zip(steps, steps[1:])):
+            if room["level"] == 2 and big["level"] == 3 and i + 2 < len(steps) and \
+                    re.search(rf"\bthe (\w+ )?{room['name']} {big['name']}s?\b", q):
+                nodes = {n["id"]: n for n in _home(small, r["scene_id"])["nodes"]}
+                room_kind, big_kind = lex.kind_of(room["name"])[1], lex.kind_of(big["name"])[1]
+                assert any(n["kind"] == big_kind and nodes[n["parent"]]["kind"] == room_kind
+                           for n in nodes.values() if n["level"] == 3 and n["parent"] in nodes), r
+                further_up += 1
+    assert further_up >= 20, further_up
+
+
+def test_a_part_with_its_look_is_a_qualifier_of_the_whole(small):
+    """"the dresser with the brass knobs" -> V3 dresser (brass knobs): the part is no node of its
+    own (rule 5), its look is one the lexicon gives that part, and the whole has such parts."""
+    lex = load_lexicon()
+    part_nouns = {n: k for k, part in lex.parts.items() for noun in part.nouns for n in (noun.singular, noun.plural)}
+    found = 0
+    for r in rows(small, "train"):
+        for s in r["pattern_json"]["steps"]:
+            for qual in s["qualifiers"]:
+                words = qual.split()
+                tail = next((" ".join(words[i:]) for i in range(1, len(words)) if " ".join(words[i:]) in part_nouns), None)
+                if s["level"] != 3 or tail is None or f"with the {qual}" not in normalize_question(r["question"]):
+                    continue
+                part = part_nouns[tail]
+                american = {b: a for a, b in lex.spellings.items()}  # "grey" is said for "gray"
+                look = " ".join(american.get(w, w) for w in words[: len(words) - len(tail.split())])
+                assert any(look in vals for vals in lex.parts[part].attributes.values()), r
+                whole = lex.kind_of(s["name"])
+                assert whole and part in getattr(lex, whole[0])[whole[1]].parts, r
+                found += 1
+    assert found >= 5, found
+
+
+def test_what_a_note_or_a_label_says_is_asked_with_little_context(small):
+    """tpl_text: "What does the note on the fridge say?" -> V3 fridge > V4 note > A writing, a
+    close look (PATTERNS.md's table), answered from the home."""
+    text = [r for r in rows(small, "train") if r["family"] == "tpl_text"]
+    assert len(text) > 50, len(text)
+    attrs = {r["pattern"].rsplit("> A ", 1)[1] for r in text}
+    assert {"writing", "title", "label"} <= attrs, attrs
+    assert all(r["perception"] == "close" and len(r["pattern_json"]["steps"]) <= 4 for r in text)
+    assert any(re.search(r"\bsay\b", r["question"].lower()) for r in text)
+
+
+def test_typos_hit_short_words_and_come_in_pairs():
+    """"how mnay beds", "is the bak door lockd": four-letter words take typos too, and a typed
+    question sometimes has two; every one is a misspelling the speller takes back."""
+    import random
+
+    from ecqa.datagen.questions import NoiseRates, add_noise
+    from ecqa.words import default_speller
+
+    only_typos = NoiseRates(british=0, chat=0, remark=0, contraction=0, typo=1, politeness=0, punctuation=0,
+                            lowercase=0, uppercase=0)
+    q = "how many beds does the back room have near the blue door"
+    rng = random.Random(0)
+    outs = [add_noise(q, rng, only_typos, held=False) for _ in range(200)]
+    changed = [[(a, b) for a, b in zip(q.split(), o.split()) if a != b] for o in outs]
+    assert any(len(c) == 2 for c in changed) and any(len(c) == 1 for c in changed)
+    assert any(a == "many" for c in changed for a, _ in c)
+    assert all(default_speller().word(b) == a for c in changed for a, b in c)
