@@ -37,10 +37,10 @@ QUALIFIER_STATES_CLAUSE = ("on", "off", "running", "lit", "unlit", "locked", "un
 CLAUSES = ("that's", "that is", "which is")  # "the book that's open"
 _FLOOR_ADVERBS = ("upstairs", "downstairs")  # said without a preposition
 HANGING_HOSTS = ("wall", "door", "whiteboard", "bulletin board", "coat rack", "towel rack", "clothes rack")
-NOT_COUNTED = ("floor", "ceiling", "wall")
+NOT_COUNTED = ("floor", "ceiling", "wall")  # "how many floors are in the study" asks nothing
 # How often a room directly holding a big thing is said as its modifier ("the kitchen counter",
 # "the bottle in the bathroom cabinet"): 18 of the 270 human_dev questions do it (6.7%).
-ROOM_MODIFIER = 0.3  # "how many floors are in the study" asks nothing
+ROOM_MODIFIER = 0.3
 
 
 @dataclass
@@ -391,8 +391,9 @@ class Writer:
                 connector, clause = self.rng.choice([("", " is holding"), ("that", " is holding"),
                                                      ("", " has")])
             room = rest[i - 1] if i >= 1 else None
-            if (room is not None and room.node.level == 2 and not room.quals and c.node.level == 3 and c.node.parent == room.node.id
-                    and not c.quals and not c.via and not modifier and self.rng.random() < ROOM_MODIFIER):
+            if (room is not None and room.node.level == 2 and not room.quals and c.node.level == 3
+                    and c.node.parent == room.node.id and not c.quals and not c.via and not modifier
+                    and self.rng.random() < ROOM_MODIFIER):
                 # The room word as a modifier of a big thing further up the chain too: "the
                 # bottle in the bathroom cabinet", "the towels in the hall cupboard" (rule 4).
                 storey_word = storey.word + " " if storey is not None and i == 1 else ""
