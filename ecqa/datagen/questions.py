@@ -358,7 +358,10 @@ class Writer:
         # basement freezer" -> V1 upstairs > V2 bathroom (PATTERNS.md rule 4's room words, for floors).
         storey = None
         if (len(chain) >= 2 and chain[0].node.level == 1 and chain[0].word != "cellar" and chain[1].node.level in (2, 3)
-                and not chain[1].quals and self.rng.random() < (0.6 if chain[1].node.level == 2 else 0.3)):
+                and not chain[1].quals and self.rng.random() < (0.6 if chain[1].node.level == 2 else 0.3)
+                and self.lex.kind_of(f"{chain[0].word.split()[-1]} {chain[1].word.split()[0]}") is None):
+            # (never where the storey's last word and the noun make another name: "the main
+            # floor lamp" reads as a floor lamp)
             storey, chain = chain[0], chain[1:]
         if (len(chain) >= 2 and chain[-2].node.level == 2 and main.node.level == 3
                 and main.node.parent == chain[-2].node.id and not main.quals and self.rng.random() < ROOM_MODIFIER):

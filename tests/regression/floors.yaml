@@ -26,6 +26,10 @@
 # 45.8), valid 94.7%, target 78.0%, step F1 64.5%, perception 99.1%: every floor held, human_test
 # the closest (floor 24%). The shipped config's full training on the same data gained 4.8 points
 # on human_dev over two seeds (README): the 106-step run reads a data change poorly.
+# The data with room modifiers, text targets, sides, British spellings and more words (the same
+# day and host), seed 0: exact 41.0% (human_dev 32.6, human_test 32.7, test 44.6, unseen
+# phrasing 43.5, unseen vocab 50.0), valid 93.6%, target 80.3%, step F1 66.4%, perception 99.0%:
+# every floor held.
 # Floors: about 3-4 points under the lower of the two (the run is deterministic on one host;
 # the data or the seed alone moves exact match by 7 points: run `train.seed=1` before blaming
 # a change that fails by a little).
