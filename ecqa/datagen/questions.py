@@ -35,7 +35,10 @@ QUALIFIER_STATES_AFTER = ("open", "asleep", "awake")  # "the book open on the ta
 # read as a relation).
 QUALIFIER_STATES_CLAUSE = ("on", "off", "running", "lit", "unlit", "locked", "unlocked", "folded", "unfolded")
 CLAUSES = ("that's", "that is", "which is")  # "the book that's open"
+POSE_CLAUSES = ("who is", "who's", "that is")  # "the man who's sitting" (never "the man who sitting")
 _FLOOR_ADVERBS = ("upstairs", "downstairs")  # said without a preposition
+# Parts a home holds one node for but people name in the plural: "the table with the curved legs"
+SAID_PLURAL_PARTS = ("leg", "armrest", "wheel", "burner")
 HANGING_HOSTS = ("wall", "door", "whiteboard", "bulletin board", "coat rack", "towel rack", "clothes rack")
 NOT_COUNTED = ("floor", "ceiling", "wall")  # "how many floors are in the study" asks nothing
 # How often a room directly holding a big thing is said as its modifier ("the kitchen counter",
@@ -233,7 +236,7 @@ class Writer:
         if noun.singular in self.heldout_nouns or noun.plural_only:
             return
         alike = [c for c in self.home.children(m.node.id) if c.relation == "part of" and c.kind == part.kind]
-        word = noun.plural if len(alike) > 1 else noun.singular
+        word = noun.plural if len(alike) > 1 or part.kind in SAID_PLURAL_PARTS else noun.singular
         looks = [part.attributes[a] for a in ("color", "material", "shape") if a in part.attributes
                  and all(c.attributes.get(a) == part.attributes[a] for c in alike)]
         if looks:  # a bare part says little ("the chair with the leg")
@@ -333,7 +336,7 @@ class Writer:
             elif a == "state" and v in QUALIFIER_STATES_CLAUSE:
                 after.append(f"{self.clause(m)} {v}")
             elif a == "pose" and being and not after and self.rng.random() < 0.25:
-                after.append(f"{self.rng.choice(['who is', 'who', 'that is'])} {v}")
+                after.append(f"{self.rng.choice(POSE_CLAUSES)} {v}")
             elif a == "state" and not after and self.rng.random() < 0.2:
                 after.append(f"{self.clause(m)} {v}")
             else:
@@ -559,7 +562,7 @@ def attribute_family(name: str, group: str, attrs: tuple[str, ...], levels: tupl
         if chain is None or main is None or not w.single_out(chain, main, avoid=(attr,)):
             return None
         for m in (*chain, main):
-            w.add_with([c for c in (*chain, main) if c is not m], m, 0.06)
+            w.add_with([c for c in (*chain, main) if c is not m], m, 0.1)
         if not any(q[0] == "with" for q in main.quals):
             chain = w.locate_by(chain, main, 0.08)
         chain.append(main)
@@ -922,6 +925,10 @@ def relation_family(name: str, group: str, anchor_levels: tuple[int, ...], min_c
             rels += ["next to", "near", "left of", "right of", "behind", "in front of"]
         elif big and not big.structural:  # the homes relate furniture, not walls and ceilings
             rels += ["next to", "left of", "right of", "near", "behind", "in front of", "above", "below"]
+            if "under" not in rels:
+                # "what's under the sofa?" is asked of any furniture; the homes put things only
+                # under what holds them there, so for the rest the true answer is "nothing"
+                rels.append("under")
         if not rels:
             return None
         rel = w.rng.choices(rels, [2.0 if r in ("on", "in", "under") else 1.0 for r in rels])[0]

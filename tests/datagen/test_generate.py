@@ -408,3 +408,14 @@ def test_typos_hit_short_words_and_come_in_pairs():
     assert any(len(c) == 2 for c in changed) and any(len(c) == 1 for c in changed)
     assert any(a == "many" for c in changed for a, _ in c)
     assert all(default_speller().word(b) == a for c in changed for a, b in c)
+
+
+def test_what_is_under_any_furniture_is_asked_and_answered_from_the_home(small):
+    """"what's under the sofa?" -> V3 sofa > V3 ? (under), asked of furniture that holds nothing
+    under it too: the answer is what the home puts there, "nothing" when it puts nothing; and a
+    person's pose after "who" takes its verb ("the man who's sitting", never "who sitting")."""
+    under = [r for r in rows(small, "train") if r["pattern"].endswith("V3 ? (under)")]
+    assert len(under) >= 20, len(under)
+    assert any(r["answer"] == "nothing" for r in under) and any(r["answer"] != "nothing" for r in under)
+    assert not [r for r in rows(small, "train")
+                if re.search(r"\bwho (sitting|standing|lying|sleeping|kneeling|crawling)\b", r["question"].lower())]
