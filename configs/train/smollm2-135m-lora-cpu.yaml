@@ -10,7 +10,7 @@ model:
 data:
   dir: data/ecqa
   # 5,400 questions, 2026-12-22 on the AMD host, served Q8_0 (grammar and lexicon levels), seeds
-  # 0 / 1: human_dev 88.5 / 87.4%, human_test 84.6 / 79.8%, generated test 95.5 / 94.0%. On an
+  # 0 / 1: human_dev 88.9 / 88.1%, human_test 87.5 / 84.6%, generated test 96.4 / 96.4%. On an
   # older generator 8,000 gave +1.5 on human_dev for +54% training time (docs/dataset.md).
   # A parse example is about 50 tokens, a perception pair about 37.
   parse_examples: 5400    # of 24,000
