@@ -213,12 +213,12 @@ class Writer:
             return  # people are told apart by what they hold more often than shelves are
         kinds = {c.node.kind for c in chain} | {m.node.kind}
         holds = ("held by",) if being else ("on", "in")
-        held = [c for c in self.home.children(m.node.id) if c.relation in holds and c.kind not in kinds
-                and c.level == 4]
-        parts = [] if being else [c for c in self.home.children(m.node.id) if c.relation == "part of"
+        children = self.home.children(m.node.id)
+        held = [c for c in children if c.relation in holds and c.kind not in kinds and c.level == 4]
+        parts = [] if being else [c for c in children if c.relation == "part of"
                                   and c.kind not in kinds and c.kind in self.lex.parts]
         if parts and (not held or self.rng.random() < 0.5):
-            self._with_part(m, self.rng.choice(parts))
+            self._with_part(m, self.rng.choice(parts), parts)
             return
         if not held:
             return
@@ -228,14 +228,15 @@ class Writer:
             return
         m.quals.append(("with", noun.singular))
 
-    def _with_part(self, m: Mention, part: HomeNode) -> None:
+    def _with_part(self, m: Mention, part: HomeNode, parts: list[HomeNode]) -> None:
         """A part said with its look: "the dresser with the brass knobs" -> ``V3 dresser (brass
         knobs)``, "the cabinet with the glass door" (rule 5: the words that single it out, as said).
-        The look is one all its alike parts share, so that the plural says the truth."""
+        The look is one all its alike parts (of ``parts``, the whole's) share, so that the plural
+        says the truth."""
         noun = self.kind_nouns(part)[0]
         if noun.singular in self.heldout_nouns or noun.plural_only:
             return
-        alike = [c for c in self.home.children(m.node.id) if c.relation == "part of" and c.kind == part.kind]
+        alike = [c for c in parts if c.kind == part.kind]
         word = noun.plural if len(alike) > 1 or part.kind in SAID_PLURAL_PARTS else noun.singular
         looks = [part.attributes[a] for a in ("color", "material", "shape") if a in part.attributes
                  and all(c.attributes.get(a) == part.attributes[a] for c in alike)]
@@ -368,9 +369,9 @@ class Writer:
             storey, chain = chain[0], chain[1:]
         if (len(chain) >= 2 and chain[-2].node.level == 2 and main.node.level == 3
                 and main.node.parent == chain[-2].node.id and not main.quals and self.rng.random() < ROOM_MODIFIER):
-            text = f"{det + ' ' if det else ''}{chain[-2].word} {main.word}"
-            if storey is not None and len(chain) == 2:
-                text = f"{det + ' ' if det else ''}{storey.word} {chain[-2].word} {main.word}"
+            said_storey = storey if len(chain) == 2 else None
+            text = _room_modified(det, said_storey, chain[-2], main)
+            if said_storey is not None:
                 storey = None
             rest = chain[:-2]
             finer = chain[-2]
@@ -402,9 +403,9 @@ class Writer:
                     and self.rng.random() < ROOM_MODIFIER):
                 # The room word as a modifier of a big thing further up the chain too: "the
                 # bottle in the bathroom cabinet", "the towels in the hall cupboard" (rule 4).
-                storey_word = storey.word + " " if storey is not None and i == 1 else ""
-                text += (" " + connector if connector else "") + f" the {storey_word}{room.word} {c.word}"
-                if storey_word:
+                said_storey = storey if i == 1 else None
+                text += (" " + connector if connector else "") + " " + _room_modified("the", said_storey, room, c)
+                if said_storey is not None:
                     storey = None
                 i -= 2
             else:
@@ -455,6 +456,11 @@ class Family:
     group: str  # eqa, template, multi_step, small_object, people, floor
     write: Callable[[Family, Writer, str], Written | None]
     frames: tuple[int, int]  # how many seen / held-out phrasings the family has
+
+
+def _room_modified(det: str, storey: Mention | None, room: Mention, thing: Mention) -> str:
+    """A big thing with its room (and storey) said before it: "the upstairs bathroom cabinet"."""
+    return " ".join(w for w in (det, storey.word if storey else "", room.word, thing.word) if w)
 
 
 def _be(m: Mention) -> str:
@@ -1061,9 +1067,12 @@ def respell(written: Written, spellings: dict[str, str], rng: random.Random, rat
     return Written(question, Pattern(steps, target), written.answer, written.template)
 
 
+TYPO_MIN_LETTERS = 4  # "how mnay beds": people slip on short words too
+
+
 def typo(word: str, rng: random.Random) -> str:
     """An obvious misspelling: a dropped, doubled or swapped letter (never the first)."""
-    if len(word) < 4 or not word.isalpha():
+    if len(word) < TYPO_MIN_LETTERS or not word.isalpha():
         return word
     i = rng.randrange(1, len(word) - 1)
     op = rng.choice(["drop", "double", "swap"])
@@ -1101,7 +1110,7 @@ def add_noise(q: str, rng: random.Random, noise: NoiseRates, held: bool) -> str:
             q = re.sub(pat, rep, q)
     if rng.random() < noise.typo:
         words = q.split(" ")
-        idx = [i for i, w in enumerate(words) if len(w) >= 4 and w.isalpha()]
+        idx = [i for i, w in enumerate(words) if len(w) >= TYPO_MIN_LETTERS and w.isalpha()]
         # people who type one slip often type two ("is the bak door lockd")
         for i in rng.sample(idx, min(len(idx), 2 if rng.random() < 0.3 else 1)):
             wrong = typo(words[i], rng)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import random
 import re
 import subprocess
 import sys
@@ -12,12 +13,13 @@ import pytest
 
 from ecqa.config import ConfigError
 from ecqa.datagen.generate import PARSE_SPLITS, generate, heldout_household_nouns, load_data_config, stats
-from ecqa.datagen.questions import FAMILIES
+from ecqa.datagen.questions import FAMILIES, NoiseRates, add_noise
 from ecqa.home import HOME_FORMAT
 from ecqa.io import OutputExistsError, read_jsonl
 from ecqa.lexicon import load_lexicon
 from ecqa.pattern import from_json, parse
 from ecqa.prompts import normalize_question
+from ecqa.words import default_speller
 
 REPO = Path(__file__).resolve().parents[2]
 CONFIG = REPO / "configs" / "data" / "ecqa.yaml"
@@ -394,11 +396,6 @@ def test_what_a_note_or_a_label_says_is_asked_with_little_context(small):
 def test_typos_hit_short_words_and_come_in_pairs():
     """"how mnay beds", "is the bak door lockd": four-letter words take typos too, and a typed
     question sometimes has two; every one is a misspelling the speller takes back."""
-    import random
-
-    from ecqa.datagen.questions import NoiseRates, add_noise
-    from ecqa.words import default_speller
-
     only_typos = NoiseRates(british=0, chat=0, remark=0, contraction=0, typo=1, politeness=0, punctuation=0,
                             lowercase=0, uppercase=0)
     q = "how many beds does the back room have near the blue door"

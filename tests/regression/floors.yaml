@@ -30,6 +30,10 @@
 # day and host), seed 0: exact 41.0% (human_dev 32.6, human_test 32.7, test 44.6, unseen
 # phrasing 43.5, unseen vocab 50.0), valid 93.6%, target 80.3%, step F1 66.4%, perception 99.0%:
 # every floor held.
+# The data with "under" asked of any furniture, "with" at 0.1 and parts named in the plural (the
+# same day and host), seed 0: exact 39.4% (human_dev 33.0, human_test 30.8, test 42.3, unseen
+# phrasing 41.7, unseen vocab 47.0), valid 92.4%, target 77.1%, step F1 65.3%, perception 98.2%:
+# every floor held; test the closest (floor 39%).
 # Floors: about 3-4 points under the lower of the two (the run is deterministic on one host;
 # the data or the seed alone moves exact match by 7 points: run `train.seed=1` before blaming
 # a change that fails by a little).
