@@ -210,3 +210,76 @@ def test_fast_forward_writes_the_same_answer_in_fewer_passes(tiny_chat_gguf):
         assert saved > 0, "no question had a forced token: the test cannot tell fast forward from plain decoding"
     finally:
         gen.close()
+
+
+def _regression_questions(n: int) -> list[str]:
+    from ecqa.io import read_jsonl
+
+    return [r["question"] for r in read_jsonl("data/eval/regression.jsonl")][:n]
+
+
+@pytest.mark.llama
+def test_parallel_decoders_share_their_passes_and_write_the_same_answers(tiny_chat_gguf):
+    """Four decoders of one batched context (``parallel=4``), one per thread, write what one
+    decoder writes alone, question by question, in fewer passes than they ask for."""
+    from concurrent.futures import ThreadPoolExecutor
+    from queue import Queue
+
+    from ecqa.inference.llama import LlamaModel
+    from ecqa.prompts import perceive_messages
+
+    questions = _regression_questions(48)
+    alone = LlamaModel(tiny_chat_gguf, n_threads=1, max_tokens=24, draft=0)
+    try:
+        want = [alone.complete("parse", parse_messages(q)).text for q in questions]
+        want_perceive = alone.complete("perceive", perceive_messages("color", "sofa")).text
+    finally:
+        alone.close()
+    first = LlamaModel(tiny_chat_gguf, n_threads=1, max_tokens=24, draft=0, parallel=4)
+    try:
+        decoders = [first, *(first.fork() for _ in range(3))]
+        with pytest.raises(RuntimeError, match="no fork left"):
+            first.fork()
+        free: Queue = Queue()
+        for d in decoders:
+            free.put(d)
+
+        def answer(q: str) -> str:
+            d = free.get()
+            try:
+                return d.complete("parse", parse_messages(q)).text
+            finally:
+                free.put(d)
+
+        with ThreadPoolExecutor(4) as pool:
+            got = list(pool.map(answer, questions))
+        assert got == want
+        asked = sum(s.passes for d in decoders for s in d.slots.values())
+        assert first.shared.passes < 0.6 * asked, (first.shared.passes, asked)
+        # each decoder's sequences are its own: a perception question after the parses
+        assert decoders[2].complete("perceive", perceive_messages("color", "sofa")).text == want_perceive
+    finally:
+        for d in reversed(decoders):
+            d.close()
+
+
+@pytest.mark.llama
+def test_a_failed_batched_pass_reaches_every_decoder_and_the_next_pass_runs(tiny_chat_gguf):
+    from ecqa.inference.llama import LlamaModel
+
+    gen = LlamaModel(tiny_chat_gguf, n_threads=1, max_tokens=24, draft=0, parallel=2)
+    try:
+        want = gen.complete("parse", parse_messages(QUESTIONS[0])).text
+        real = gen.shared.ctx.decode
+
+        def broken(batch):
+            raise RuntimeError("llama_decode returned 1")
+
+        gen.shared.ctx.decode = broken
+        with pytest.raises(RuntimeError, match="llama_decode returned 1"):
+            gen.complete("parse", parse_messages(QUESTIONS[1]))
+        gen.shared.ctx.decode = real
+        assert gen.shared.active == 0 and not gen.shared.running and not gen.shared.waiting
+        assert gen.complete("parse", parse_messages(QUESTIONS[0])).text == want
+    finally:
+        gen.close()

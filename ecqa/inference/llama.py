@@ -18,20 +18,24 @@ at another level is redone from that level, ``ecqa.decoding.relevel``: served) o
 
 from __future__ import annotations
 
+import copy
 import logging
 import math
 import os
 import time
+from contextlib import nullcontext
 from pathlib import Path
 from typing import Literal
 
 from ecqa.decoding import (
     DEFAULT_DRAFT,
+    BatchedContext,
     Drafter,
     GrammarError,
     Greedy,
     GreedyGrammar,
     KVSlot,
+    SeqSlot,
     auto_draft,
     digit_tokens,
     end_of_generation,
@@ -74,19 +78,26 @@ LEVELS = ("model", "lexicon")
 
 class LlamaModel:
     """A GGUF and its decoding. The defaults are the served ones: ``grammar="question"``,
-    ``levels="lexicon"``, drafts where they pay (``draft="auto"``, at most ``draft_max``)."""
+    ``levels="lexicon"``, drafts where they pay (``draft="auto"``, at most ``draft_max``).
+    ``parallel``: how many decoders (this one and its forks, :meth:`fork`, one per thread) share
+    one batched context, their passes run together (:class:`ecqa.decoding.BatchedContext`)."""
+
+    is_fork = False
 
     def __init__(self, path: str | Path, *, n_ctx: int = 512, n_threads: int | None = None,
                  n_threads_batch: int | None = None, n_gpu_layers: int = 0, lora: str | Path | None = None,
                  grammar: Literal["none", "free", "question"] = "question",
                  levels: Literal["model", "lexicon"] = "lexicon", draft: int | Literal["auto"] = "auto",
-                 draft_max: int = DEFAULT_DRAFT, max_tokens: int = 64, fast_forward: bool = True):
+                 draft_max: int = DEFAULT_DRAFT, max_tokens: int = 64, fast_forward: bool = True, parallel: int = 1,
+                 flash_attn: bool = True):
         from llama_cpp import Llama
 
         if grammar not in GRAMMARS:
             raise ValueError(f"grammar: {grammar!r}; one of {', '.join(GRAMMARS)}")
         if levels not in LEVELS:
             raise ValueError(f"levels: {levels!r}; one of {', '.join(LEVELS)}")
+        if parallel < 1:
+            raise ValueError(f"parallel: {parallel}; at least 1")
         path = check_gguf(path)
         if lora is not None:
             check_gguf(lora, "LoRA adapter")
@@ -97,14 +108,21 @@ class LlamaModel:
         # there). More threads than free cores is far slower, not faster: llama.cpp's threads
         # spin while they wait, and on a busy 2-core machine 2 threads were 40x slower than 1.
         n_threads = n_threads or max(1, (os.cpu_count() or 2) // 2)
+        # Flash attention: on this 2-core host a one-token pass 11.5 ms against 13.2, a question
+        # 188 against 205 ms (SmolLM2 Q8_0); with parallel decoding its kernel skips the cells of
+        # the other sequences, which the plain one computes and masks (docs/serving.md)
         self.llm = Llama(model_path=str(path), n_ctx=n_ctx, n_batch=n_ctx, n_threads=n_threads,
                          n_threads_batch=n_threads_batch or n_threads, n_gpu_layers=n_gpu_layers,
-                         lora_path=str(lora) if lora else None, seed=0, verbose=False)
+                         lora_path=str(lora) if lora else None, seed=0, verbose=False, flash_attn=flash_attn)
         self.chat = self._chat_of(self.llm, path)
         self.is_stop = end_of_generation(self.llm)
         # the real words of the tokenizer, for telling a misspelling (ecqa.words)
         self.known_words = tokenizer_words(self.llm) if grammar == "question" else frozenset()
-        self.slots = {"parse": KVSlot.of(self.llm), "perceive": KVSlot.new(self.llm, n_ctx)}
+        # parallel > 1: one context whose sequences are decoded together, two (parse, perceive)
+        # for this model and for each of its forks (fork()), one fork per server thread
+        self.shared = BatchedContext(self.llm, 2 * parallel, n_ctx) if parallel > 1 else None
+        self.forks_left = parallel - 1
+        self.slots = self._new_slots(0)
         self.digits = digit_tokens(self.llm)  # levels: lexicon redoes a node from its level digit
         self.level_of = load_lexicon().level_of
         self.guidance = guidance_tokenizer(self.llm) if grammar != "none" else None
@@ -118,6 +136,26 @@ class LlamaModel:
         self.drafters = {task: Drafter(self.draft_tokens) if self.draft_tokens else None for task in self.slots}
         self.finish_reasons: list[str] = []  # generate(): "stop" or "length", one per conversation of the last call
         self.grammar_fallbacks = 0  # parses decoded under the free grammar after the question's failed
+
+    def _new_slots(self, index: int) -> dict[str, KVSlot | SeqSlot]:
+        if self.shared is None:
+            return {"parse": KVSlot.of(self.llm), "perceive": KVSlot.new(self.llm, self.n_ctx)}
+        return {"parse": self.shared.slot(2 * index), "perceive": self.shared.slot(2 * index + 1)}
+
+    def fork(self) -> LlamaModel:
+        """Another decoder on this model's weights and batched context (``parallel``), with its
+        own sequences, drafter and counters: one per thread, and each thread's passes are run
+        together with the others'. ``parallel - 1`` forks at most; a fork's ``close`` frees nothing."""
+        if self.shared is None or self.forks_left < 1:
+            raise RuntimeError(f"no fork left: this model was made with parallel={self.shared.n_seq // 2 if self.shared else 1}")
+        index = self.shared.n_seq // 2 - self.forks_left
+        self.forks_left -= 1
+        other = copy.copy(self)
+        other.slots = self._new_slots(index)
+        other.drafters = {task: Drafter(self.draft_tokens) if self.draft_tokens else None for task in other.slots}
+        other._perceive = self._perceive.copy() if self._perceive is not None else None
+        other.finish_reasons, other.grammar_fallbacks, other.forks_left, other.is_fork = [], 0, 0, True
+        return other
 
     @staticmethod
     def _chat_of(llm, path: Path) -> ChatTemplate:
@@ -188,15 +226,17 @@ class LlamaModel:
         # under its grammar a perception answer ends with its class: no pass for the end of turn
         done = self._is_class if task == "perceive" and self.grammar != "none" else None
         chooser = new_chooser()
-        try:
-            out, reason = greedy_decode(self.slots[task], tokens, chooser, self.is_stop, limit, deadline,
-                                        self.drafters[task], done, self.fast_forward)
-        finally:
-            chooser.close()
-        if task == "parse" and self.levels == "lexicon":
-            out, reason, _ = relevel(out, reason, self._text, self.digits.get, self.level_of,
-                                     redecoder(self.slots[task], tokens, new_chooser, self.is_stop, limit, deadline,
-                                               self.drafters[task], self.fast_forward))
+        # parallel: counted in only now, the grammar compiled (milliseconds the others' pass would wait)
+        with self.shared.decoding() if self.shared is not None else nullcontext():
+            try:
+                out, reason = greedy_decode(self.slots[task], tokens, chooser, self.is_stop, limit, deadline,
+                                            self.drafters[task], done, self.fast_forward)
+            finally:
+                chooser.close()
+            if task == "parse" and self.levels == "lexicon":
+                out, reason, _ = relevel(out, reason, self._text, self.digits.get, self.level_of,
+                                         redecoder(self.slots[task], tokens, new_chooser, self.is_stop, limit,
+                                                   deadline, self.drafters[task], self.fast_forward))
         return out, reason
 
     def generate(self, conversations: list[list[dict]], progress=None, task: Task = "parse") -> list[str]:
@@ -222,6 +262,10 @@ class LlamaModel:
         return self._text(out) in PERCEPTION_CLASSES
 
     def close(self) -> None:
+        if self.is_fork:
+            return
         for slot in self.slots.values():
             slot.close()
+        if self.shared is not None:
+            self.shared.close()
         self.llm.close()

@@ -24,7 +24,7 @@ from ecqa.serving.engine import (
     ModelOutputError,
     PromptTooLong,
     UpstreamError,
-    load_engine,
+    load_engines,
     parse_question,
     perceive,
 )
@@ -277,14 +277,15 @@ async def lifespan(app: FastAPI):
     engines = []
     try:
         for _ in range(s.instances):  # in a thread: loading a GGUF blocks for seconds
-            engines.append(await asyncio.to_thread(load_engine, s))
+            engines.extend(await asyncio.to_thread(load_engines, s))
     except BaseException:
         for e in engines:
             e.close()
         raise
     app.state.pool = InstancePool(engines, s.queue_size)
     app.state.ready = True
-    log.info("ecqa: %s loaded (%s, %d instance(s), %d thread(s))", s.name, s.engine, s.instances, s.threads)
+    log.info("ecqa: %s loaded (%s, %d instance(s) x %d parallel, %d thread(s))", s.name, s.engine, s.instances,
+             s.parallel, s.threads)
     if getattr(engines[0], "pass_ms", None):
         log.info("ecqa: prompt_lookup auto: %d draft token(s) per pass (ms per pass over n tokens: %s)",
                  engines[0].draft_tokens, engines[0].pass_ms)

@@ -5,7 +5,8 @@
 
 What it measures, each through the real HTTP server on loopback (a subprocess):
 - p50/p95 latency and requests/s at concurrency 1 and 8 (llama.cpp, the default settings,
-  with the draft length ``prompt_lookup: auto`` chose at load);
+  with the draft length ``prompt_lookup: auto`` chose at load), and the same with ``parallel``
+  (``--parallel``, 8): the requests in flight decoded together, one pass over all of them;
 - the peer, ``python -m llama_cpp.server``: what a user would run instead of ``ecqa serve``. The
   same GGUF, threads and context, the same chat prompts through ``/v1/chat/completions``,
   PATTERNS.md's GBNF grammar (``ecqa pattern grammar``) and greedy sampling, and for an
@@ -13,7 +14,7 @@ What it measures, each through the real HTTP server on loopback (a subprocess):
   same concurrency levels;
 - prompt lookup (speculative decoding) on with 3 drafts and off, fast forward off (the tokens the
   grammar forces chosen one per pass), the grammar's names free (not the question's words), the
-  grammar off, the perception question off, at concurrency 1;
+  grammar off, the perception question off, llama.cpp's flash-attention kernel off, at concurrency 1;
 - the transformers engine on the same model (``--hf-model``, its HF directory) and the same
   questions, at concurrency 1;
 - the floor: one forward pass (``KVSlot.eval``) over the prompt and the pattern tokens together, on a
@@ -64,6 +65,8 @@ def add_bench_serve_arguments(parser: argparse.ArgumentParser) -> argparse.Argum
     parser.add_argument("--no-peer", dest="peer", action="store_false",
                         help="leave out the peer row (python -m llama_cpp.server on the same GGUF)")
     parser.add_argument("--threads", type=int, default=1, help="n_threads and n_threads_batch of every engine")
+    parser.add_argument("--parallel", type=int, default=8,
+                        help="the batched row: requests one model decodes at once (parallel=N), at each level; 1: no such row")
     parser.add_argument("--repeats", type=int, default=2,
                         help="run everything this many times, every other time in reverse order (see above)")
     parser.add_argument("--out", default=str(DEFAULT_OUT))
@@ -331,6 +334,8 @@ def bench_serve(args: argparse.Namespace) -> dict:
         check_hf_model(Path(args.hf_model))
     if args.repeats < 1:
         raise ConfigError("--repeats must be at least 1")
+    if not 1 <= args.parallel <= 64:
+        raise ConfigError("--parallel: 1 to 64")
     try:
         levels = [int(c) for c in args.concurrency.split(",")]
     except ValueError:
@@ -345,9 +350,12 @@ def bench_serve(args: argparse.Namespace) -> dict:
               "machine": {"cpus": os.cpu_count(), "platform": platform.platform(), "load": os.getloadavg()},
               "runs": {}}
     jobs = {"llama-cpp": (model, lc, questions, levels)}
+    if args.parallel > 1:
+        jobs[f"llama-cpp parallel {args.parallel}"] = (model, [*lc, f"parallel={args.parallel}"], questions, levels)
     for name, override in (("prompt lookup on", "prompt_lookup=true"), ("no prompt lookup", "prompt_lookup=false"),
                            ("no fast forward", "fast_forward=false"), ("free names", "names=free"),
-                           ("no grammar", "grammar=false"), ("no perception", "perception=false")):
+                           ("no grammar", "grammar=false"), ("no perception", "perception=false"),
+                           ("no flash attention", "flash_attn=false")):
         jobs[f"llama-cpp {name}"] = (model, [*lc, override], questions, [1])
     if args.hf_model:
         jobs["transformers"] = (args.hf_model, [*t, "engine=transformers"], questions, [1])
@@ -390,6 +398,9 @@ def bench_serve(args: argparse.Namespace) -> dict:
             out["p50_c1_over_peer"] = div(p50("llama-cpp"), p50(PEER))
             if k is None:  # throughput is pooled over the repeats only
                 out[f"rps_c{levels[-1]}_over_peer"] = div(runs["llama-cpp"][-1]["rps"], runs[PEER][-1]["rps"])
+                if args.parallel > 1:
+                    out[f"rps_c{levels[-1]}_parallel_over_peer"] = div(
+                        runs[f"llama-cpp parallel {args.parallel}"][-1]["rps"], runs[PEER][-1]["rps"])
         if args.hf_model:
             out["transformers_p50_over_llama_cpp"] = div(p50("transformers"), p50("llama-cpp"))
         return out

@@ -60,7 +60,7 @@ class LlamaCppEngine(LlamaModel):
         super().__init__(s.model, n_ctx=s.n_ctx, n_threads=s.threads, n_threads_batch=s.threads_batch,
                          n_gpu_layers=s.n_gpu_layers, lora=s.lora, grammar=s.names if s.grammar else "none",
                          levels=s.levels, draft=draft, draft_max=s.prompt_lookup_tokens, max_tokens=s.max_tokens,
-                         fast_forward=s.fast_forward)
+                         fast_forward=s.fast_forward, parallel=s.parallel, flash_attn=s.flash_attn)
         self.name = s.name
         self.settings = s
         self.perception_cache = PerceptionCache(s.perception_cache) if s.perception_cache else None
@@ -189,6 +189,14 @@ def load_engine(settings: ServeSettings):
     return ENGINES[settings.engine](settings)
 
 
+def load_engines(settings: ServeSettings) -> list:
+    """One model copy's engines, one per worker thread: the engine, and with ``parallel`` > 1
+    (llama-cpp) its forks, which decode together in one batched context and share its
+    perception cache."""
+    engine = load_engine(settings)
+    return [engine, *(engine.fork() for _ in range(settings.parallel - 1))]
+
+
 # ---------------------------------------------------------------------------------------------
 # The two tasks
 # ---------------------------------------------------------------------------------------------
@@ -208,33 +216,37 @@ def _check_deadline(gen: Generation) -> Generation:
 class PerceptionCache:
     """The model's perception answers by (attribute, object), least recently used out first.
 
-    Decoding is greedy and deterministic, so a cached answer is the answer the model would give;
+    Decoding is greedy and deterministic, so a cached answer is the answer the model would give
+    (up to the float rounding of batched passes, ``parallel``);
     a robot asks about the same few dozen attributes all day, and the second prompt costs as
     much as the parse (and evicts the parse instruction from the KV cache)."""
 
     def __init__(self, size: int):
+        import threading
         from collections import OrderedDict
 
         self.size, self.items, self.hits, self.misses = size, OrderedDict(), 0, 0
+        self.lock = threading.Lock()  # the forks of a parallel engine share one cache
 
     def get(self, key: tuple[str, str | None]) -> str | None:
-        value = self.items.get(key)
-        if value is None:
-            self.misses += 1
-            return None
-        self.hits += 1
-        self.items.move_to_end(key)
-        return value
+        with self.lock:
+            value = self.items.get(key)
+            if value is None:
+                self.misses += 1
+                return None
+            self.hits += 1
+            self.items.move_to_end(key)
+            return value
 
     def put(self, key: tuple[str, str | None], value: str) -> None:
-        self.items[key] = value
-        self.items.move_to_end(key)
-        while len(self.items) > self.size:
-            self.items.popitem(last=False)
+        with self.lock:
+            self.items[key] = value
+            self.items.move_to_end(key)
+            while len(self.items) > self.size:
+                self.items.popitem(last=False)
 
 
 def perceive(engine, attribute: str, obj: str | None, deadline: float) -> tuple[str, Generation]:
-    # one cache per engine instance: each runs on its own worker thread, so no lock is needed
     cache: PerceptionCache | None = getattr(engine, "perception_cache", None)
     if cache is not None and (hit := cache.get((attribute, obj))) is not None:
         return hit, Generation(hit, "stop")

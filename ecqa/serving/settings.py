@@ -50,6 +50,7 @@ class ServeSettings:
     # and lost on an AVX2 one (docs/serving.md), so "auto" times passes at load and decides
     prompt_lookup: bool | Literal["auto"] = "auto"
     prompt_lookup_tokens: int = DEFAULT_DRAFT  # draft tokens per pass (auto: at most, and at most 3)
+    flash_attn: bool = True          # llama.cpp's flash-attention kernel: 8% faster per question here, more with parallel
     n_gpu_layers: int = 0            # layers offloaded to the GPU (a CUDA build, e.g. on a Jetson): -1 for all
     # -- generation ---------------------------------------------------------------------------
     max_tokens: int = 64             # the longest gold pattern is ~45 tokens; a cut-off pattern is an error, never returned
@@ -57,6 +58,9 @@ class ServeSettings:
     perception_cache: int = 4096     # answers kept per instance by (attribute, object); 0: ask every time
     # -- concurrency and limits ---------------------------------------------------------------
     instances: int = 1               # model copies, each with its own thread; more only helps with free cores
+    # llama-cpp: requests one model copy decodes at once, their passes batched (one pass over the
+    # next token of each). On 2 cores a pass over 8 sequences cost ~2.3x a pass over one (docs/serving.md)
+    parallel: int = 1
     queue_size: int = 8              # requests that may wait for a free instance; beyond: 503 with Retry-After
     deadline_s: float = 10.0         # per request (a batch: per question), queue wait included; then 504
     retry_after_s: int = 1           # the Retry-After of a 503
@@ -75,7 +79,7 @@ class ServeSettings:
     def validate(self) -> None:
         if not self.model:
             raise ValueError("model: required (a GGUF file, a HF model directory, or the remote model's name)")
-        for name in ("instances", "queue_size", "max_tokens", "n_ctx", "max_question_chars", "max_batch",
+        for name in ("instances", "parallel", "queue_size", "max_tokens", "n_ctx", "max_question_chars", "max_batch",
                      "max_body_bytes", "prompt_lookup_tokens"):
             if getattr(self, name) < 1:
                 raise ValueError(f"{name}: must be at least 1")
@@ -86,6 +90,11 @@ class ServeSettings:
             raise ValueError("deadline_s must be positive and shutdown_timeout_s not negative")
         if self.engine == "openai" and not self.base_url:
             raise ValueError("engine openai: base_url is required (the OpenAI-compatible server)")
+        if self.parallel > 1 and self.engine != "llama-cpp":
+            raise ValueError(f"parallel: batched decoding is the llama-cpp engine's, not {self.engine}'s "
+                             "(instances gives the others more model copies)")
+        if self.parallel > 64:
+            raise ValueError("parallel: at most 64")
         if self.lora is not None and self.engine != "llama-cpp":
             raise ValueError(f"lora: a GGUF adapter for the llama-cpp engine, not {self.engine} "
                              "(serve the merged model, or the adapter through the remote server)")

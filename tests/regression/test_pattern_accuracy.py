@@ -137,6 +137,51 @@ def test_fast_forward_writes_what_one_choice_per_token_writes(merged_gguf):
 
 @pytest.mark.slow
 @pytest.mark.llama
+def test_parallel_decoding_writes_what_one_request_at_a_time_writes(merged_gguf):
+    """Eight decoders of one batched context (``parallel: 8``), one per thread, answer every
+    third regression question (224) as one decoder alone does, on a trained model. Not always
+    byte for byte, for the reason fast forward is not (a pass over several sequences runs other
+    kernels): at most 3%, as there."""
+    from concurrent.futures import ThreadPoolExecutor
+    from queue import Queue
+
+    from ecqa.inference.llama import LlamaModel
+    from ecqa.prompts import parse_messages
+
+    conversations = [parse_messages(r["question"]) for r in load_rows(REGRESSION)[0][::3]]
+    alone = LlamaModel(merged_gguf, n_threads=1, draft=0)
+    try:
+        want = alone.generate(conversations)
+    finally:
+        alone.close()
+    first = LlamaModel(merged_gguf, n_threads=1, draft=0, parallel=8)
+    free: Queue = Queue()
+    decoders = [first, *(first.fork() for _ in range(7))]
+    for d in decoders:
+        free.put(d)
+
+    def answer(messages):
+        d = free.get()
+        try:
+            return d.complete("parse", messages).text
+        finally:
+            free.put(d)
+
+    try:
+        with ThreadPoolExecutor(8) as pool:
+            got = list(pool.map(answer, conversations))
+        asked = sum(d.slots["parse"].passes for d in decoders)
+        ran = first.shared.passes
+    finally:
+        for d in reversed(decoders):
+            d.close()
+    differ = [(c[-1]["content"], a, b) for c, a, b in zip(conversations, got, want) if a != b]
+    assert len(differ) <= 6, differ
+    assert ran < 0.5 * asked, (ran, asked)  # the passes were shared: about eight decoders to a pass
+
+
+@pytest.mark.slow
+@pytest.mark.llama
 def test_the_trained_model_as_gguf_writes_the_same_patterns_and_stops(results, short_run, merged_gguf, tmp_path):
     """The trained model exported to GGUF (merged, and as base + LoRA adapter GGUF) answers as the
     HF model does under llama.cpp, and every answer ends at the end-of-turn token."""

@@ -31,11 +31,12 @@ def test_bench_serve_measures_every_run_and_writes_json(tiny_chat_gguf, tmp_path
                             ["Where are my keys?", "Is the door open?", "Where is the cup?"]))
     args = add_bench_serve_arguments(argparse.ArgumentParser()).parse_args(
         ["--model", str(tiny_chat_gguf), "--config", "configs/serve/tiny.yaml", "--data", str(data),
-         "--requests", "4", "--concurrency", "1,2", "--repeats", "2", "--out", str(out)])
+         "--requests", "4", "--concurrency", "1,2", "--repeats", "2", "--parallel", "2", "--out", str(out)])
     result = bench_serve(args)
     assert json.loads(out.read_text()) == json.loads(json.dumps(result))
     runs = result["runs"]
     assert [r["concurrency"] for r in runs["llama-cpp"]] == [1, 2]
+    assert [r["concurrency"] for r in runs["llama-cpp parallel 2"]] == [1, 2]  # the batched row, at each level
     assert {"llama-cpp prompt lookup on", "llama-cpp no prompt lookup", "llama-cpp no grammar",
             "llama-cpp no fast forward"} <= set(runs)
     # the peer: llama.cpp's own server on the same file, at the same levels (its answers are the
@@ -59,5 +60,6 @@ def test_bench_serve_measures_every_run_and_writes_json(tiny_chat_gguf, tmp_path
     assert ff["questions"] == 4 and 0 < ff["forced_share"] < 1 and ff["same_patterns"] == 4
     assert 0 < ff["passes_per_answer"] <= ff["passes_per_answer_without"]
     assert set(ff["pass_ms"]) == {1, 2, 3, 4}
-    assert {"p50_c1_over_peer", "rps_c2_over_peer", "p50_c1_over_no_fast_forward"} <= set(result["ratios"])
+    assert {"p50_c1_over_peer", "rps_c2_over_peer", "rps_c2_parallel_over_peer",
+            "p50_c1_over_no_fast_forward"} <= set(result["ratios"])
     assert "prompt lookup on" in format_table(result)

@@ -208,3 +208,19 @@ def test_a_file_that_is_not_a_gguf_and_a_port_in_use_are_one_error_line(tmp_path
     out = held.output().strip().splitlines()
     assert len(out) == 1 and out[0].startswith(f"error: cannot listen on 127.0.0.1:{server.port}"), out
     held.terminate()
+
+
+@pytest.mark.slow
+def test_parallel_decoding_answers_concurrent_requests_as_one_at_a_time(server, tiny_chat_gguf):
+    """``parallel=4``: the requests in flight are decoded together, one pass over all of them,
+    and each gets the answer the one-at-a-time server (the module's) gives it."""
+    questions = [f"Where is the {x}?" for x in ("cup", "red book", "laptop", "remote", "mug", "towel")] + \
+        ["What color is the sofa in the living room?", "Is the door open?", "How many chairs are in the kitchen?"]
+    with Server(tiny_chat_gguf, "max_tokens=24", "parallel=4") as s:
+        with ThreadPoolExecutor(8) as pool:
+            got = list(pool.map(lambda q: _post(s.url, "/v1/parse", {"question": q}), questions * 2))
+        assert all(r.status_code == 200 for r in got), [r.text for r in got if r.status_code != 200]
+        want = {q: _post(server.url, "/v1/parse", {"question": q}).json() for q in questions}
+        for q, r in zip(questions * 2, got):
+            assert (r.json()["pattern"], r.json()["perception"]) == (want[q]["pattern"], want[q]["perception"]), q
+        assert "ecqa_instances 4" in httpx.get(s.url + "/metrics").text  # one model, four decoders

@@ -29,6 +29,9 @@ def test_precedence(tmp_path):
     ({}, ["instances=0"], "instances"),
     ({}, ["engine=openai"], "base_url"),
     ({}, ["engine=transformers", "lora=a.gguf"], "lora"),
+    ({}, ["parallel=0"], "parallel"),
+    ({}, ["parallel=65"], "parallel"),
+    ({}, ["engine=transformers", "parallel=4"], "parallel"),
 ])
 def test_errors_name_the_key(tmp_path, environ, overrides, message):
     with pytest.raises(ConfigError, match=message):
