@@ -467,7 +467,11 @@ class SeqSlot:
         if not 0 < n_logits <= len(tokens) <= self.n_batch or len(self.tokens) + len(tokens) > self.n_ctx:
             raise ValueError(f"cannot evaluate {len(tokens)} tokens ({n_logits} with logits) after {len(self.tokens)}: "
                              f"the batch holds {self.n_batch}, the context {self.n_ctx}")
-        rows = self.shared.eval(self.seq, len(self.tokens), tokens, n_logits)
+        try:
+            rows = self.shared.eval(self.seq, len(self.tokens), tokens, n_logits)
+        except BaseException:
+            self.shared.remove(self.seq, len(self.tokens))  # whatever a failed pass left of these tokens
+            raise
         self.passes += 1
         self.tokens.extend(tokens)
         return rows

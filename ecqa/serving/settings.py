@@ -58,8 +58,9 @@ class ServeSettings:
     perception_cache: int = 4096     # answers kept per instance by (attribute, object); 0: ask every time
     # -- concurrency and limits ---------------------------------------------------------------
     instances: int = 1               # model copies, each with its own thread; more only helps with free cores
-    # llama-cpp: requests one model copy decodes at once, their passes batched (one pass over the
-    # next token of each). On 2 cores a pass over 8 sequences cost ~2.3x a pass over one (docs/serving.md)
+    # llama-cpp: requests one model copy decodes at once, one pass over the next token of each. Here
+    # a pass over 8 of them cost 4.3x a pass over one; 1 (one at a time) is a little faster for a
+    # lone client, 8 gave 1.26x the throughput at concurrency 8 (docs/serving.md)
     parallel: int = 1
     queue_size: int = 8              # requests that may wait for a free instance; beyond: 503 with Retry-After
     deadline_s: float = 10.0         # per request (a batch: per question), queue wait included; then 504
