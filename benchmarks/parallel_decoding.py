@@ -37,10 +37,8 @@ def run(model: str, data: list[str], parallel: int, threads: int, flash_attn: bo
     finally:
         alone.close()
     first = LlamaModel(model, n_threads=threads, draft=0, flash_attn=flash_attn, parallel=parallel)
-    decoders = [first, *(first.fork() for _ in range(parallel - 1))]
+    decoders = [first]
     free: Queue = Queue()
-    for d in decoders:
-        free.put(d)
 
     def answer(messages):
         d = free.get()
@@ -50,6 +48,9 @@ def run(model: str, data: list[str], parallel: int, threads: int, flash_attn: bo
             free.put(d)
 
     try:
+        decoders += [first.fork() for _ in range(parallel - 1)]
+        for d in decoders:
+            free.put(d)
         for _ in range(parallel):
             answer(conversations[0])
         t = time.perf_counter()

@@ -370,12 +370,19 @@ class BatchedContext:
     def eval(self, seq: int, pos: int, tokens: list[int], n_logits: int) -> list[np.ndarray]:
         """The logits after the last ``n_logits`` of ``tokens``, appended to sequence ``seq`` at
         ``pos``, from the next pass over all the decoders."""
+        if not 0 < n_logits <= len(tokens) <= self.n_ctx:
+            raise ValueError(f"cannot evaluate {len(tokens)} tokens ({n_logits} with logits): a pass holds {self.n_ctx}")
         ask = _Ask(seq, pos, tokens, n_logits)
         with self.cond:
             self.waiting.append(ask)
             while ask.rows is None and ask.error is None:
                 if self.running or len(self.waiting) < self.active:
-                    self.cond.wait()
+                    try:
+                        self.cond.wait()
+                    except BaseException:  # interrupted: an ask left behind would be decoded later, unasked
+                        if ask in self.waiting:
+                            self.waiting.remove(ask)
+                        raise
                     continue
                 asks, self.waiting, self.running = self.waiting, [], True
                 self.cond.release()  # the pass runs unlocked, so others can ask for the next one meanwhile

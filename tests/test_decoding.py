@@ -236,8 +236,9 @@ def test_parallel_decoders_share_their_passes_and_write_the_same_answers(tiny_ch
     finally:
         alone.close()
     first = LlamaModel(tiny_chat_gguf, n_threads=1, max_tokens=24, draft=0, parallel=4)
+    decoders = [first]
     try:
-        decoders = [first, *(first.fork() for _ in range(3))]
+        decoders += [first.fork() for _ in range(3)]
         with pytest.raises(RuntimeError, match="no fork left"):
             first.fork()
         free: Queue = Queue()
@@ -265,9 +266,12 @@ def test_parallel_decoders_share_their_passes_and_write_the_same_answers(tiny_ch
 
 @pytest.mark.llama
 def test_a_failed_batched_pass_reaches_every_decoder_and_the_next_pass_runs(tiny_chat_gguf):
+    from concurrent.futures import ThreadPoolExecutor
+
     from ecqa.inference.llama import LlamaModel
 
     gen = LlamaModel(tiny_chat_gguf, n_threads=1, max_tokens=24, draft=0, parallel=2)
+    other = gen.fork()
     try:
         want = gen.complete("parse", parse_messages(QUESTIONS[0])).text
         real = gen.shared.ctx.decode
@@ -276,10 +280,18 @@ def test_a_failed_batched_pass_reaches_every_decoder_and_the_next_pass_runs(tiny
             raise RuntimeError("llama_decode returned 1")
 
         gen.shared.ctx.decode = broken
-        with pytest.raises(RuntimeError, match="llama_decode returned 1"):
-            gen.complete("parse", parse_messages(QUESTIONS[1]))
+        with ThreadPoolExecutor(2) as pool:  # both decoders, each with its own error
+            futures = [pool.submit(d.complete, "parse", parse_messages(q)) for d, q in ((gen, QUESTIONS[1]),
+                                                                                      (other, QUESTIONS[2]))]
+            for f in futures:
+                with pytest.raises(RuntimeError, match="llama_decode returned 1"):
+                    f.result(timeout=60)
         gen.shared.ctx.decode = real
         assert gen.shared.active == 0 and not gen.shared.running and not gen.shared.waiting
         assert gen.complete("parse", parse_messages(QUESTIONS[0])).text == want
+        assert other.complete("parse", parse_messages(QUESTIONS[0])).text == want
+        with pytest.raises(ValueError, match="a pass holds"):
+            gen.shared.eval(0, 0, [1] * (gen.shared.n_ctx + 1), 1)
     finally:
+        other.close()
         gen.close()

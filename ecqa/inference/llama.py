@@ -132,6 +132,10 @@ class LlamaModel:
         if grammar != "none":
             self.parse_grammar("What color is the vase?")  # loads the lexicon now, not in a request
         self.pass_ms: dict[int, float] = {}  # draft "auto": what a pass over n tokens took here
+        if parallel > 1 and draft == "auto":
+            # auto times one sequence's passes; batched, every draft token is paid once per
+            # sequence of the pass, so drafts pay less there than the timing says: none
+            draft = 0
         self.draft_tokens = self._draft_tokens(draft, draft_max, warm)
         self.drafters = {task: Drafter(self.draft_tokens) if self.draft_tokens else None for task in self.slots}
         self.finish_reasons: list[str] = []  # generate(): "stop" or "length", one per conversation of the last call

@@ -4,9 +4,9 @@ and the two tasks built on it (:func:`parse_question`, :func:`perceive`).
 - ``llama-cpp``: llama-cpp-python over a GGUF, greedy, constrained by PATTERNS.md's grammar
   over the question's own words (``names: question``, ``ecqa.decoding.parse_regex``, run by
   llguidance).
-  One ``Llama`` per instance; consecutive prompts share the fixed instruction prefix, which
-  llama-cpp-python keeps in the KV cache (it evaluates only the tokens after the longest
-  common prefix of the previous prompt).
+  One ``Llama`` per instance (model copy), with ``parallel`` engines on it that decode together;
+  consecutive prompts of a task share the fixed instruction prefix, which stays in the KV cache
+  (only the tokens after the longest common prefix of the previous prompt are evaluated).
 - ``transformers``: ``ecqa.inference.hf.HFGenerator``'s greedy generation, unconstrained; the text
   is then checked with ``ecqa.pattern.parse`` like every engine's. No grammar: a model that
   writes an invalid pattern gets a 422, never a 200.
@@ -194,7 +194,11 @@ def load_engines(settings: ServeSettings) -> list:
     (llama-cpp) its forks, which decode together in one batched context and share its
     perception cache."""
     engine = load_engine(settings)
-    return [engine, *(engine.fork() for _ in range(settings.parallel - 1))]
+    try:
+        return [engine, *(engine.fork() for _ in range(settings.parallel - 1))]
+    except BaseException:
+        engine.close()
+        raise
 
 
 # ---------------------------------------------------------------------------------------------

@@ -24,7 +24,7 @@ class Metrics:
                               ["code"], registry=r)
         self.queue_depth = Gauge("ecqa_queue_depth", "Requests waiting for a model instance.", registry=r)
         self.in_flight = Gauge("ecqa_in_flight", "Requests a model instance is working on.", registry=r)
-        self.instances = Gauge("ecqa_instances", "Model instances loaded.", registry=r)
+        self.instances = Gauge("ecqa_instances", "Engines loaded: model copies (instances) x parallel decoders of each.", registry=r)
         self.ready = Gauge("ecqa_ready", "1 when the model is loaded and the server takes requests.", registry=r)
         self.grammar_fallbacks = Gauge("ecqa_grammar_fallbacks", "Parses decoded under the pattern grammar alone "
                                        "after the question's grammar failed (llguidance's work bound).", registry=r)

@@ -55,7 +55,7 @@ class ServeSettings:
     # -- generation ---------------------------------------------------------------------------
     max_tokens: int = 64             # the longest gold pattern is ~45 tokens; a cut-off pattern is an error, never returned
     perception: bool = True          # ask the perception question for an attribute target
-    perception_cache: int = 4096     # answers kept per instance by (attribute, object); 0: ask every time
+    perception_cache: int = 4096     # answers kept per model copy by (attribute, object); 0: ask every time
     # -- concurrency and limits ---------------------------------------------------------------
     instances: int = 1               # model copies, each with its own thread; more only helps with free cores
     # llama-cpp: requests one model copy decodes at once, one pass over the next token of each. Here

@@ -156,9 +156,7 @@ def test_parallel_decoding_writes_what_one_request_at_a_time_writes(merged_gguf)
         alone.close()
     first = LlamaModel(merged_gguf, n_threads=1, draft=0, parallel=8)
     free: Queue = Queue()
-    decoders = [first, *(first.fork() for _ in range(7))]
-    for d in decoders:
-        free.put(d)
+    decoders = [first]
 
     def answer(messages):
         d = free.get()
@@ -168,6 +166,9 @@ def test_parallel_decoding_writes_what_one_request_at_a_time_writes(merged_gguf)
             free.put(d)
 
     try:
+        decoders += [first.fork() for _ in range(7)]
+        for d in decoders:
+            free.put(d)
         with ThreadPoolExecutor(8) as pool:
             got = list(pool.map(answer, conversations))
         asked = sum(d.slots["parse"].passes for d in decoders)
