@@ -16,11 +16,9 @@ import json
 import os
 import platform
 import time
-from concurrent.futures import ThreadPoolExecutor
-from queue import Queue
 
 from ecqa.eval import DEFAULT_DATA
-from ecqa.inference.llama import LlamaModel, check_gguf
+from ecqa.inference.llama import LlamaModel, check_gguf, complete_all
 from ecqa.io import atomic_write_text, read_jsonl
 from ecqa.prompts import parse_messages
 
@@ -38,24 +36,11 @@ def run(model: str, data: list[str], parallel: int, threads: int, flash_attn: bo
         alone.close()
     first = LlamaModel(model, n_threads=threads, draft=0, flash_attn=flash_attn, parallel=parallel)
     decoders = [first]
-    free: Queue = Queue()
-
-    def answer(messages):
-        d = free.get()
-        try:
-            return d.complete("parse", messages).text
-        finally:
-            free.put(d)
-
     try:
         decoders += [first.fork() for _ in range(parallel - 1)]
-        for d in decoders:
-            free.put(d)
-        for _ in range(parallel):
-            answer(conversations[0])
+        complete_all(decoders, conversations[:1] * parallel)  # warm: each decoder's prefix in the cache
         t = time.perf_counter()
-        with ThreadPoolExecutor(parallel) as pool:
-            got = list(pool.map(answer, conversations))
+        got = complete_all(decoders, conversations)
         parallel_s = time.perf_counter() - t
         asked = sum(d.slots["parse"].passes for d in decoders)
         ran = first.shared.passes

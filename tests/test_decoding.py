@@ -222,10 +222,7 @@ def _regression_questions(n: int) -> list[str]:
 def test_parallel_decoders_share_their_passes_and_write_the_same_answers(tiny_chat_gguf):
     """Four decoders of one batched context (``parallel=4``), one per thread, write what one
     decoder writes alone, question by question, in fewer passes than they ask for."""
-    from concurrent.futures import ThreadPoolExecutor
-    from queue import Queue
-
-    from ecqa.inference.llama import LlamaModel
+    from ecqa.inference.llama import LlamaModel, complete_all
     from ecqa.prompts import perceive_messages
 
     questions = _regression_questions(48)
@@ -241,19 +238,7 @@ def test_parallel_decoders_share_their_passes_and_write_the_same_answers(tiny_ch
         decoders += [first.fork() for _ in range(3)]
         with pytest.raises(RuntimeError, match="no fork left"):
             first.fork()
-        free: Queue = Queue()
-        for d in decoders:
-            free.put(d)
-
-        def answer(q: str) -> str:
-            d = free.get()
-            try:
-                return d.complete("parse", parse_messages(q)).text
-            finally:
-                free.put(d)
-
-        with ThreadPoolExecutor(4) as pool:
-            got = list(pool.map(answer, questions))
+        got = complete_all(decoders, [parse_messages(q) for q in questions])
         assert got == want
         asked = sum(s.passes for d in decoders for s in d.slots.values())
         assert first.shared.passes < 0.6 * asked, (first.shared.passes, asked)

@@ -60,6 +60,27 @@ CONTEXT_MARGIN = 8  # tokens the answer needs at least after the prompt
 log = logging.getLogger("ecqa.inference")
 
 
+def complete_all(decoders: list[LlamaModel], conversations: list[list[dict]], task: Task = "parse") -> list[str]:
+    """The answers to ``conversations``, as many at a time as there are ``decoders`` (a
+    ``parallel`` model and its forks), each decoder on its own thread."""
+    from concurrent.futures import ThreadPoolExecutor
+    from queue import Queue
+
+    free: Queue = Queue()
+    for d in decoders:
+        free.put(d)
+
+    def answer(messages: list[dict]) -> str:
+        d = free.get()
+        try:
+            return d.complete(task, messages).text
+        finally:
+            free.put(d)
+
+    with ThreadPoolExecutor(len(decoders)) as pool:
+        return list(pool.map(answer, conversations))
+
+
 def check_gguf(path: str | Path, what: str = "model", fix: str = "`ecqa export` writes one") -> Path:
     """``path`` if it is a GGUF file; else a FileNotFoundError that says what it is instead, and
     ``fix`` (llama.cpp's own error for a file it cannot read is a bare "Failed to load model")."""

@@ -142,10 +142,7 @@ def test_parallel_decoding_writes_what_one_request_at_a_time_writes(merged_gguf)
     third regression question (224) as one decoder alone does, on a trained model. Not always
     byte for byte, for the reason fast forward is not (a pass over several sequences runs other
     kernels): at most 3%, as there."""
-    from concurrent.futures import ThreadPoolExecutor
-    from queue import Queue
-
-    from ecqa.inference.llama import LlamaModel
+    from ecqa.inference.llama import LlamaModel, complete_all
     from ecqa.prompts import parse_messages
 
     conversations = [parse_messages(r["question"]) for r in load_rows(REGRESSION)[0][::3]]
@@ -155,22 +152,10 @@ def test_parallel_decoding_writes_what_one_request_at_a_time_writes(merged_gguf)
     finally:
         alone.close()
     first = LlamaModel(merged_gguf, n_threads=1, draft=0, parallel=8)
-    free: Queue = Queue()
     decoders = [first]
-
-    def answer(messages):
-        d = free.get()
-        try:
-            return d.complete("parse", messages).text
-        finally:
-            free.put(d)
-
     try:
         decoders += [first.fork() for _ in range(7)]
-        for d in decoders:
-            free.put(d)
-        with ThreadPoolExecutor(8) as pool:
-            got = list(pool.map(answer, conversations))
+        got = complete_all(decoders, conversations)
         asked = sum(d.slots["parse"].passes for d in decoders)
         ran = first.shared.passes
     finally:
