@@ -20,7 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ecqa.pattern import SEPARATOR, Node, PatternError, gbnf, parse, regex, rule_violation
+from ecqa.pattern import SEPARATOR, Node, PatternError, Query, gbnf, parse, regex, rule_violation
 from ecqa.prompts import PERCEPTION_CLASSES
 from ecqa.words import question_words, said_relations, whole_words
 
@@ -564,32 +564,82 @@ def misplaced_level(text: str, level_of) -> tuple[int, int] | None:
     return None
 
 
+def question_places(question: str, places_in) -> dict[str, int]:
+    """The storeys and rooms a question names (``places_in(text)``: singular -> level, the
+    lexicon's :meth:`~ecqa.lexicon.Lexicon.places_in`), up to its first question mark: what
+    follows one is an afterthought ("are the children in the basement? I told them it isn't a
+    playroom"), which names no node of the pattern."""
+    return places_in(question.split("?", 1)[0])
+
+
+def unnamed_place(text: str, places: dict[str, int]) -> tuple[int, int, str] | None:
+    """The first storey or room of ``places`` (:func:`question_places`) that the pattern
+    ``text`` leaves out: (the index in ``text`` of the level digit where its node goes, its
+    level, 1 or 2, its name: the first of that level the question names). A place counts as named when the pattern has a step at its level (a node,
+    or the query ``V1 ?`` of "upstairs or downstairs?") or when a name or qualifier holds its
+    word (``V3 door (garden)``, ``V4 gym bag``). Its node goes where its level does by rule 2:
+    before the first node (or query) at a finer level. None when every place is named, when
+    ``text`` is no valid pattern, or when nothing finer follows (an attribute right after the
+    coarser nodes)."""
+    if not places:
+        return None
+    lead = len(text) - len(text.lstrip())
+    try:
+        pattern = parse(text.strip())
+    except PatternError:
+        return None
+    steps = [*pattern.steps, *([pattern.target] if isinstance(pattern.target, Query) else [])]
+    words = f" {' '.join(w for s in pattern.steps for w in (s.name, *s.qualifiers))} "
+    for level in (1, 2):
+        wanted = [p for p, lv in places.items() if lv == level]
+        if not wanted or any(s.level == level for s in steps) or any(f" {p} " in words for p in wanted):
+            continue
+        start = lead
+        for step, part in zip(steps, text.strip().split(SEPARATOR)):
+            if step.level > level:
+                return start + 1, level, wanted[0]  # "V" then the digit
+            start += len(part) + len(SEPARATOR)
+    return None
+
+
 def relevel(tokens: list[int], reason: str, detokenize, digit_token, level_of, redecode,
-            max_fixes: int = 4) -> tuple[list[int], str, int]:
-    """The answer with every name the lexicon knows at the lexicon's level (``levels: lexicon``).
+            max_fixes: int = 4, places: dict[str, int] | None = None,
+            name_tokens=None) -> tuple[list[int], str, int]:
+    """The answer with every name the lexicon knows at the lexicon's level, and every storey and
+    room the question names in it (``levels: lexicon``).
 
     A greedy parser chooses a node's level before its name, and a 135M model sometimes writes a
-    name it knows at the wrong level ("V3 speaker"). Where :func:`misplaced_level` finds one,
-    the answer is redone from that node: its tokens up to the level digit, the lexicon's digit,
-    then ``redecode(forced)`` (greedy again, under the grammar, from the cache), so the model
-    writes the rest of the pattern after the right level rather than having its text patched.
-    ``detokenize(ids) -> str``; ``digit_token(level)`` is the token of that digit, or None;
-    ``redecode(forced) -> (tokens after forced, reason)``, or None when the grammar refuses the
-    forced tokens. Returns the tokens, the finish reason and the number of nodes redone.
+    name it knows at the wrong level ("V3 speaker"), or drops a storey or a room the question
+    names ("are the kids awake upstairs" -> ``V4 kid > A state``: rule 3 names what the question
+    mentions, and a storey is a V1 node by rule 7, a room word a V2 node by rule 4). Where
+    :func:`unnamed_place` (``places``: :func:`question_places`; each level once) or
+    :func:`misplaced_level` finds one, the answer is redone from that node: its tokens up to the
+    level digit, the digit it needs (and for a place its name, ``name_tokens(name)``: given "V1"
+    alone, the model wrote "V1 bedroom" for "the bedroom upstairs"), then ``redecode(forced)``
+    (greedy again, under the grammar, from the cache), so the model writes the rest of the
+    pattern after it rather than having its text patched. ``detokenize(ids) -> str``;
+    ``digit_token(level)`` is the token of that digit, or None; ``redecode(forced) -> (tokens
+    after forced, reason)``, or None when the grammar refuses the forced tokens. Returns the
+    tokens, the finish reason and the number of nodes redone.
     """
-    fixes = 0
+    fixes, places_left = 0, dict(places or {})
     while fixes < max_fixes and reason == "stop":
         text = detokenize(tokens)
-        fix = misplaced_level(text, level_of)
-        if fix is None:
+        name = None
+        if (place := unnamed_place(text, places_left)) is not None:
+            pos, level, name = place
+            # a level's places go in once: if the model drops one again, its answer stands
+            places_left = {p: lv for p, lv in places_left.items() if lv != level}
+        elif (fix := misplaced_level(text, level_of)) is not None:
+            pos, level = fix
+        else:
             break
-        pos, level = fix
         j = next((k for k in range(len(tokens)) if len(detokenize(tokens[:k])) >= pos), None)
         digit = digit_token(level)
         # the digit must be a token of its own, as the llama-style tokenizers we ship split digits
         if j is None or digit is None or detokenize(tokens[:j]) != text[:pos] or detokenize(tokens[:j + 1]) != text[:pos + 1]:
             break
-        forced = tokens[:j] + [digit]
+        forced = tokens[:j] + [digit] + (name_tokens(name) if name is not None and name_tokens else [])
         more = redecode(forced)
         if more is None:
             break

@@ -18,6 +18,9 @@ from ecqa.decoding import (
     greedy_decode,
     lookup_draft,
     misplaced_level,
+    question_places,
+    relevel,
+    unnamed_place,
 )
 from ecqa.prompts import parse_messages
 
@@ -77,6 +80,66 @@ def test_misplaced_level_finds_the_first_known_name_at_another_level():
     assert misplaced_level("V3 zorp > A color", level_of) is None  # a name the lexicon lacks: the model's call
     assert misplaced_level("V3 table > V3 kitchen > A color", level_of) is None  # V2 after V3 breaks rule 2
     assert misplaced_level("V3 lamp >", level_of) is None  # not a pattern
+
+
+def test_unnamed_place_finds_a_storey_or_room_the_pattern_leaves_out():
+    from ecqa.lexicon import load_lexicon
+
+    places_in = load_lexicon().places_in
+    places = question_places("are the kids awake yet upstairs", places_in)
+    assert places == {"upstairs": 1}
+    assert unnamed_place("V4 kid > A state", places) == (1, 1, "upstairs")
+    assert unnamed_place(" V4 kid > A state", places) == (2, 1, "upstairs")  # leading space, as decoded
+    assert unnamed_place("V1 upstairs > V4 kid > A state", places) is None
+    assert unnamed_place("V1 second floor > V4 kid > A state", places) is None  # a V1 node: the model's reading of it
+    # a room goes after the storeys, before the first finer node
+    places = question_places("what colour are the knobs on the dresser in the guest room upstairs?", places_in)
+    assert places == {"guest room": 2, "upstairs": 1}  # the longest name, not "room"
+    assert question_places("how many towels are in the bathrooms", places_in) == {"bathroom": 2}  # singular
+    text = "V1 upstairs > V3 dresser > V3 knob > A colour"
+    assert unnamed_place(text, places) == (text.index("V3") + 1, 2, "guest room")
+    assert unnamed_place("V3 dresser > A colour", places) == (1, 1, "upstairs")  # the storey first
+    # named otherwise: a query at the level, a qualifier, a compound name
+    assert unnamed_place("V3 exercise bike > V1 ?", question_places("is the exercise bike upstairs or downstairs", places_in)) is None
+    assert unnamed_place("V3 door (garden) > A state", question_places("is the door to the garden locked", places_in)) is None
+    assert unnamed_place("V4 gym bag > V2 ?", question_places("which room is my gym bag in", places_in)) is None
+    # an afterthought after the question mark names nothing
+    places = question_places("are there children in the basement? i told them it isn't a playroom.", places_in)
+    assert places == {"basement": 1}
+    assert unnamed_place("V1 basement > V4 child > A existence", places) is None
+    assert unnamed_place("V1 upstairs > A count", {"kitchen": 2}) is None  # nothing finer to go before
+    assert unnamed_place("V4 kid >", {"upstairs": 1}) is None and unnamed_place("V4 kid > A state", {}) is None
+
+
+def test_relevel_puts_the_dropped_storey_in_and_lets_the_model_go_on_from_it():
+    """relevel's loop on a character 'tokenizer' whose model is a script: what it writes after
+    each forced beginning."""
+    written = {"V1 upstairs": " > V3 kid > A state", "V1 upstairs > V4": " kid > A state"}
+
+    def redecode(forced):
+        text = "".join(map(chr, forced))
+        return [ord(c) for c in written[text]], "stop"
+
+    def detokenize(ids):
+        return "".join(map(chr, ids))
+
+    out, reason, fixes = relevel([ord(c) for c in "V4 kid > A state"], "stop", detokenize, lambda lv: ord(str(lv)),
+                                 {"kid": 4}.get, redecode, places={"upstairs": 1},
+                                 name_tokens=lambda name: [ord(c) for c in f" {name}"])
+    # the storey went in with its name, then the lexicon's level of "kid" was put back where the model strayed
+    assert (detokenize(out), reason, fixes) == ("V1 upstairs > V4 kid > A state", "stop", 2)
+    # each level's places go in once: given the digit alone (no name_tokens), a model that writes
+    # "V2 cupboard", which the lexicon puts back at V3, keeps the answer without the room rather
+    # than going round
+    calls = []
+
+    def stubborn(forced):
+        calls.append(detokenize(forced))
+        return [ord(c) for c in " cupboard > A colour"], "stop"
+
+    out, _, fixes = relevel([ord(c) for c in "V3 cupboard > A colour"], "stop", detokenize, lambda lv: ord(str(lv)),
+                            {"cupboard": 3}.get, stubborn, places={"kitchen": 2})
+    assert detokenize(out) == "V3 cupboard > A colour" and calls == ["V2", "V3"] and fixes == 2
 
 
 def test_drafter_learns_continuations_and_stays_bounded():

@@ -44,6 +44,7 @@ from ecqa.decoding import (
     parse_regex,
     perceive_gbnf,
     perceive_regex,
+    question_places,
     redecoder,
     relevel,
     tokenizer_words,
@@ -145,7 +146,7 @@ class LlamaModel:
         self.forks_left = parallel - 1
         self.slots = self._new_slots(0)
         self.digits = digit_tokens(self.llm)  # levels: lexicon redoes a node from its level digit
-        self.level_of = load_lexicon().level_of
+        self.level_of, self.places_in = load_lexicon().level_of, load_lexicon().places_in
         self.guidance = guidance_tokenizer(self.llm) if grammar != "none" else None
         # the perception grammar is the same for every request: compiled once, copied per request
         self._perceive = GreedyGrammar(self.guidance, PERCEIVE_REGEX) if grammar != "none" else None
@@ -261,7 +262,8 @@ class LlamaModel:
             if task == "parse" and self.levels == "lexicon":
                 out, reason, _ = relevel(out, reason, self._text, self.digits.get, self.level_of,
                                          redecoder(self.slots[task], tokens, new_chooser, self.is_stop, limit,
-                                                   deadline, self.drafters[task], self.fast_forward))
+                                                   deadline, self.drafters[task], self.fast_forward),
+                                         places=question_places(question, self.places_in), name_tokens=self._name_tokens)
         return out, reason
 
     def generate(self, conversations: list[list[dict]], progress=None, task: Task = "parse") -> list[str]:
@@ -279,6 +281,10 @@ class LlamaModel:
     def parse_grammar(self, question: str, grammar: str | None = None) -> str:
         """The regex a parse of ``question`` decodes under (``grammar``: this model's by default)."""
         return parse_regex(question, grammar or self.grammar, self.known_words)
+
+    def _name_tokens(self, name: str) -> list[int]:
+        """A name's tokens as a pattern writes it, after its level digit (" living room")."""
+        return self.llm.tokenize(f" {name}".encode(), add_bos=False, special=False)
 
     def _text(self, ids: list[int]) -> str:
         return self.llm.detokenize(ids).decode("utf-8", errors="replace")

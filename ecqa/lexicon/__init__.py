@@ -167,6 +167,22 @@ class Lexicon:
         kind = self._noun_index.get(noun)
         return None if kind is None else SECTION_LEVELS[kind[0]]
 
+    def places_in(self, text: str) -> dict[str, int]:
+        """The storeys and rooms ``text`` names, as whole words: each one's singular -> its level
+        (1 or 2). The longest name wins where names overlap ("guest room", not "room")."""
+        return {self._place_singular[m.group(0)]: SECTION_LEVELS[self._noun_index[m.group(0)][0]]
+                for m in self._place_re.finditer(text)}
+
+    @functools.cached_property
+    def _place_singular(self) -> dict[str, str]:
+        return {form: noun.singular for section in ("floors", "rooms") for kind in getattr(self, section).values()
+                for noun in kind.nouns for form in (noun.singular, noun.plural)}
+
+    @functools.cached_property
+    def _place_re(self) -> re.Pattern:
+        names = sorted(self._place_singular, key=len, reverse=True)  # the longest first: an alternation takes the first that matches
+        return re.compile(r"(?<![\w'-])(?:" + "|".join(map(re.escape, names)) + r")(?![\w'-])")
+
     @functools.cached_property
     def _noun_index(self) -> dict[str, tuple[str, str]]:
         index: dict[str, tuple[str, str]] = {}

@@ -23,7 +23,12 @@ class InstancePool:
     def __init__(self, engines: list, queue_size: int):
         self.engines = list(engines)
         self.queue_size = queue_size
-        self._free: asyncio.Queue = asyncio.Queue()
+        # Last in, first out: the instance freed last serves next, so at low concurrency one
+        # instance does the work and the others stay cold. With parallel decoding the instances
+        # share one KV buffer, and a pass attends over every sequence's cells up to the highest
+        # one in use: round-robin over 8 of them cost +17% p50 at concurrency 1 (docs/serving.md).
+        # Requests still wait in arrival order (asyncio serves its getters first come, first served).
+        self._free: asyncio.Queue = asyncio.LifoQueue()
         for e in self.engines:
             self._free.put_nowait(e)
         self._executor = ThreadPoolExecutor(len(self.engines), thread_name_prefix="ecqa-engine")
