@@ -13,7 +13,8 @@ task so each task's instruction stays cached, speculative lookup drafts where th
 make them pay (the output is the greedy output). ``grammar``: "question" (the pattern grammar of
 PATTERNS.md with names, qualifiers and relations from the question: served), "free" (the grammar
 alone) or "none" (the model alone); ``levels``: "lexicon" (a node whose name the lexicon knows
-at another level is redone from that level, ``ecqa.decoding.relevel``: served) or "model".
+at another level is redone from that level, and a storey or room the question names but the
+pattern leaves out is put in, ``ecqa.decoding.relevel``: served) or "model".
 """
 
 from __future__ import annotations
