@@ -575,12 +575,13 @@ def question_places(question: str, places_in) -> dict[str, int]:
 def unnamed_place(text: str, places: dict[str, int]) -> tuple[int, int, str] | None:
     """The first storey or room of ``places`` (:func:`question_places`) that the pattern
     ``text`` leaves out: (the index in ``text`` of the level digit where its node goes, its
-    level, 1 or 2, its name: the first of that level the question names). A place counts as named when the pattern has a step at its level (a node,
-    or the query ``V1 ?`` of "upstairs or downstairs?") or when a name or qualifier holds its
-    word (``V3 door (garden)``, ``V4 gym bag``). Its node goes where its level does by rule 2:
-    before the first node (or query) at a finer level. None when every place is named, when
-    ``text`` is no valid pattern, or when nothing finer follows (an attribute right after the
-    coarser nodes)."""
+    level, 1 or 2, and its name: the first of that level the question names).
+
+    A place counts as named when the pattern has a step at its level (a node, or the query
+    ``V1 ?`` of "upstairs or downstairs?") or when a name or qualifier holds its word (``V3 door
+    (garden)``, ``V4 gym bag``). Its node goes where rule 2 puts its level: before the first
+    node (or query) at a finer level. None when every place is named, when ``text`` is no valid
+    pattern, or when nothing finer follows (an attribute right after the coarser nodes)."""
     if not places:
         return None
     lead = len(text) - len(text.lstrip())

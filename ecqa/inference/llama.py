@@ -147,7 +147,8 @@ class LlamaModel:
         self.forks_left = parallel - 1
         self.slots = self._new_slots(0)
         self.digits = digit_tokens(self.llm)  # levels: lexicon redoes a node from its level digit
-        self.level_of, self.places_in = load_lexicon().level_of, load_lexicon().places_in
+        lexicon = load_lexicon()  # levels: lexicon; its storeys and rooms
+        self.level_of, self.places_in = lexicon.level_of, lexicon.places_in
         self.guidance = guidance_tokenizer(self.llm) if grammar != "none" else None
         # the perception grammar is the same for every request: compiled once, copied per request
         self._perceive = GreedyGrammar(self.guidance, PERCEIVE_REGEX) if grammar != "none" else None

@@ -24,10 +24,10 @@ class InstancePool:
         self.engines = list(engines)
         self.queue_size = queue_size
         # Last in, first out: the instance freed last serves next, so at low concurrency one
-        # instance does the work and the others stay cold. With parallel decoding the instances
-        # share one KV buffer, and a pass attends over every sequence's cells up to the highest
-        # one in use: round-robin over 8 of them cost +17% p50 at concurrency 1 (docs/serving.md).
-        # Requests still wait in arrival order (asyncio serves its getters first come, first served).
+        # instance does the work and the others stay idle. With parallel=8 (eight decoders whose
+        # cached prompts share one KV buffer) round-robin cost 1.17x the default's p50 at
+        # concurrency 1, last in first out 0.97x (docs/serving.md). Requests still wait in
+        # arrival order: asyncio serves a queue's waiting getters first come, first served.
         self._free: asyncio.Queue = asyncio.LifoQueue()
         for e in self.engines:
             self._free.put_nowait(e)
