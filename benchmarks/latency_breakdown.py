@@ -20,24 +20,25 @@ import time
 
 from ecqa.io import atomic_write_text, read_jsonl
 from ecqa.prompts import parse_messages
-from ecqa.serving.bench import _engine_here
+from ecqa.serving.bench import engine_here
 from ecqa.serving.engine import ModelOutputError, parse_question
 
 PASS_SIZES = (1, 2, 3, 4, 8, 16, 32)
 
 
 def timed_passes(slot, log: list):
-    """``slot.eval`` that appends (tokens, seconds) of each pass to ``log``."""
+    """``slot.eval`` that appends (tokens, seconds) of each pass to ``log``: llama.cpp's pass
+    and the little around it (filling the batch, copying the logits)."""
     plain = slot.eval
 
-    def eval(tokens, n_logits=1):
+    def timed_eval(tokens, n_logits=1):
         t = time.perf_counter()
         try:
             return plain(tokens, n_logits)
         finally:
             log.append((len(tokens), time.perf_counter() - t))
 
-    slot.eval = eval
+    slot.eval = timed_eval
 
 
 def pass_cost_ms(slot, prompt: list[int], repeats: int = 9) -> dict[int, float]:
@@ -57,13 +58,13 @@ def pass_cost_ms(slot, prompt: list[int], repeats: int = 9) -> dict[int, float]:
     return out
 
 
-def median(rows: list[dict], key: str) -> float:
-    return round(statistics.median(r[key] for r in rows), 1)
+def median(rows: list[dict], key: str) -> float | None:
+    return round(statistics.median(r[key] for r in rows), 1) if rows else None
 
 
 def run(model: str, data: str, n: int, threads: int, config: str | None) -> dict:
     questions = [r["question"] for r in read_jsonl(data)][:n]
-    engine = _engine_here(model, config, threads, None)
+    engine = engine_here(model, config, threads, None)
     try:
         log: list = []
         for slot in engine.slots.values():
@@ -72,6 +73,7 @@ def run(model: str, data: str, n: int, threads: int, config: str | None) -> dict
         rows = []
         for q in questions:
             log.clear()
+            counted = sum(s.passes for s in engine.slots.values())
             t = time.perf_counter()
             try:
                 result = parse_question(engine, q, time.monotonic() + 600)
@@ -79,6 +81,7 @@ def run(model: str, data: str, n: int, threads: int, config: str | None) -> dict
                 continue
             total = time.perf_counter() - t
             passes = list(log)
+            counted = sum(s.passes for s in engine.slots.values()) - counted  # the slots' own count
             # the floor: one pass over prompt + pattern on an emptied cache (as ecqa.serving.bench.floor_ms)
             slot = engine.slots["parse"]
             tokens = engine.prompt_tokens(parse_messages(q)) + engine.llm.tokenize(
@@ -88,7 +91,7 @@ def run(model: str, data: str, n: int, threads: int, config: str | None) -> dict
             slot.eval(tokens)
             floor = time.perf_counter() - t
             rows.append({"total_ms": 1000 * total, "passes_ms": 1000 * sum(s for _, s in passes),
-                         "rest_ms": 1000 * (total - sum(s for _, s in passes)), "passes": len(passes),
+                         "rest_ms": 1000 * (total - sum(s for _, s in passes)), "passes": len(passes), "passes_counted": counted,
                          "pass_tokens": sum(k for k, _ in passes), "floor_ms": 1000 * floor,
                          "floor_tokens": len(tokens), "perception": "perceive" in result.timing_ms})
         costs = pass_cost_ms(engine.slots["parse"], engine.prompt_tokens(parse_messages(questions[0])))
@@ -96,7 +99,7 @@ def run(model: str, data: str, n: int, threads: int, config: str | None) -> dict
         engine.close()
     summary = {k: median(rows, k) for k in ("total_ms", "passes_ms", "rest_ms", "passes", "pass_tokens",
                                              "floor_ms", "floor_tokens")}
-    summary["total_over_floor"] = round(summary["total_ms"] / summary["floor_ms"], 2)
+    summary["total_over_floor"] = round(summary["total_ms"] / summary["floor_ms"], 2) if rows else None
     return {"model": model, "data": data, "questions": len(questions), "answered": len(rows), "threads": threads,
             "machine": {"cpus": os.cpu_count(), "platform": platform.platform()},
             "median": summary, "pass_ms": costs, "rows": [{k: (round(v, 2) if isinstance(v, float) else v)

@@ -578,8 +578,9 @@ def unnamed_place(text: str, places: dict[str, int]) -> tuple[int, int, str] | N
     level, 1 or 2, and its name: the first of that level the question names).
 
     A place counts as named when the pattern has a step at its level (a node, or the query
-    ``V1 ?`` of "upstairs or downstairs?") or when a name or qualifier holds its word (``V3 door
-    (garden)``, ``V4 gym bag``). Its node goes where rule 2 puts its level: before the first
+    ``V1 ?`` of "upstairs or downstairs?"), and a place is named when a name or qualifier holds
+    its word (``V3 door (garden)``, ``V4 gym bag``; "the garden hose in the garage" still lacks
+    the garage). Its node goes where rule 2 puts its level: before the first
     node (or query) at a finer level. None when every place is named, when ``text`` is no valid
     pattern, or when nothing finer follows (an attribute right after the coarser nodes)."""
     if not places:
@@ -590,10 +591,13 @@ def unnamed_place(text: str, places: dict[str, int]) -> tuple[int, int, str] | N
     except PatternError:
         return None
     steps = [*pattern.steps, *([pattern.target] if isinstance(pattern.target, Query) else [])]
-    words = f" {' '.join(w for s in pattern.steps for w in (s.name, *s.qualifiers))} "
+    # each name and qualifier apart, so that two side by side cannot spell a two-word place
+    named_words = "|".join(f" {w} " for s in pattern.steps for w in (s.name, *s.qualifiers))
     for level in (1, 2):
-        wanted = [p for p, lv in places.items() if lv == level]
-        if not wanted or any(s.level == level for s in steps) or any(f" {p} " in words for p in wanted):
+        if any(s.level == level for s in steps):
+            continue
+        wanted = [p for p, lv in places.items() if lv == level and f" {p} " not in named_words]
+        if not wanted:
             continue
         start = lead
         for step, part in zip(steps, text.strip().split(SEPARATOR)):
@@ -620,8 +624,11 @@ def relevel(tokens: list[int], reason: str, detokenize, digit_token, level_of, r
     (greedy again, under the grammar, from the cache), so the model writes the rest of the
     pattern after it rather than having its text patched. ``detokenize(ids) -> str``;
     ``digit_token(level)`` is the token of that digit, or None; ``redecode(forced) -> (tokens
-    after forced, reason)``, or None when the grammar refuses the forced tokens. Returns the
-    tokens, the finish reason and the number of nodes redone.
+    after forced, reason)``, or None when the grammar refuses the forced tokens. A fix that
+    cannot be made (the tokens do not split at the digit, the grammar refuses, the redone answer
+    would not end with "stop") leaves the answer as it was; a place that cannot be put in lets
+    the level fixes go on. ``max_fixes`` counts both kinds. Returns the tokens, the finish reason
+    and the number of nodes redone.
     """
     fixes, places_left = 0, dict(places or {})
     while fixes < max_fixes and reason == "stop":
@@ -638,12 +645,22 @@ def relevel(tokens: list[int], reason: str, detokenize, digit_token, level_of, r
         j = next((k for k in range(len(tokens)) if len(detokenize(tokens[:k])) >= pos), None)
         digit = digit_token(level)
         # the digit must be a token of its own, as the llama-style tokenizers we ship split digits
-        if j is None or digit is None or detokenize(tokens[:j]) != text[:pos] or detokenize(tokens[:j + 1]) != text[:pos + 1]:
-            break
-        forced = tokens[:j] + [digit] + (name_tokens(name) if name is not None and name_tokens else [])
+        if j is None or digit is None or detokenize(tokens[:j]) != text[:pos] \
+                or detokenize(tokens[:j + 1]) != text[:pos + 1]:
+            if name is None:
+                break
+            continue  # the place cannot go in here; the levels can still be fixed
+        forced = tokens[:j] + [digit]
+        if name is not None and name_tokens is not None:
+            with_name = forced + name_tokens(name)
+            # a tokenizer that puts a space of its own before the text would write "V1  upstairs"
+            if detokenize(with_name) == f"{text[:pos]}{level} {name}":
+                forced = with_name
         more = redecode(forced)
-        if more is None:
-            break
+        if more is None or more[1] != "stop":  # refused, or cut off: the answer before it stands
+            if name is None:
+                break
+            continue
         tokens, reason = forced + more[0], more[1]
         fixes += 1
     return tokens, reason, fixes

@@ -100,9 +100,16 @@ def test_unnamed_place_finds_a_storey_or_room_the_pattern_leaves_out():
     assert unnamed_place(text, places) == (text.index("V3") + 1, 2, "guest room")
     assert unnamed_place("V3 dresser > A colour", places) == (1, 1, "upstairs")  # the storey first
     # named otherwise: a query at the level, a qualifier, a compound name
-    assert unnamed_place("V3 exercise bike > V1 ?", question_places("is the exercise bike upstairs or downstairs", places_in)) is None
-    assert unnamed_place("V3 door (garden) > A state", question_places("is the door to the garden locked", places_in)) is None
-    assert unnamed_place("V4 gym bag > V2 ?", question_places("which room is my gym bag in", places_in)) is None
+    def unnamed(text, question):
+        return unnamed_place(text, question_places(question, places_in))
+
+    assert unnamed("V3 exercise bike > V1 ?", "is the exercise bike upstairs or downstairs") is None
+    assert unnamed("V3 door (garden) > A state", "is the door to the garden locked") is None
+    assert unnamed("V4 gym bag > V2 ?", "which room is my gym bag in") is None
+    # one room inside a name leaves the other unnamed; two names side by side spell no place
+    assert unnamed("V4 garden hose > A existence", "is the garden hose in the garage") == (1, 2, "garage")
+    assert unnamed("V3 guest > V3 room > A color", "what colour is the guest room") == (1, 2, "guest room")
+    assert question_places("is the kitchen's window open", places_in) == {"kitchen": 2}  # a possessive
     # an afterthought after the question mark names nothing
     places = question_places("are there children in the basement? i told them it isn't a playroom.", places_in)
     assert places == {"basement": 1}
@@ -140,6 +147,40 @@ def test_relevel_puts_the_dropped_storey_in_and_lets_the_model_go_on_from_it():
     out, _, fixes = relevel([ord(c) for c in "V3 cupboard > A colour"], "stop", detokenize, lambda lv: ord(str(lv)),
                             {"cupboard": 3}.get, stubborn, places={"kitchen": 2})
     assert detokenize(out) == "V3 cupboard > A colour" and calls == ["V2", "V3"] and fixes == 2
+
+
+def test_relevel_keeps_the_answer_when_a_fix_cannot_be_made():
+    def detokenize(ids):
+        return "".join(map(chr, ids))
+
+    def tokens(text):
+        return [ord(c) for c in text]
+
+    def digit(level):
+        return ord(str(level))
+
+    # the grammar refuses the place: the level fix still runs
+    calls = []
+
+    def refuses_the_place(forced):
+        calls.append(detokenize(forced))
+        return None if detokenize(forced).startswith("V1") else (tokens(" kid > A state"), "stop")
+
+    out, reason, fixes = relevel(tokens("V3 kid > A state"), "stop", detokenize, digit, {"kid": 4}.get,
+                                 refuses_the_place, places={"upstairs": 1}, name_tokens=lambda name: tokens(f" {name}"))
+    assert (detokenize(out), reason, fixes) == ("V4 kid > A state", "stop", 1)
+    assert calls == ["V1 upstairs", "V4"]
+    # a redone answer cut off at the token limit: the answer before it stands
+    out, reason, fixes = relevel(tokens("V4 kid > A state"), "stop", detokenize, digit, {}.get,
+                                 lambda forced: (tokens(" upstairs > V4 kid > V4 kid > V4"), "length"),
+                                 places={"upstairs": 1})
+    assert (detokenize(out), reason, fixes) == ("V4 kid > A state", "stop", 0)
+    # a tokenizer that writes its own space before a name: the digit alone is forced
+    seen = []
+    relevel(tokens("V4 kid > A state"), "stop", detokenize, digit, {}.get,
+            lambda forced: seen.append(detokenize(forced)) or (tokens(" upstairs > V4 kid > A state"), "stop"),
+            places={"upstairs": 1}, name_tokens=lambda name: tokens(f"  {name}"))
+    assert seen == ["V1"]
 
 
 def test_drafter_learns_continuations_and_stays_bounded():

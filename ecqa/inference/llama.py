@@ -265,7 +265,8 @@ class LlamaModel:
                 out, reason, _ = relevel(out, reason, self._text, self.digits.get, self.level_of,
                                          redecoder(self.slots[task], tokens, new_chooser, self.is_stop, limit,
                                                    deadline, self.drafters[task], self.fast_forward),
-                                         places=question_places(question, self.places_in), name_tokens=self._name_tokens)
+                                         places=question_places(question, self.places_in),
+                                         name_tokens=self._name_tokens)
         return out, reason
 
     def generate(self, conversations: list[list[dict]], progress=None, task: Task = "parse") -> list[str]:

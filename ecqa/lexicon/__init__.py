@@ -168,9 +168,11 @@ class Lexicon:
         return None if kind is None else SECTION_LEVELS[kind[0]]
 
     def places_in(self, text: str) -> dict[str, int]:
-        """The storeys and rooms ``text`` names, as whole words: each one's singular -> its level
-        (1 or 2). The longest name wins where names overlap ("guest room", not "room")."""
-        return {self._place_singular[m.group(0)]: SECTION_LEVELS[self._noun_index[m.group(0)][0]]
+        """The storeys and rooms lowercase ``text`` names (a question as the model reads it,
+        ``ecqa.prompts.normalize_question``), as whole words or with "'s": each one's singular ->
+        its level (1 or 2), in the order named. The longest name wins where names overlap
+        ("guest room", not "room")."""
+        return {self._place_singular[m["name"]]: SECTION_LEVELS[self._noun_index[m["name"]][0]]
                 for m in self._place_re.finditer(text)}
 
     @functools.cached_property
@@ -180,8 +182,9 @@ class Lexicon:
 
     @functools.cached_property
     def _place_re(self) -> re.Pattern:
-        names = sorted(self._place_singular, key=len, reverse=True)  # the longest first: an alternation takes the first that matches
-        return re.compile(r"(?<![\w'-])(?:" + "|".join(map(re.escape, names)) + r")(?![\w'-])")
+        # the longest first: an alternation takes the first that matches
+        names = sorted(self._place_singular, key=len, reverse=True)
+        return re.compile(r"(?<![\w'-])(?P<name>" + "|".join(map(re.escape, names)) + r")(?=(?:'s)?(?![\w'-]))")
 
     @functools.cached_property
     def _noun_index(self) -> dict[str, tuple[str, str]]:

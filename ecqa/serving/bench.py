@@ -238,7 +238,7 @@ def _measure_peer(model: str, settings, questions: list[str], levels: list[int],
         _stop(proc)
 
 
-def _engine_here(model: str, config: str | None, threads: int, lora: str | None, *overrides: str):
+def engine_here(model: str, config: str | None, threads: int, lora: str | None, *overrides: str):
     """The served engine in this process, with the benchmark's settings file and threads (what
     the server rows run, without HTTP)."""
     from ecqa.serving.engine import LlamaCppEngine
@@ -252,7 +252,7 @@ def floor_ms(model: str, questions: list[str], threads: int, lora: str | None = 
              config: str | None = None) -> dict:
     """Median time of one pass over prompt + pattern tokens, on an emptied KV cache (and the
     times of every pass, to pool over repeats)."""
-    engine = _engine_here(model, config, threads, lora)
+    engine = engine_here(model, config, threads, lora)
     slot = engine.slots["parse"]
     times, n_tokens = [], []
     for q in questions:
@@ -283,7 +283,7 @@ def fast_forward_stats(model: str, questions: list[str], threads: int, lora: str
     tokens costs more than one (``pass_ms``), which the server rows measure."""
     from ecqa.decoding import GreedyGrammar, pass_costs
 
-    engine = _engine_here(model, config, threads, lora, "prompt_lookup=false")
+    engine = engine_here(model, config, threads, lora, "prompt_lookup=false")
     slot = engine.slots["parse"]
     passes: dict[bool, list[int]] = {True: [], False: []}
     texts: dict[bool, list[str]] = {True: [], False: []}

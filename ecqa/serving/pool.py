@@ -26,8 +26,9 @@ class InstancePool:
         # Last in, first out: the instance freed last serves next, so at low concurrency one
         # instance does the work and the others stay idle. With parallel=8 (eight decoders whose
         # cached prompts share one KV buffer) round-robin cost 1.17x the default's p50 at
-        # concurrency 1, last in first out 0.97x (docs/serving.md). Requests still wait in
-        # arrival order: asyncio serves a queue's waiting getters first come, first served.
+        # concurrency 1 in one run; last in, first out measured 0.97x in the next, within its
+        # noise (docs/serving.md). Requests still wait in arrival order: asyncio wakes a queue's
+        # waiting getters first come, first served.
         self._free: asyncio.Queue = asyncio.LifoQueue()
         for e in self.engines:
             self._free.put_nowait(e)

@@ -18,8 +18,8 @@ def test_latency_breakdown_times_the_passes_of_each_answer(tiny_chat_gguf, tmp_p
     result = json.loads(out.read_text())
     assert result["questions"] == 8 and 0 < result["answered"] <= 8
     for row in result["rows"]:
-        assert 0 < row["passes_ms"] < row["total_ms"] and row["passes"] >= 1 and row["pass_tokens"] >= row["passes"]
-        assert abs(row["passes_ms"] + row["rest_ms"] - row["total_ms"]) < 0.1
+        # every pass the slots counted was timed
+        assert row["passes"] == row["passes_counted"] >= 1 and 0 < row["passes_ms"] < row["total_ms"]
     assert sorted(map(int, result["pass_ms"])) == [1, 2, 3, 4, 8, 16, 32]
     assert all(v > 0 for v in result["pass_ms"].values())
     assert f"{result['median']['total_over_floor']}x" in proc.stdout and "a pass over n tokens" in proc.stdout

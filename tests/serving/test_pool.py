@@ -53,6 +53,24 @@ def test_concurrent_requests_use_every_instance():
     assert sorted(asyncio.run(main())) == ["a", "b"]
 
 
+def test_waiting_requests_are_served_in_arrival_order():
+    async def main():
+        pool = InstancePool([Instance("a")], queue_size=4)
+        release, order = threading.Event(), []
+        busy = asyncio.ensure_future(pool.run(lambda e: release.wait(10), time.monotonic() + 10))
+        await asyncio.sleep(0.05)
+        waiting = []
+        for i in range(3):
+            waiting.append(asyncio.ensure_future(pool.run(lambda e, i=i: order.append(i), time.monotonic() + 10)))
+            await asyncio.sleep(0.01)  # each in its turn
+        release.set()
+        await asyncio.gather(busy, *waiting)
+        pool.close()
+        return order
+
+    assert asyncio.run(main()) == [0, 1, 2]
+
+
 def test_a_full_queue_refuses_and_a_deadline_while_waiting_loses_no_instance():
     async def main():
         instance = Instance("a")
