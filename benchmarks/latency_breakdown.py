@@ -20,7 +20,7 @@ import time
 
 from ecqa.io import atomic_write_text, read_jsonl
 from ecqa.prompts import parse_messages
-from ecqa.serving.bench import engine_here
+from ecqa.serving.bench import engine_here, floor_pass
 from ecqa.serving.engine import ModelOutputError, parse_question
 
 PASS_SIZES = (1, 2, 3, 4, 8, 16, 32)
@@ -80,20 +80,13 @@ def run(model: str, data: str, n: int, threads: int, config: str | None) -> dict
             except ModelOutputError:  # cut off at the token limit (a random test model): no answer to time
                 continue
             total = time.perf_counter() - t
-            passes = list(log)
+            in_passes, n_passes, pass_tokens = sum(s for _, s in log), len(log), sum(k for k, _ in log)
             counted = sum(s.passes for s in engine.slots.values()) - counted  # the slots' own count
-            # the floor: one pass over prompt + pattern on an emptied cache (as ecqa.serving.bench.floor_ms)
-            slot = engine.slots["parse"]
-            tokens = engine.prompt_tokens(parse_messages(q)) + engine.llm.tokenize(
-                result.pattern.to_text().encode(), add_bos=False, special=False)
-            slot.keep(0)
-            t = time.perf_counter()
-            slot.eval(tokens)
-            floor = time.perf_counter() - t
-            rows.append({"total_ms": 1000 * total, "passes_ms": 1000 * sum(s for _, s in passes),
-                         "rest_ms": 1000 * (total - sum(s for _, s in passes)), "passes": len(passes), "passes_counted": counted,
-                         "pass_tokens": sum(k for k, _ in passes), "floor_ms": 1000 * floor,
-                         "floor_tokens": len(tokens), "perception": "perceive" in result.timing_ms})
+            floor, floor_tokens = floor_pass(engine, q, result.pattern.to_text())
+            rows.append({"total_ms": 1000 * total, "passes_ms": 1000 * in_passes, "rest_ms": 1000 * (total - in_passes),
+                         "passes": n_passes, "passes_counted": counted, "pass_tokens": pass_tokens,
+                         "floor_ms": 1000 * floor, "floor_tokens": floor_tokens,
+                         "perception": "perceive" in result.timing_ms})
         costs = pass_cost_ms(engine.slots["parse"], engine.prompt_tokens(parse_messages(questions[0])))
     finally:
         engine.close()

@@ -248,22 +248,28 @@ def engine_here(model: str, config: str | None, threads: int, lora: str | None, 
     return LlamaCppEngine(load_settings(config, [*extra, "engine=llama-cpp"], environ={}, model=model))
 
 
+def floor_pass(engine, question: str, pattern: str) -> tuple[float, int]:
+    """The floor of one answer: seconds of one pass over the parse prompt + ``pattern``'s tokens
+    in the engine's parse slot, its KV cache emptied first; and how many tokens that was."""
+    slot = engine.slots["parse"]
+    tokens = engine.prompt_tokens(parse_messages(question)) + engine.llm.tokenize(
+        pattern.encode(), add_bos=False, special=False)
+    slot.keep(0)
+    t = time.perf_counter()
+    slot.eval(tokens)
+    return time.perf_counter() - t, len(tokens)
+
+
 def floor_ms(model: str, questions: list[str], threads: int, lora: str | None = None,
              config: str | None = None) -> dict:
     """Median time of one pass over prompt + pattern tokens, on an emptied KV cache (and the
     times of every pass, to pool over repeats)."""
     engine = engine_here(model, config, threads, lora)
-    slot = engine.slots["parse"]
     times, n_tokens = [], []
     for q in questions:
-        pattern = engine.complete("parse", parse_messages(q), time.monotonic() + 600).text
-        tokens = engine.prompt_tokens(parse_messages(q)) + engine.llm.tokenize(pattern.encode(), add_bos=False,
-                                                                               special=False)
-        slot.keep(0)
-        t = time.perf_counter()
-        slot.eval(tokens)
-        times.append(time.perf_counter() - t)
-        n_tokens.append(len(tokens))
+        seconds, n = floor_pass(engine, q, engine.complete("parse", parse_messages(q), time.monotonic() + 600).text)
+        times.append(seconds)
+        n_tokens.append(n)
     engine.close()
     return {"p50_ms": _ms(statistics.median(times)), "tokens_median": statistics.median(n_tokens), "times": times}
 
