@@ -13,6 +13,7 @@ once per request on its own thread, and the passes of all of them are one pass.
 from __future__ import annotations
 
 import ctypes
+import re
 import threading
 import time
 from contextlib import contextmanager
@@ -580,9 +581,11 @@ def unnamed_place(text: str, places: dict[str, int]) -> tuple[int, int, str] | N
     A place counts as named when the pattern has a step at its level (a node, or the query
     ``V1 ?`` of "upstairs or downstairs?"), and a place is named when a name or qualifier holds
     its word (``V3 door (garden)``, ``V4 gym bag``; "the garden hose in the garage" still lacks
-    the garage). Its node goes where rule 2 puts its level: before the first
-    node (or query) at a finer level. None when every place is named, when ``text`` is no valid
-    pattern, or when nothing finer follows (an attribute right after the coarser nodes)."""
+    the garage). Its node goes where rule 2 puts its level: before the first node (or query) at
+    a finer level. A V1 node whose name holds a storey the question names among other words
+    (``V1 open upstairs``) is that storey misnamed: it goes in that node's place. None when every
+    place is named, when ``text`` is no valid pattern, or when nothing finer follows (an
+    attribute right after the coarser nodes)."""
     if not places:
         return None
     lead = len(text) - len(text.lstrip())
@@ -593,6 +596,13 @@ def unnamed_place(text: str, places: dict[str, int]) -> tuple[int, int, str] | N
     steps = [*pattern.steps, *([pattern.target] if isinstance(pattern.target, Query) else [])]
     # each name and qualifier apart, so that two side by side cannot spell a two-word place
     named_words = "|".join(f" {w} " for s in pattern.steps for w in (s.name, *s.qualifiers))
+    # a storey said inside a longer V1 name ("V1 open upstairs" for "are any of the windows open
+    # upstairs"): a V1 node is a storey (rule 7), so that node is the storey, misnamed
+    first = pattern.steps[0]
+    if first.level == 1 and first.name not in places:
+        inside = [p for p, lv in places.items() if lv == 1 and f" {p} " in f" {first.name} "]
+        if inside:
+            return lead + 1, 1, inside[0]
     for level in (1, 2):
         if any(s.level == level for s in steps):
             continue
@@ -607,62 +617,157 @@ def unnamed_place(text: str, places: dict[str, int]) -> tuple[int, int, str] | N
     return None
 
 
-def relevel(tokens: list[int], reason: str, detokenize, digit_token, level_of, redecode,
-            max_fixes: int = 4, places: dict[str, int] | None = None,
-            name_tokens=None) -> tuple[list[int], str, int]:
-    """The answer with every name the lexicon knows at the lexicon's level, and every storey and
-    room the question names in it (``levels: lexicon``).
+# Where-words (PATTERNS.md rule 6: a query without a relation asks where): a question that says
+# none of them, and opens as a yes/no question or asks how many, asks for an attribute. "or"
+# offers places ("is the hoover in the kitchen or the hall"), "seen", "find", "leave", "put" make
+# an indirect where. Checked against the gold of every set we have: no location target lacks them.
+_WHERE = re.compile(r"\b(?:where|wheres|where's|whered|which|room|floor|storey|level|seen|find|lost|located|go|"
+                    r"gone|went|or|put|leave|left|keep|kept)\b")
+_YES_NO = re.compile(r"(?:^|[,:;.!] )(?:is|are|was|were|isn't|aren't|has|have|does|do|did)\b")
+# the words of a question that asks for an attribute by name, not by testing one of its values
+_ASKS_BY_NAME = re.compile(r"\b(?:what|what's|whats|which|where|where's|who|who's|whose|how|tell|describe|know)\b")
+
+
+@dataclass(frozen=True)
+class Redo:
+    """A fix of a finished answer (:func:`relevel`): its text before ``pos`` stays, ``text`` is
+    written at ``pos``, and the model goes on from there under the grammar."""
+
+    pos: int
+    text: str
+    fallback: str | None = None  # written instead where ``text`` does not tokenize as written
+
+
+def place_redo(text: str, places: dict[str, int]) -> Redo | None:
+    """:func:`unnamed_place` as a :class:`Redo`: the level digit and the place's name (given only
+    "V1", the model wrote "V1 bedroom" for "the bedroom upstairs"), or the digit alone."""
+    if (place := unnamed_place(text, places)) is None:
+        return None
+    pos, level, name = place
+    return Redo(pos, f"{level} {name}", str(level))
+
+
+def level_redo(text: str, level_of) -> Redo | None:
+    """:func:`misplaced_level` as a :class:`Redo`: the level digit the lexicon gives the name."""
+    if (fix := misplaced_level(text, level_of)) is None:
+        return None
+    return Redo(fix[0], str(fix[1]))
+
+
+def asked_value(text: str, question: str, values_of) -> Redo | None:
+    """The value a yes/no question tests, written as a qualifier of the node it asks about
+    ("did i leave the garage door open" -> ``V2 garage > V3 door (open) > A state``): rule 5
+    makes qualifiers the words that single a node out, and rule 6 makes the tested value the
+    attribute asked for (``V3 door > A state``), so it is no qualifier. Redone from that node's
+    qualifiers without it, then " >". Only where the question (up to its first "?") asks by a
+    value, not by name (no "what", "which", "tell", nor the attribute's own word: "what is the
+    activity of the girl sleeping" keeps ``(sleeping)``), and says exactly one value of the
+    attribute (``values_of(attribute)``, the lexicon's): "is the open window locked" tests
+    "locked" and keeps ``(open)``. None when there is nothing to fix."""
+    lead = len(text) - len(text.lstrip())
+    try:
+        pattern = parse(text.strip())
+    except PatternError:
+        return None
+    target, asked = pattern.target, question.split("?", 1)[0]
+    if isinstance(target, Query) or _ASKS_BY_NAME.search(asked) or _said(asked, [target.name]):
+        return None
+    said = _said(asked, values_of(target.name))
+    node = pattern.steps[-1]
+    if len(said) != 1 or said[0] not in node.qualifiers:
+        return None
+    kept = [q for q in node.qualifiers if q != said[0]]
+    pos = lead + len(SEPARATOR.join(s.to_text() for s in pattern.steps[:-1])) \
+        + (len(SEPARATOR) if len(pattern.steps) > 1 else 0) + len(f"V{node.level} {node.name}")
+    return Redo(pos, (f" ({', '.join(kept)})" if kept else "") + SEPARATOR.rstrip())
+
+
+def unasked_location(text: str, question: str) -> Redo | None:
+    """A location target (``V3 ?``) for a question that asks no where ("is my husband asleep in
+    his armchair" -> ``V4 husband > V3 ?``): a yes/no question, or one that asks how many, with
+    none of the where-words (``_WHERE``: where, which room, seen, find, or...; after its first "?"
+    too), asks for an attribute (rule 6: how many -> ``A count``; a yes/no question, the attribute it tests or
+    ``A existence``). Redone from the target as " A" (" A count" for how many), the model
+    choosing the rest. None when there is nothing to fix."""
+    lead = len(text) - len(text.lstrip())
+    try:
+        pattern = parse(text.strip())
+    except PatternError:
+        return None
+    # the where-words anywhere: an afterthought may ask it ("are they in a bag? i can't find them")
+    asked = question.split("?", 1)[0]
+    if not isinstance(pattern.target, Query) or pattern.target.relation is not None or _WHERE.search(question):
+        return None
+    how_many = "how many" in asked
+    if not how_many and not _YES_NO.search(asked):
+        return None
+    pos = lead + len(SEPARATOR.join(s.to_text() for s in pattern.steps)) + len(SEPARATOR.rstrip())
+    return Redo(pos, " A count" if how_many else " A")
+
+
+def _said(text: str, phrases) -> list[str]:
+    """The phrases ``text`` says as whole words, each time it says one (the longest where they overlap)."""
+    if not phrases:
+        return []
+    names = sorted(phrases, key=len, reverse=True)
+    return re.findall(r"(?<![\w'-])(" + "|".join(map(re.escape, names)) + r")(?![\w'-])", text)
+
+
+def answer_checks(question: str, lexicon) -> list:
+    """The checks ``levels: lexicon`` runs on a finished parse of ``question`` (each ``text ->
+    Redo | None``; :func:`relevel`), coarse to fine: the storeys and rooms it names, the levels of
+    the names the lexicon knows, then the target (the value a yes/no question tests, a where it
+    does not ask)."""
+    places = question_places(question, lexicon.places_in)
+    return [lambda t: place_redo(t, places), lambda t: level_redo(t, lexicon.level_of),
+            lambda t: asked_value(t, question, lexicon.attribute_values), lambda t: unasked_location(t, question)]
+
+
+def relevel(tokens: list[int], reason: str, detokenize, tokenize, redecode, checks,
+            max_fixes: int = 4) -> tuple[list[int], str, int]:
+    """The answer redone where ``checks`` (:func:`answer_checks`) find it breaks a reading of the
+    contract that the lexicon or the question settles (``levels: lexicon``).
 
     A greedy parser chooses a node's level before its name, and a 135M model sometimes writes a
-    name it knows at the wrong level ("V3 speaker"), or drops a storey or a room the question
-    names ("are the kids awake upstairs" -> ``V4 kid > A state``: rule 3 names what the question
-    mentions, and a storey is a V1 node by rule 7, a room word a V2 node by rule 4). Where
-    :func:`unnamed_place` (``places``: :func:`question_places`; each level once) or
-    :func:`misplaced_level` finds one, the answer is redone from that node: its tokens up to the
-    level digit, the digit it needs (and for a place its name, ``name_tokens(name)``: given "V1"
-    alone, the model wrote "V1 bedroom" for "the bedroom upstairs"), then ``redecode(forced)``
-    (greedy again, under the grammar, from the cache), so the model writes the rest of the
-    pattern after it rather than having its text patched. ``detokenize(ids) -> str``;
-    ``digit_token(level)`` is the token of that digit, or None; ``redecode(forced) -> (tokens
-    after forced, reason)``, or None when the grammar refuses the forced tokens. A fix that
-    cannot be made (the tokens do not split at the digit, the grammar refuses, the redone answer
-    would not end with "stop") leaves the answer as it was; a place that cannot be put in lets
-    the level fixes go on. ``max_fixes`` counts both kinds. Returns the tokens, the finish reason
-    and the number of nodes redone.
+    name it knows at the wrong level ("V3 speaker"), drops a storey or a room the question names
+    ("are the kids awake upstairs" -> ``V4 kid > A state``: rule 3 names what the question
+    mentions, a storey is a V1 node by rule 7, a room word a V2 node by rule 4), keeps the value a
+    yes/no question tests as a qualifier, or answers a yes/no question with a where. The first
+    check that returns a :class:`Redo` not tried before is made: the answer's tokens up to its
+    ``pos``, the tokens of its ``text`` (``tokenize(text) -> ids``; its ``fallback`` where they do
+    not detokenize as written), then ``redecode(forced)`` (greedy again, under the grammar, from
+    the cache), so the model writes the rest of the pattern after it rather than having its text
+    patched. ``redecode(forced) -> (tokens after forced, reason)``, or None when the grammar
+    refuses the forced tokens. A fix that cannot be made (the tokens do not split at ``pos``, the
+    grammar refuses, the redone answer would not end with "stop") leaves the answer as it was,
+    and the other checks go on. Returns the tokens, the finish reason and the number of fixes made.
     """
-    fixes, places_left = 0, dict(places or {})
+    fixes, tried = 0, set()
     while fixes < max_fixes and reason == "stop":
         text = detokenize(tokens)
-        name = None
-        if (place := unnamed_place(text, places_left)) is not None:
-            pos, level, name = place
-            # a level's places go in once: if the model drops one again, its answer stands
-            places_left = {p: lv for p, lv in places_left.items() if lv != level}
-        elif (fix := misplaced_level(text, level_of)) is not None:
-            pos, level = fix
+        for check in checks:
+            redo = check(text)
+            if redo is None or (text[:redo.pos], redo.text) in tried:
+                continue
+            tried.add((text[:redo.pos], redo.text))  # a fix is tried once: if the model undoes it, its answer stands
+            j = next((k for k in range(len(tokens) + 1) if len(detokenize(tokens[:k])) >= redo.pos), None)
+            if j is None or detokenize(tokens[:j]) != text[:redo.pos]:
+                continue  # the tokens do not split there
+            forced = None
+            for written in (redo.text, redo.fallback):
+                ids = tokens[:j] + tokenize(written) if written else None
+                # a tokenizer that puts a space of its own before a text would write "V1  upstairs"
+                if ids is not None and detokenize(ids) == text[:redo.pos] + written:
+                    forced = ids
+                    break
+            more = redecode(forced) if forced is not None else None
+            if more is None or more[1] != "stop":  # refused, or cut off: the answer before it stands
+                continue
+            tokens, reason = forced + more[0], more[1]
+            fixes += 1
+            break
         else:
             break
-        j = next((k for k in range(len(tokens)) if len(detokenize(tokens[:k])) >= pos), None)
-        digit = digit_token(level)
-        # the digit must be a token of its own, as the llama-style tokenizers we ship split digits
-        if j is None or digit is None or detokenize(tokens[:j]) != text[:pos] \
-                or detokenize(tokens[:j + 1]) != text[:pos + 1]:
-            if name is None:
-                break
-            continue  # the place cannot go in here; the levels can still be fixed
-        forced = tokens[:j] + [digit]
-        if name is not None and name_tokens is not None:
-            with_name = forced + name_tokens(name)
-            # a tokenizer that puts a space of its own before the text would write "V1  upstairs"
-            if detokenize(with_name) == f"{text[:pos]}{level} {name}":
-                forced = with_name
-        more = redecode(forced)
-        if more is None or more[1] != "stop":  # refused, or cut off: the answer before it stands
-            if name is None:
-                break
-            continue
-        tokens, reason = forced + more[0], more[1]
-        fixes += 1
     return tokens, reason, fixes
 
 
@@ -687,15 +792,6 @@ def redecoder(slot: KVSlot, prompt: list[int], new_chooser, is_stop, max_tokens:
             chooser.close()
 
     return redecode
-
-
-def digit_tokens(llm) -> dict[int, int | None]:
-    """The token of each level digit 1-4 alone (None where the tokenizer has none)."""
-    out = {}
-    for level in (1, 2, 3, 4):
-        ids = llm.tokenize(str(level).encode(), add_bos=False, special=False)
-        out[level] = ids[0] if len(ids) == 1 else None
-    return out
 
 
 def pass_costs(slot: KVSlot, context: list[int], sizes, repeats: int = 7) -> dict[int, float]:

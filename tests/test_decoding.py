@@ -12,14 +12,20 @@ from ecqa.decoding import (
     Drafter,
     Greedy,
     KVSlot,
+    Redo,
+    answer_checks,
+    asked_value,
     check_llama_cpp,
     choose_draft,
     end_of_generation,
     greedy_decode,
+    level_redo,
     lookup_draft,
     misplaced_level,
+    place_redo,
     question_places,
     relevel,
+    unasked_location,
     unnamed_place,
 )
 from ecqa.prompts import parse_messages
@@ -116,71 +122,157 @@ def test_unnamed_place_finds_a_storey_or_room_the_pattern_leaves_out():
     assert unnamed_place("V1 basement > V4 child > A existence", places) is None
     assert unnamed_place("V1 upstairs > A count", {"kitchen": 2}) is None  # nothing finer to go before
     assert unnamed_place("V4 kid >", {"upstairs": 1}) is None and unnamed_place("V4 kid > A state", {}) is None
+    # a storey inside a longer V1 name is that storey misnamed: it goes in that node's place
+    places = question_places("are any of the windows open upstairs", places_in)
+    assert unnamed_place("V1 open upstairs > V3 window > A state", places) == (1, 1, "upstairs")
+    assert unnamed_place("V1 upstairs > V3 window > A state", places) is None
+    assert unnamed_place("V1 top floor > V3 window > A state", places) is None  # no storey inside: the model's reading
+
+
+def _chars(text):
+    """A character 'tokenizer': one token per character."""
+    return [ord(c) for c in text]
+
+
+def _text(ids):
+    return "".join(map(chr, ids))
 
 
 def test_relevel_puts_the_dropped_storey_in_and_lets_the_model_go_on_from_it():
-    """relevel's loop on a character 'tokenizer' whose model is a script: what it writes after
+    """relevel's loop on the character 'tokenizer', whose model is a script: what it writes after
     each forced beginning."""
     written = {"V1 upstairs": " > V3 kid > A state", "V1 upstairs > V4": " kid > A state"}
 
     def redecode(forced):
-        text = "".join(map(chr, forced))
-        return [ord(c) for c in written[text]], "stop"
+        return _chars(written[_text(forced)]), "stop"
 
-    def detokenize(ids):
-        return "".join(map(chr, ids))
-
-    out, reason, fixes = relevel([ord(c) for c in "V4 kid > A state"], "stop", detokenize, lambda lv: ord(str(lv)),
-                                 {"kid": 4}.get, redecode, places={"upstairs": 1},
-                                 name_tokens=lambda name: [ord(c) for c in f" {name}"])
+    checks = [lambda t: place_redo(t, {"upstairs": 1}), lambda t: level_redo(t, {"kid": 4}.get)]
+    out, reason, fixes = relevel(_chars("V4 kid > A state"), "stop", _text, _chars, redecode, checks)
     # the storey went in with its name, then the lexicon's level of "kid" was put back where the model strayed
-    assert (detokenize(out), reason, fixes) == ("V1 upstairs > V4 kid > A state", "stop", 2)
-    # each level's places go in once: given the digit alone (no name_tokens), a model that writes
-    # "V2 cupboard", which the lexicon puts back at V3, keeps the answer without the room rather
-    # than going round
+    assert (_text(out), reason, fixes) == ("V1 upstairs > V4 kid > A state", "stop", 2)
+    # a fix is tried once: two checks that undo each other (a lexicon that calls the kitchen V3)
+    # stop after each has been tried, rather than going round
     calls = []
+    after = {"V2 kitchen": " > V3 cupboard > A colour", "V3": " kitchen > V3 cupboard > A colour"}
 
-    def stubborn(forced):
-        calls.append(detokenize(forced))
-        return [ord(c) for c in " cupboard > A colour"], "stop"
+    def model(forced):
+        calls.append(_text(forced))
+        return _chars(after[_text(forced)]), "stop"
 
-    out, _, fixes = relevel([ord(c) for c in "V3 cupboard > A colour"], "stop", detokenize, lambda lv: ord(str(lv)),
-                            {"cupboard": 3}.get, stubborn, places={"kitchen": 2})
-    assert detokenize(out) == "V3 cupboard > A colour" and calls == ["V2", "V3"] and fixes == 2
+    checks = [lambda t: place_redo(t, {"kitchen": 2}), lambda t: level_redo(t, {"kitchen": 3, "cupboard": 3}.get)]
+    out, _, fixes = relevel(_chars("V3 cupboard > A colour"), "stop", _text, _chars, model, checks)
+    assert _text(out) == "V3 kitchen > V3 cupboard > A colour" and calls == ["V2 kitchen", "V3"] and fixes == 2
 
 
 def test_relevel_keeps_the_answer_when_a_fix_cannot_be_made():
-    def detokenize(ids):
-        return "".join(map(chr, ids))
-
-    def tokens(text):
-        return [ord(c) for c in text]
-
-    def digit(level):
-        return ord(str(level))
-
+    checks = [lambda t: place_redo(t, {"upstairs": 1}), lambda t: level_redo(t, {"kid": 4}.get)]
     # the grammar refuses the place: the level fix still runs
     calls = []
 
     def refuses_the_place(forced):
-        calls.append(detokenize(forced))
-        return None if detokenize(forced).startswith("V1") else (tokens(" kid > A state"), "stop")
+        calls.append(_text(forced))
+        return None if _text(forced).startswith("V1") else (_chars(" kid > A state"), "stop")
 
-    out, reason, fixes = relevel(tokens("V3 kid > A state"), "stop", detokenize, digit, {"kid": 4}.get,
-                                 refuses_the_place, places={"upstairs": 1}, name_tokens=lambda name: tokens(f" {name}"))
-    assert (detokenize(out), reason, fixes) == ("V4 kid > A state", "stop", 1)
+    out, reason, fixes = relevel(_chars("V3 kid > A state"), "stop", _text, _chars, refuses_the_place, checks)
+    assert (_text(out), reason, fixes) == ("V4 kid > A state", "stop", 1)
     assert calls == ["V1 upstairs", "V4"]
     # a redone answer cut off at the token limit: the answer before it stands
-    out, reason, fixes = relevel(tokens("V4 kid > A state"), "stop", detokenize, digit, {}.get,
-                                 lambda forced: (tokens(" upstairs > V4 kid > V4 kid > V4"), "length"),
-                                 places={"upstairs": 1})
-    assert (detokenize(out), reason, fixes) == ("V4 kid > A state", "stop", 0)
-    # a tokenizer that writes its own space before a name: the digit alone is forced
+    out, reason, fixes = relevel(_chars("V4 kid > A state"), "stop", _text, _chars,
+                                 lambda forced: (_chars(" > V4 kid > V4 kid > V4"), "length"), checks[:1])
+    assert (_text(out), reason, fixes) == ("V4 kid > A state", "stop", 0)
+    # a tokenizer that writes its own space before a text: the fallback (the digit alone) is
+    # forced, where it tokenizes as written
     seen = []
-    relevel(tokens("V4 kid > A state"), "stop", detokenize, digit, {}.get,
-            lambda forced: seen.append(detokenize(forced)) or (tokens(" upstairs > V4 kid > A state"), "stop"),
-            places={"upstairs": 1}, name_tokens=lambda name: tokens(f"  {name}"))
+
+    def spaced(text):
+        return _chars(text if text.isdigit() else f" {text}")
+
+    relevel(_chars("V4 kid > A state"), "stop", _text, spaced,
+            lambda forced: seen.append(_text(forced)) or (_chars(" upstairs > V4 kid > A state"), "stop"), checks[:1])
     assert seen == ["V1"]
+    # tokens that do not split where the fix goes: nothing forced
+    seen.clear()
+    v4 = 0x10000  # one token for "V4"
+
+    def joined(ids):
+        return "".join("V4" if i == v4 else chr(i) for i in ids)
+
+    out, _, fixes = relevel([v4, *_chars(" kid > A state")], "stop", joined, _chars,
+                            lambda forced: seen.append(forced) or ([], "stop"), checks[:1])
+    assert seen == [] and fixes == 0
+
+
+def test_asked_value_drops_the_value_a_yes_no_question_tests():
+    from ecqa.lexicon import load_lexicon
+
+    values = load_lexicon().attribute_values
+    assert {"open", "asleep", "sitting"} <= values("state") and "grey" in values("colour") == values("color")
+    text = "V2 garage > V3 door (open) > A state"
+    assert asked_value(text, "did i leave the garage door open", values) == Redo(text.index(" ("), " >")
+    text = " V3 mug (large, red) > A color"  # leading space, as decoded; the other qualifiers stay
+    assert asked_value(text, "is the large mug red?", values) == Redo(text.index(" ("), " (large) >")
+    text = "V4 person (sitting) > V4 cup (red) > A color"  # the node before the target
+    assert asked_value(text, "is the cup the person sitting holds red", values) == Redo(text.index(" (red"), " >")
+    # a value the question does not test stays a qualifier
+    assert asked_value("V3 window (open) > A state", "is the open window locked", values) is None  # two values
+    assert asked_value("V4 girl (sleeping) > A activity", "what is the activity of the girl sleeping", values) is None
+    assert asked_value("V4 man (sitting) > A state", "can you check the state of the man sitting", values) is None
+    assert asked_value("V3 lamp (brass) > A color", "hi! what is the color of the brass lamp", values) is None
+    assert asked_value("V4 book (open) > A title", "is the book open", values) is None  # not the attribute asked
+    assert asked_value("V3 door > A state", "is the door open", values) is None
+    assert asked_value("V3 door > V3 ?", "is the door open", values) is None  # a query: nothing tested
+    assert asked_value("V3 door (open) >", "is the door open", values) is None  # not a pattern
+
+
+def test_unasked_location_redoes_a_where_that_a_question_does_not_ask():
+    text = "V4 husband > V3 ?"
+    assert unasked_location(text, "is my husband asleep in his armchair? i don't want to wake him") \
+        == Redo(len("V4 husband >"), " A")
+    text = " V4 xbox > V3 ?"  # leading space, as decoded
+    assert unasked_location(text, "how many controllers next to the xbox") == Redo(len(" V4 xbox >"), " A count")
+    assert unasked_location("V4 kid > V1 ?", "hey, are the kids awake yet upstairs") == Redo(len("V4 kid >"), " A")
+    # a where the question asks, directly, indirectly or by offering places
+    for question in ("where is my husband", "is the hoover in the kitchen or the hall", "have you seen my keys",
+                     "did i leave my keys in the car", "which room is the cat in", "is the cat upstairs or downstairs"):
+        assert unasked_location("V4 husband > V3 ?", question) is None, question
+    # neither a yes/no question nor how many: telegraphic speech may ask where ("keys?")
+    assert unasked_location("V4 key > V3 ?", "keys?") is None
+    assert unasked_location("V4 key > V3 ?", "my keys, are they in a bag? i can't find them") is None  # "find"
+    assert unasked_location("V3 box > V4 ? (in)", "is there anything in the box") is None  # a query with a relation
+    assert unasked_location("V4 husband > A state", "is my husband asleep") is None
+
+
+def test_answer_checks_run_coarse_to_fine_and_relevel_makes_them_all():
+    """The served checks on a scripted model: the misnamed storey, then the where the question
+    does not ask."""
+    from ecqa.lexicon import load_lexicon
+
+    question = "are any of the windows open upstairs"
+    written = {"V1 upstairs": " > V3 window > V2 ?", "V1 upstairs > V3 window > A": " state"}
+    out, reason, fixes = relevel(_chars("V1 open upstairs > V3 window > A state"), "stop", _text, _chars,
+                                 lambda forced: (_chars(written[_text(forced)]), "stop"),
+                                 answer_checks(question, load_lexicon()))
+    assert (_text(out), reason, fixes) == ("V1 upstairs > V3 window > A state", "stop", 2)
+
+
+def test_the_served_checks_leave_every_gold_pattern_alone():
+    """A check that fires on a gold pattern would redo a right answer: none of the storey, value
+    and where checks does on the regression set or ``human_dev`` (``human_test`` is not looked
+    at). The level check is left out: two ``human_dev`` labels put a name at another level than the
+    lexicon's (``V4 lamp`` on a bedside table, a hob's ``V3 ring``)."""
+    import json
+    from pathlib import Path
+
+    from ecqa.lexicon import load_lexicon
+    from ecqa.prompts import normalize_question
+
+    lexicon, root = load_lexicon(), Path(__file__).resolve().parents[1] / "data" / "eval"
+    rows = [json.loads(line) for name in ("regression.jsonl", "human.jsonl") for line in open(root / name)]
+    rows = [r for r in rows if r.get("split") != "human_test"]
+    assert len(rows) > 900
+    for r in rows:
+        place, _level, value, location = answer_checks(normalize_question(r["question"]), lexicon)
+        assert (place(r["pattern"]), value(r["pattern"]), location(r["pattern"])) == (None, None, None), r["id"]
 
 
 def test_drafter_learns_continuations_and_stays_bounded():

@@ -12,9 +12,10 @@ ordinary questions the ids are exactly those of ``apply_chat_template``). Decodi
 task so each task's instruction stays cached, speculative lookup drafts where this host's passes
 make them pay (the output is the greedy output). ``grammar``: "question" (the pattern grammar of
 PATTERNS.md with names, qualifiers and relations from the question: served), "free" (the grammar
-alone) or "none" (the model alone); ``levels``: "lexicon" (a node whose name the lexicon knows
-at another level is redone from that level, and a storey or room the question names but the
-pattern leaves out is put in, ``ecqa.decoding.relevel``: served) or "model".
+alone) or "none" (the model alone); ``levels``: "lexicon" (the answer is redone from a node whose name the lexicon knows at
+another level, a storey or room the question names but the pattern leaves out, the value a
+yes/no question tests written as a qualifier, or a where the question does not ask:
+``ecqa.decoding.answer_checks`` and ``relevel``; served) or "model".
 """
 
 from __future__ import annotations
@@ -37,15 +38,14 @@ from ecqa.decoding import (
     GreedyGrammar,
     KVSlot,
     SeqSlot,
+    answer_checks,
     auto_draft,
-    digit_tokens,
     end_of_generation,
     greedy_decode,
     guidance_tokenizer,
     parse_regex,
     perceive_gbnf,
     perceive_regex,
-    question_places,
     redecoder,
     relevel,
     tokenizer_words,
@@ -146,9 +146,7 @@ class LlamaModel:
         self.shared = BatchedContext(self.llm, 2 * parallel, n_ctx) if parallel > 1 else None
         self.forks_left = parallel - 1
         self.slots = self._new_slots(0)
-        self.digits = digit_tokens(self.llm)  # levels: lexicon redoes a node from its level digit
-        lexicon = load_lexicon()  # levels: lexicon; its storeys and rooms
-        self.level_of, self.places_in = lexicon.level_of, lexicon.places_in
+        self.lexicon = load_lexicon()  # levels: lexicon; its levels, storeys, rooms and values
         self.guidance = guidance_tokenizer(self.llm) if grammar != "none" else None
         # the perception grammar is the same for every request: compiled once, copied per request
         self._perceive = GreedyGrammar(self.guidance, PERCEIVE_REGEX) if grammar != "none" else None
@@ -262,11 +260,10 @@ class LlamaModel:
             finally:
                 chooser.close()
             if task == "parse" and self.levels == "lexicon":
-                out, reason, _ = relevel(out, reason, self._text, self.digits.get, self.level_of,
+                out, reason, _ = relevel(out, reason, self._text, self._tokens,
                                          redecoder(self.slots[task], tokens, new_chooser, self.is_stop, limit,
                                                    deadline, self.drafters[task], self.fast_forward),
-                                         places=question_places(question, self.places_in),
-                                         name_tokens=self._name_tokens)
+                                         answer_checks(question, self.lexicon))
         return out, reason
 
     def generate(self, conversations: list[list[dict]], progress=None, task: Task = "parse") -> list[str]:
@@ -285,9 +282,9 @@ class LlamaModel:
         """The regex a parse of ``question`` decodes under (``grammar``: this model's by default)."""
         return parse_regex(question, grammar or self.grammar, self.known_words)
 
-    def _name_tokens(self, name: str) -> list[int]:
-        """A name's tokens as a pattern writes it, after its level digit (" living room")."""
-        return self.llm.tokenize(f" {name}".encode(), add_bos=False, special=False)
+    def _tokens(self, text: str) -> list[int]:
+        """The tokens of a piece of an answer ("1 upstairs", " >"), as a fix forces them."""
+        return self.llm.tokenize(text.encode(), add_bos=False, special=False)
 
     def _text(self, ids: list[int]) -> str:
         return self.llm.detokenize(ids).decode("utf-8", errors="replace")

@@ -175,6 +175,26 @@ class Lexicon:
         return {self._place_singular[m["name"]]: SECTION_LEVELS[self._noun_index[m["name"]][0]]
                 for m in self._place_re.finditer(text)}
 
+    def attribute_values(self, attribute: str) -> frozenset[str]:
+        """The values the lexicon's kinds have for ``attribute`` (as a pattern names it: "color"
+        or the question's "colour"), in American and British spelling; for "state" the poses of
+        people and pets too ("asleep", "sitting"). Empty for an attribute no kind has."""
+        return self._attribute_values.get(attribute, frozenset())
+
+    @functools.cached_property
+    def _attribute_values(self) -> dict[str, frozenset[str]]:
+        pools: dict[str, set[str]] = {}
+        for section in ("big", "parts", "items", "beings"):
+            for kind in getattr(self, section).values():
+                for attribute, pool in kind.attributes.items():
+                    pools.setdefault(attribute, set()).update(pool)
+                pools.setdefault("state", set()).update(getattr(kind, "poses", ()))
+        for pool in pools.values():
+            pool |= {" ".join(self.spellings.get(w, w) for w in v.split()) for v in pool}
+        out = {attribute: frozenset(pool) for attribute, pool in pools.items()}
+        out.update({self.spellings[a]: out[a] for a in list(out) if a in self.spellings})
+        return out
+
     @functools.cached_property
     def _place_singular(self) -> dict[str, str]:
         return {form: noun.singular for section in ("floors", "rooms") for kind in getattr(self, section).values()
