@@ -705,6 +705,56 @@ def unasked_location(text: str, question: str) -> Redo | None:
     return Redo(pos, " A count" if how_many else " A")
 
 
+# Heads that name no kind of thing ("the round thing", "that white object"): a question that asks
+# what such a thing is asks a query (rule 6: "What is the red object on the bed?" is `V3 bed > V4 ?
+# (on)`), unless it asks an attribute of it by name ("what is the colour of the thing on the shelf").
+GENERIC_HEADS = frozenset({"thing", "object", "item"})
+_WHAT_GENERIC = re.compile(r"\bwhat(?:'s| is| are|s)\s+(?:the|that|this|those|these)\s+(?:(?!of\b)[a-z'-]+\s+){0,3}?"
+                           r"(?:thing|object|item)s?\b")
+
+
+def generic_node(text: str, question: str) -> Redo | None:
+    """A node named by a generic head (``V4 round thing > A title`` for "what's the round thing
+    hanging on the wall"), where the question asks what that thing is: rule 6 makes it a query
+    that says nothing of the thing, so the answer is redone from that node as ``V4 ?``, the model
+    writing the relation (:func:`query_level` then puts a query beside a V3 node at V3). None
+    when there is nothing to fix, or no node before it for a query to hang on (rule 1)."""
+    if not _WHAT_GENERIC.search(question.split("?", 1)[0]):
+        return None
+    lead = len(text) - len(text.lstrip())
+    try:
+        pattern = parse(text.strip())
+    except PatternError:
+        return None
+    start = lead
+    for i, (step, part) in enumerate(zip(pattern.steps, text.strip().split(SEPARATOR))):
+        if i > 0 and step.name.split()[-1] in GENERIC_HEADS:
+            return Redo(start + 1, "4 ?")  # "V" then the digit
+        start += len(part) + len(SEPARATOR)
+    return None
+
+
+def query_level(text: str) -> Redo | None:
+    """A query with a relation at another level than rule 6 gives it: what is on or in a node is
+    ``V4 ? (on)``, ``V4 ? (in)``; what is next to, near, under, behind... a V3 node is at V3, around
+    a V4 node at V4 (``V3 tv > V4 ? (next to)`` becomes ``V3 tv > V3 ? (next to)``). Redone from the
+    query's level digit, the query written whole. None when it is at its level, for a query
+    beside a room or a storey (the rule says nothing of those), or for no valid pattern."""
+    lead = len(text) - len(text.lstrip())
+    try:
+        pattern = parse(text.strip())
+    except PatternError:
+        return None
+    query, anchor = pattern.target, pattern.steps[-1].level
+    if not isinstance(query, Query) or query.relation is None or anchor < 3:
+        return None
+    level = 4 if query.relation in ("on", "in") else anchor
+    if query.level == level:
+        return None
+    pos = lead + len(SEPARATOR.join(s.to_text() for s in pattern.steps)) + len(SEPARATOR) + 1
+    return Redo(pos, f"{level} ? ({query.relation})")
+
+
 def _said(text: str, phrases) -> list[str]:
     """The phrases ``text`` says as whole words, each time it says one (the longest where they overlap)."""
     if not phrases:
@@ -717,10 +767,11 @@ def answer_checks(question: str, lexicon) -> list:
     """The checks ``levels: lexicon`` runs on a finished parse of ``question`` (each ``text ->
     Redo | None``; :func:`relevel`), coarse to fine: the storeys and rooms it names, the levels of
     the names the lexicon knows, then the target (the value a yes/no question tests, a where it
-    does not ask)."""
+    does not ask, a generic thing it asks about, a query's level)."""
     places = question_places(question, lexicon.places_in)
     return [lambda t: place_redo(t, places), lambda t: level_redo(t, lexicon.level_of),
-            lambda t: asked_value(t, question, lexicon.attribute_values), lambda t: unasked_location(t, question)]
+            lambda t: asked_value(t, question, lexicon.attribute_values), lambda t: unasked_location(t, question),
+            lambda t: generic_node(t, question), query_level]
 
 
 def relevel(tokens: list[int], reason: str, detokenize, tokenize, redecode, checks,

@@ -18,11 +18,13 @@ from ecqa.decoding import (
     check_llama_cpp,
     choose_draft,
     end_of_generation,
+    generic_node,
     greedy_decode,
     level_redo,
     lookup_draft,
     misplaced_level,
     place_redo,
+    query_level,
     question_places,
     relevel,
     unasked_location,
@@ -242,6 +244,28 @@ def test_unasked_location_redoes_a_where_that_a_question_does_not_ask():
     assert unasked_location("V4 husband > A state", "is my husband asleep") is None
 
 
+def test_generic_node_makes_the_thing_asked_about_a_query():
+    text = "V2 hall > V3 wall > V4 round thing > A title"
+    assert generic_node(text, "what's the round thing hanging on the wall in the hall?") \
+        == Redo(text.index("V4") + 1, "4 ?")
+    assert generic_node("V3 tv > V4 object (black) > A existence", "hey, what is that black object by the tv") \
+        == Redo(len("V3 tv > V"), "4 ?")
+    # an attribute of the thing asked by name, a thing the question names, or no node to hang on
+    assert generic_node("V3 shelf > V4 thing > A colour", "what is the colour of the thing on the shelf") is None
+    assert generic_node("V3 shelf > V4 book > A title", "what's the title of the book on the shelf") is None
+    assert generic_node("V4 thing > A colour", "what's the blue thing?") is None
+    assert generic_node("V3 shelf > V4 ? (on)", "what's the blue thing on the shelf") is None
+
+
+def test_query_level_puts_a_query_where_rule_6_does():
+    assert query_level("V3 tv > V4 ? (next to)") == Redo(len("V3 tv > V"), "3 ? (next to)")
+    assert query_level(" V3 nightstand (left) > V3 ? (on)") == Redo(len(" V3 nightstand (left) > V"), "4 ? (on)")
+    assert query_level("V3 box > V3 ? (in)") == Redo(len("V3 box > V"), "4 ? (in)")
+    for text in ("V4 toaster > V4 ? (next to)", "V3 bed > V3 ? (under)", "V3 bed > V4 ? (on)", "V4 cup > V4 ? (in)",
+                 "V2 kitchen > V3 ? (in)", "V4 key > V3 ?", "V4 key > A color", "V3 bed > V4 ?"):
+        assert query_level(text) is None, text
+
+
 def test_answer_checks_run_coarse_to_fine_and_relevel_makes_them_all():
     """The served checks on a scripted model: the misnamed storey, then the where the question
     does not ask."""
@@ -253,6 +277,13 @@ def test_answer_checks_run_coarse_to_fine_and_relevel_makes_them_all():
                                  lambda forced: (_chars(written[_text(forced)]), "stop"),
                                  answer_checks(question, load_lexicon()))
     assert (_text(out), reason, fixes) == ("V1 upstairs > V3 window > A state", "stop", 2)
+    # the generic thing made a query, which the model puts under the tv's level's rule next
+    question = "what's the black object next to the tv"
+    written = {"V3 tv > V4 ?": " (next to)", "V3 tv > V3 ? (next to)": ""}
+    out, reason, fixes = relevel(_chars("V3 tv > V4 black object > A existence"), "stop", _text, _chars,
+                                 lambda forced: (_chars(written[_text(forced)]), "stop"),
+                                 answer_checks(question, load_lexicon()))
+    assert (_text(out), reason, fixes) == ("V3 tv > V3 ? (next to)", "stop", 2)
 
 
 def test_the_served_checks_leave_every_gold_pattern_alone():
@@ -271,8 +302,8 @@ def test_the_served_checks_leave_every_gold_pattern_alone():
     rows = [r for r in rows if r.get("split") != "human_test"]
     assert len(rows) > 900
     for r in rows:
-        place, _level, value, location = answer_checks(normalize_question(r["question"]), lexicon)
-        assert (place(r["pattern"]), value(r["pattern"]), location(r["pattern"])) == (None, None, None), r["id"]
+        place, _level, *target = answer_checks(normalize_question(r["question"]), lexicon)
+        assert [check(r["pattern"]) for check in (place, *target)] == [None] * (1 + len(target)), r["id"]
 
 
 def test_drafter_learns_continuations_and_stays_bounded():
