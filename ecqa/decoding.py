@@ -544,24 +544,35 @@ class Drafter:
         return lookup_draft(sequence, n, min_ngram=2) or self._table(sequence, n)
 
 
+def _parsed(text: str):
+    """(the pattern, the index in ``text`` of each of its steps, the target last), or None when
+    ``text`` (as decoded: maybe a leading space) is no valid pattern."""
+    try:
+        pattern = parse(text.strip())
+    except PatternError:
+        return None
+    starts, at = [], len(text) - len(text.lstrip())
+    for part in text.strip().split(SEPARATOR):  # a name never holds ">"
+        starts.append(at)
+        at += len(part) + len(SEPARATOR)
+    return pattern, starts
+
+
 def misplaced_level(text: str, level_of) -> tuple[int, int] | None:
     """The first node of the pattern ``text`` whose name ``level_of`` knows at another level:
     (the index in ``text`` of the node's level digit, the level its name has). None when every
     known name sits at its level, when ``text`` is no valid pattern, or when that level would
     break rule 2 after the nodes before it (a pattern must stay valid)."""
-    lead = len(text) - len(text.lstrip())
-    try:
-        pattern = parse(text.strip())
-    except PatternError:
+    if (parsed := _parsed(text)) is None:
         return None
-    start, prev = lead, None
-    for step, part in zip(pattern.steps, text.strip().split(SEPARATOR)):
+    (pattern, starts), prev = parsed, None
+    for step, start in zip(pattern.steps, starts):
         level = level_of(step.name)
         if level is not None and level != step.level:
             if rule_violation(prev, Node(level, step.name)) is not None:
                 return None
             return start + 1, level  # "V" then the digit
-        start, prev = start + len(part) + len(SEPARATOR), step.level
+        prev = step.level
     return None
 
 
@@ -586,13 +597,9 @@ def unnamed_place(text: str, places: dict[str, int]) -> tuple[int, int, str] | N
     (``V1 open upstairs``) is that storey misnamed: it goes in that node's place. None when every
     place is named, when ``text`` is no valid pattern, or when nothing finer follows (an
     attribute right after the coarser nodes)."""
-    if not places:
+    if not places or (parsed := _parsed(text)) is None:
         return None
-    lead = len(text) - len(text.lstrip())
-    try:
-        pattern = parse(text.strip())
-    except PatternError:
-        return None
+    pattern, starts = parsed
     steps = [*pattern.steps, *([pattern.target] if isinstance(pattern.target, Query) else [])]
     # each name and qualifier apart, so that two side by side cannot spell a two-word place
     named_words = "|".join(f" {w} " for s in pattern.steps for w in (s.name, *s.qualifiers))
@@ -602,18 +609,16 @@ def unnamed_place(text: str, places: dict[str, int]) -> tuple[int, int, str] | N
     if first.level == 1 and first.name not in places:
         inside = [p for p, lv in places.items() if lv == 1 and f" {p} " in f" {first.name} "]
         if inside:
-            return lead + 1, 1, inside[0]
+            return starts[0] + 1, 1, inside[0]
     for level in (1, 2):
         if any(s.level == level for s in steps):
             continue
         wanted = [p for p, lv in places.items() if lv == level and f" {p} " not in named_words]
         if not wanted:
             continue
-        start = lead
-        for step, part in zip(steps, text.strip().split(SEPARATOR)):
+        for step, start in zip(steps, starts):
             if step.level > level:
                 return start + 1, level, wanted[0]  # "V" then the digit
-            start += len(part) + len(SEPARATOR)
     return None
 
 
@@ -664,12 +669,10 @@ def asked_value(text: str, question: str, values_of) -> Redo | None:
     activity of the girl sleeping" keeps ``(sleeping)``), and says exactly one value of the
     attribute (``values_of(attribute)``, the lexicon's): "is the open window locked" tests
     "locked" and keeps ``(open)``. None when there is nothing to fix."""
-    lead = len(text) - len(text.lstrip())
-    try:
-        pattern = parse(text.strip())
-    except PatternError:
+    if (parsed := _parsed(text)) is None:
         return None
-    target, asked = pattern.target, question.split("?", 1)[0]
+    (pattern, starts), asked = parsed, question.split("?", 1)[0]
+    target = pattern.target
     if isinstance(target, Query) or _ASKS_BY_NAME.search(asked) or _said(asked, [target.name]):
         return None
     said = _said(asked, values_of(target.name))
@@ -677,32 +680,27 @@ def asked_value(text: str, question: str, values_of) -> Redo | None:
     if len(said) != 1 or said[0] not in node.qualifiers:
         return None
     kept = [q for q in node.qualifiers if q != said[0]]
-    pos = lead + len(SEPARATOR.join(s.to_text() for s in pattern.steps[:-1])) \
-        + (len(SEPARATOR) if len(pattern.steps) > 1 else 0) + len(f"V{node.level} {node.name}")
+    pos = starts[len(pattern.steps) - 1] + len(f"V{node.level} {node.name}")
     return Redo(pos, (f" ({', '.join(kept)})" if kept else "") + SEPARATOR.rstrip())
 
 
 def unasked_location(text: str, question: str) -> Redo | None:
     """A location target (``V3 ?``) for a question that asks no where ("is my husband asleep in
     his armchair" -> ``V4 husband > V3 ?``): a yes/no question, or one that asks how many, with
-    none of the where-words (``_WHERE``: where, which room, seen, find, or...; after its first "?"
-    too), asks for an attribute (rule 6: how many -> ``A count``; a yes/no question, the attribute it tests or
-    ``A existence``). Redone from the target as " A" (" A count" for how many), the model
-    choosing the rest. None when there is nothing to fix."""
-    lead = len(text) - len(text.lstrip())
-    try:
-        pattern = parse(text.strip())
-    except PatternError:
+    none of the where-words (``_WHERE``: where, which room, seen, find, or...; after its first
+    "?" too), asks for an attribute (rule 6: how many -> ``A count``; a yes/no question, the
+    attribute it tests or ``A existence``). Redone from the target as " A" (" A count" for how
+    many), the model choosing the rest. None when there is nothing to fix."""
+    if (parsed := _parsed(text)) is None:
         return None
+    (pattern, starts), asked = parsed, question.split("?", 1)[0]
     # the where-words anywhere: an afterthought may ask it ("are they in a bag? i can't find them")
-    asked = question.split("?", 1)[0]
     if not isinstance(pattern.target, Query) or pattern.target.relation is not None or _WHERE.search(question):
         return None
     how_many = "how many" in asked
     if not how_many and not _YES_NO.search(asked):
         return None
-    pos = lead + len(SEPARATOR.join(s.to_text() for s in pattern.steps)) + len(SEPARATOR.rstrip())
-    return Redo(pos, " A count" if how_many else " A")
+    return Redo(starts[-1] - 1, " A count" if how_many else " A")  # after the " >" before the target
 
 
 # Heads that name no kind of thing ("the round thing", "that white object"): a question that asks
@@ -719,18 +717,12 @@ def generic_node(text: str, question: str) -> Redo | None:
     that says nothing of the thing, so the answer is redone from that node as ``V4 ?``, the model
     writing the relation (:func:`query_level` then puts a query beside a V3 node at V3). None
     when there is nothing to fix, or no node before it for a query to hang on (rule 1)."""
-    if not _WHAT_GENERIC.search(question.split("?", 1)[0]):
+    if not _WHAT_GENERIC.search(question.split("?", 1)[0]) or (parsed := _parsed(text)) is None:
         return None
-    lead = len(text) - len(text.lstrip())
-    try:
-        pattern = parse(text.strip())
-    except PatternError:
-        return None
-    start = lead
-    for i, (step, part) in enumerate(zip(pattern.steps, text.strip().split(SEPARATOR))):
+    pattern, starts = parsed
+    for i, step in enumerate(pattern.steps):
         if i > 0 and step.name.split()[-1] in GENERIC_HEADS:
-            return Redo(start + 1, "4 ?")  # "V" then the digit
-        start += len(part) + len(SEPARATOR)
+            return Redo(starts[i] + 1, "4 ?")  # "V" then the digit
     return None
 
 
@@ -740,19 +732,16 @@ def query_level(text: str) -> Redo | None:
     a V4 node at V4 (``V3 tv > V4 ? (next to)`` becomes ``V3 tv > V3 ? (next to)``). Redone from the
     query's level digit, the query written whole. None when it is at its level, for a query
     beside a room or a storey (the rule says nothing of those), or for no valid pattern."""
-    lead = len(text) - len(text.lstrip())
-    try:
-        pattern = parse(text.strip())
-    except PatternError:
+    if (parsed := _parsed(text)) is None:
         return None
+    pattern, starts = parsed
     query, anchor = pattern.target, pattern.steps[-1].level
     if not isinstance(query, Query) or query.relation is None or anchor < 3:
         return None
     level = 4 if query.relation in ("on", "in") else anchor
     if query.level == level:
         return None
-    pos = lead + len(SEPARATOR.join(s.to_text() for s in pattern.steps)) + len(SEPARATOR) + 1
-    return Redo(pos, f"{level} ? ({query.relation})")
+    return Redo(starts[-1] + 1, f"{level} ? ({query.relation})")  # "V" then the digit
 
 
 def _said(text: str, phrases) -> list[str]:
@@ -783,7 +772,8 @@ def relevel(tokens: list[int], reason: str, detokenize, tokenize, redecode, chec
     name it knows at the wrong level ("V3 speaker"), drops a storey or a room the question names
     ("are the kids awake upstairs" -> ``V4 kid > A state``: rule 3 names what the question
     mentions, a storey is a V1 node by rule 7, a room word a V2 node by rule 4), keeps the value a
-    yes/no question tests as a qualifier, or answers a yes/no question with a where. The first
+    yes/no question tests as a qualifier, answers a yes/no question with a where, names the
+    generic thing a question asks about, or puts a query at another level than rule 6. The first
     check that returns a :class:`Redo` not tried before is made: the answer's tokens up to its
     ``pos``, the tokens of its ``text`` (``tokenize(text) -> ids``; its ``fallback`` where they do
     not detokenize as written), then ``redecode(forced)`` (greedy again, under the grammar, from

@@ -266,30 +266,28 @@ def test_query_level_puts_a_query_where_rule_6_does():
         assert query_level(text) is None, text
 
 
-def test_answer_checks_run_coarse_to_fine_and_relevel_makes_them_all():
-    """The served checks on a scripted model: the misnamed storey, then the where the question
-    does not ask."""
+@pytest.mark.parametrize("question, answer, written, served", [
+    # the misnamed storey, then the where the question does not ask
+    ("are any of the windows open upstairs", "V1 open upstairs > V3 window > A state",
+     {"V1 upstairs": " > V3 window > V2 ?", "V1 upstairs > V3 window > A": " state"},
+     "V1 upstairs > V3 window > A state"),
+    # the generic thing made a query, which the model puts beside the tv, then at the tv's level
+    ("what's the black object next to the tv", "V3 tv > V4 black object > A existence",
+     {"V3 tv > V4 ?": " (next to)", "V3 tv > V3 ? (next to)": ""}, "V3 tv > V3 ? (next to)"),
+])
+def test_answer_checks_run_coarse_to_fine_and_relevel_makes_them_all(question, answer, written, served):
+    """The served checks on a scripted model: what it writes after each forced beginning."""
     from ecqa.lexicon import load_lexicon
 
-    question = "are any of the windows open upstairs"
-    written = {"V1 upstairs": " > V3 window > V2 ?", "V1 upstairs > V3 window > A": " state"}
-    out, reason, fixes = relevel(_chars("V1 open upstairs > V3 window > A state"), "stop", _text, _chars,
+    out, reason, fixes = relevel(_chars(answer), "stop", _text, _chars,
                                  lambda forced: (_chars(written[_text(forced)]), "stop"),
                                  answer_checks(question, load_lexicon()))
-    assert (_text(out), reason, fixes) == ("V1 upstairs > V3 window > A state", "stop", 2)
-    # the generic thing made a query, which the model puts under the tv's level's rule next
-    question = "what's the black object next to the tv"
-    written = {"V3 tv > V4 ?": " (next to)", "V3 tv > V3 ? (next to)": ""}
-    out, reason, fixes = relevel(_chars("V3 tv > V4 black object > A existence"), "stop", _text, _chars,
-                                 lambda forced: (_chars(written[_text(forced)]), "stop"),
-                                 answer_checks(question, load_lexicon()))
-    assert (_text(out), reason, fixes) == ("V3 tv > V3 ? (next to)", "stop", 2)
+    assert (_text(out), reason, fixes) == (served, "stop", 2)
 
 
 def test_the_served_checks_leave_every_gold_pattern_alone():
-    """A check that fires on a gold pattern would redo a right answer: none of the storey, value
-    and where checks does on the regression set or ``human_dev`` (``human_test`` is not looked
-    at). The level check is left out: two ``human_dev`` labels put a name at another level than the
+    """A check that fires on a gold pattern would redo a right answer: none of the storey and
+    target checks does on the regression set or ``human_dev`` (``human_test`` is not looked at). The level check is left out: two ``human_dev`` labels put a name at another level than the
     lexicon's (``V4 lamp`` on a bedside table, a hob's ``V3 ring``)."""
     import json
     from pathlib import Path
