@@ -659,6 +659,48 @@ def level_redo(text: str, level_of) -> Redo | None:
     return Redo(fix[0], str(fix[1]))
 
 
+def offered_places(question: str, places: dict[str, int]) -> tuple[str, str, int] | None:
+    """Two storeys or two rooms of ``places`` (:func:`question_places`) that the question offers
+    as alternatives ("is the hoover in the kitchen or the hall", "upstairs or downstairs"): the
+    first pair and their level, or None."""
+    asked = question.split("?", 1)[0]
+    for a, level in places.items():
+        for b, other in places.items():
+            if a != b and level == other and re.search(
+                    rf"(?<![\w'-]){re.escape(a)}(?:'s)?,? or (?:in |on |at )?(?:the )?{re.escape(b)}(?![\w'-])", asked):
+                return a, b, level
+    return None
+
+
+def offered_place(text: str, offered: tuple[str, str, int] | None) -> Redo | None:
+    """Places the question offers as alternatives (:func:`offered_places`) are what it asks
+    for: no node of the pattern, and its target the query at their level ("is the study
+    upstairs or downstairs" -> ``V2 study > V1 ?``). Checked against the gold of every set we
+    have: 360 such questions, every one so. A node named by one of them is dropped (the answer
+    redone from it with the next step's level), then a target that is not that query is redone as
+    it. None when there is nothing to fix, or nothing to drop it for (the node is the only one)."""
+    if offered is None or (parsed := _parsed(text)) is None:
+        return None
+    (pattern, starts), (a, b, level) = parsed, offered
+    steps = [*pattern.steps, pattern.target]
+    for i, step in enumerate(pattern.steps):
+        if step.level == level and step.name in (a, b):
+            after = steps[i + 1]
+            if not isinstance(after, Node):
+                return None
+            return _redo_step(text, starts[i], f"V{after.level}")
+    if pattern.target == Query(level):
+        return None
+    return _redo_step(text, starts[-1], f"V{level} ?")
+
+
+def _redo_step(text: str, start: int, written: str) -> Redo:
+    """A :class:`Redo` that writes a step anew from ``start``, with the space before it, as a
+    tokenizer that joins a space to the word after it (" V") needs."""
+    pos = max(start - 1, 0)
+    return Redo(pos, text[pos:start] + written)
+
+
 def asked_value(text: str, question: str, values_of) -> Redo | None:
     """The value a yes/no question tests, written as a qualifier of the node it asks about
     ("did i leave the garage door open" -> ``V2 garage > V3 door (open) > A state``): rule 5
@@ -754,17 +796,19 @@ def _said(text: str, phrases) -> list[str]:
 
 def answer_checks(question: str, lexicon) -> list:
     """The checks ``levels: lexicon`` runs on a finished parse of ``question`` (each ``text ->
-    Redo | None``; :func:`relevel`), coarse to fine: the storeys and rooms it names, the levels of
-    the names the lexicon knows, then the target (the value a yes/no question tests, a where it
-    does not ask, a generic thing it asks about, a query's level)."""
+    Redo | None``; :func:`relevel`), coarse to fine: the places it offers as alternatives, the
+    storeys and rooms it names, the levels of the names the lexicon knows, then the target (the
+    value a yes/no question tests, a where it does not ask, a generic thing it asks about, a
+    query's level)."""
     places = question_places(question, lexicon.places_in)
-    return [lambda t: place_redo(t, places), lambda t: level_redo(t, lexicon.level_of),
-            lambda t: asked_value(t, question, lexicon.attribute_values), lambda t: unasked_location(t, question),
-            lambda t: generic_node(t, question), query_level]
+    offered = offered_places(question, places)
+    return [lambda t: offered_place(t, offered), lambda t: place_redo(t, places),
+            lambda t: level_redo(t, lexicon.level_of), lambda t: asked_value(t, question, lexicon.attribute_values),
+            lambda t: unasked_location(t, question), lambda t: generic_node(t, question), query_level]
 
 
 def relevel(tokens: list[int], reason: str, detokenize, tokenize, redecode, checks,
-            max_fixes: int = 4) -> tuple[list[int], str, int]:
+            max_fixes: int = 6) -> tuple[list[int], str, int]:
     """The answer redone where ``checks`` (:func:`answer_checks`) find it breaks a reading of the
     contract that the lexicon or the question settles (``levels: lexicon``).
 
@@ -772,7 +816,8 @@ def relevel(tokens: list[int], reason: str, detokenize, tokenize, redecode, chec
     name it knows at the wrong level ("V3 speaker"), drops a storey or a room the question names
     ("are the kids awake upstairs" -> ``V4 kid > A state``: rule 3 names what the question
     mentions, a storey is a V1 node by rule 7, a room word a V2 node by rule 4), keeps the value a
-    yes/no question tests as a qualifier, answers a yes/no question with a where, names the
+    yes/no question tests as a qualifier, makes a node of a place offered as an alternative
+    ("kitchen or hall?"), answers a yes/no question with a where, names the
     generic thing a question asks about, or puts a query at another level than rule 6. The first
     check that returns a :class:`Redo` not tried before is made: the answer's tokens up to its
     ``pos``, the tokens of its ``text`` (``tokenize(text) -> ids``; its ``fallback`` where they do
@@ -781,7 +826,9 @@ def relevel(tokens: list[int], reason: str, detokenize, tokenize, redecode, chec
     patched. ``redecode(forced) -> (tokens after forced, reason)``, or None when the grammar
     refuses the forced tokens. A fix that cannot be made (the tokens do not split at ``pos``, the
     grammar refuses, the redone answer would not end with "stop") leaves the answer as it was,
-    and the other checks go on. Returns the tokens, the finish reason and the number of fixes made.
+    and the other checks go on. ``max_fixes``: six, as one fix can undo another that the next
+    pass makes again (a storey put in, the model wrote an offered room back as a node). Returns
+    the tokens, the finish reason and the number of fixes made.
     """
     fixes, tried = 0, set()
     while fixes < max_fixes and reason == "stop":

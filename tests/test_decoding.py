@@ -23,6 +23,8 @@ from ecqa.decoding import (
     level_redo,
     lookup_draft,
     misplaced_level,
+    offered_place,
+    offered_places,
     place_redo,
     query_level,
     question_places,
@@ -244,6 +246,31 @@ def test_unasked_location_redoes_a_where_that_a_question_does_not_ask():
     assert unasked_location("V4 husband > A state", "is my husband asleep") is None
 
 
+def test_offered_place_drops_the_alternatives_and_asks_the_query_at_their_level():
+    from ecqa.lexicon import load_lexicon
+
+    places_in = load_lexicon().places_in
+
+    def offered(question):
+        return offered_places(question, question_places(question, places_in))
+
+    assert offered("is the hoover in the kitchen or the hall") == ("kitchen", "hall", 2)
+    assert offered("is the study upstairs or downstairs") == ("upstairs", "downstairs", 1)
+    assert offered("the bidet: bathroom or family room?") == ("bathroom", "family room", 2)
+    assert offered("is the cat in the kitchen? or is it in the hall") is None  # an afterthought offers nothing
+    assert offered("is the kitchen light on or off") is None and offered("is the cat upstairs or in the garden") is None
+    where = offered("is the hoover in the kitchen or the hall")
+    # a node named by an alternative is dropped: redone from it with the next step's level
+    assert offered_place("V2 kitchen > V4 hoover > V3 ?", where) == Redo(0, "V4")
+    text = " V1 upstairs > V2 hall > V4 hoover > V3 ?"  # leading space, as decoded
+    assert offered_place(text, where) == Redo(text.index(" V2"), " V4")  # with the space a token joins
+    # then the target is the query at their level
+    assert offered_place("V4 hoover > V3 ?", where) == Redo(len("V4 hoover >"), " V2 ?")
+    assert offered_place("V4 hoover > A existence", where) == Redo(len("V4 hoover >"), " V2 ?")
+    assert offered_place("V4 hoover > V2 ?", where) is None and offered_place("V4 hoover > V2 ?", None) is None
+    assert offered_place("V2 kitchen > V2 ?", where) is None  # nothing left to ask it of
+
+
 def test_generic_node_makes_the_thing_asked_about_a_query():
     text = "V2 hall > V3 wall > V4 round thing > A title"
     assert generic_node(text, "what's the round thing hanging on the wall in the hall?") \
@@ -286,7 +313,7 @@ def test_answer_checks_run_coarse_to_fine_and_relevel_makes_them_all(question, a
 
 
 def test_the_served_checks_leave_every_gold_pattern_alone():
-    """A check that fires on a gold pattern would redo a right answer: none of the storey and
+    """A check that fires on a gold pattern would redo a right answer: none of the place and
     target checks does on the regression set or ``human_dev`` (``human_test`` is not looked at). The level check is left out: two ``human_dev`` labels put a name at another level than the
     lexicon's (``V4 lamp`` on a bedside table, a hob's ``V3 ring``)."""
     import json
@@ -300,8 +327,8 @@ def test_the_served_checks_leave_every_gold_pattern_alone():
     rows = [r for r in rows if r.get("split") != "human_test"]
     assert len(rows) > 900
     for r in rows:
-        place, _level, *target = answer_checks(normalize_question(r["question"]), lexicon)
-        assert [check(r["pattern"]) for check in (place, *target)] == [None] * (1 + len(target)), r["id"]
+        offered, place, _level, *target = answer_checks(normalize_question(r["question"]), lexicon)
+        assert [check(r["pattern"]) for check in (offered, place, *target)] == [None] * (2 + len(target)), r["id"]
 
 
 def test_drafter_learns_continuations_and_stays_bounded():
