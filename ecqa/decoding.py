@@ -794,21 +794,25 @@ def _said(text: str, phrases) -> list[str]:
     return re.findall(r"(?<![\w'-])(" + "|".join(map(re.escape, names)) + r")(?![\w'-])", text)
 
 
-def answer_checks(question: str, lexicon) -> list:
-    """The checks ``levels: lexicon`` runs on a finished parse of ``question`` (each ``text ->
-    Redo | None``; :func:`relevel`), coarse to fine: the places it offers as alternatives, the
+CHECKS = ("offered", "place", "level", "value", "where", "generic", "query level")
+
+
+def answer_checks(question: str, lexicon) -> dict:
+    """The checks ``levels: lexicon`` runs on a finished parse of ``question``, by name
+    (:data:`CHECKS`; each ``text -> Redo | None``; :func:`relevel`), coarse to fine: the places it offers as alternatives, the
     storeys and rooms it names, the levels of the names the lexicon knows, then the target (the
     value a yes/no question tests, a where it does not ask, a generic thing it asks about, a
     query's level)."""
     places = question_places(question, lexicon.places_in)
     offered = offered_places(question, places)
-    return [lambda t: offered_place(t, offered), lambda t: place_redo(t, places),
-            lambda t: level_redo(t, lexicon.level_of), lambda t: asked_value(t, question, lexicon.attribute_values),
-            lambda t: unasked_location(t, question), lambda t: generic_node(t, question), query_level]
+    checks = [lambda t: offered_place(t, offered), lambda t: place_redo(t, places),
+              lambda t: level_redo(t, lexicon.level_of), lambda t: asked_value(t, question, lexicon.attribute_values),
+              lambda t: unasked_location(t, question), lambda t: generic_node(t, question), query_level]
+    return dict(zip(CHECKS, checks, strict=True))
 
 
-def relevel(tokens: list[int], reason: str, detokenize, tokenize, redecode, checks,
-            max_fixes: int = 6) -> tuple[list[int], str, int]:
+def relevel(tokens: list[int], reason: str, detokenize, tokenize, redecode, checks: dict,
+            max_fixes: int = 6) -> tuple[list[int], str, list[str]]:
     """The answer redone where ``checks`` (:func:`answer_checks`) find it breaks a reading of the
     contract that the lexicon or the question settles (``levels: lexicon``).
 
@@ -828,12 +832,12 @@ def relevel(tokens: list[int], reason: str, detokenize, tokenize, redecode, chec
     grammar refuses, the redone answer would not end with "stop") leaves the answer as it was,
     and the other checks go on. ``max_fixes``: six, as one fix can undo another that the next
     pass makes again (a storey put in, the model wrote an offered room back as a node). Returns
-    the tokens, the finish reason and the number of fixes made.
+    the tokens, the finish reason and the names of the checks whose fixes were made, in order.
     """
-    fixes, tried = 0, set()
-    while fixes < max_fixes and reason == "stop":
+    made, tried = [], set()
+    while len(made) < max_fixes and reason == "stop":
         text = detokenize(tokens)
-        for check in checks:
+        for name, check in checks.items():
             redo = check(text)
             if redo is None or (text[:redo.pos], redo.text) in tried:
                 continue
@@ -852,11 +856,11 @@ def relevel(tokens: list[int], reason: str, detokenize, tokenize, redecode, chec
             if more is None or more[1] != "stop":  # refused, or cut off: the answer before it stands
                 continue
             tokens, reason = forced + more[0], more[1]
-            fixes += 1
+            made.append(name)
             break
         else:
             break
-    return tokens, reason, fixes
+    return tokens, reason, made
 
 
 def redecoder(slot: KVSlot, prompt: list[int], new_chooser, is_stop, max_tokens: int, deadline: float,

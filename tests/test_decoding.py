@@ -7,6 +7,7 @@ import math
 import pytest
 
 from ecqa.decoding import (
+    CHECKS,
     DRAFT_YIELD,
     LLAMA_CPP_VERSION,
     Drafter,
@@ -150,10 +151,10 @@ def test_relevel_puts_the_dropped_storey_in_and_lets_the_model_go_on_from_it():
     def redecode(forced):
         return _chars(written[_text(forced)]), "stop"
 
-    checks = [lambda t: place_redo(t, {"upstairs": 1}), lambda t: level_redo(t, {"kid": 4}.get)]
-    out, reason, fixes = relevel(_chars("V4 kid > A state"), "stop", _text, _chars, redecode, checks)
+    checks = {"place": lambda t: place_redo(t, {"upstairs": 1}), "level": lambda t: level_redo(t, {"kid": 4}.get)}
+    out, reason, made = relevel(_chars("V4 kid > A state"), "stop", _text, _chars, redecode, checks)
     # the storey went in with its name, then the lexicon's level of "kid" was put back where the model strayed
-    assert (_text(out), reason, fixes) == ("V1 upstairs > V4 kid > A state", "stop", 2)
+    assert (_text(out), reason, made) == ("V1 upstairs > V4 kid > A state", "stop", ["place", "level"])
     # a fix is tried once: two checks that undo each other (a lexicon that calls the kitchen V3)
     # stop after each has been tried, rather than going round
     calls = []
@@ -163,13 +164,16 @@ def test_relevel_puts_the_dropped_storey_in_and_lets_the_model_go_on_from_it():
         calls.append(_text(forced))
         return _chars(after[_text(forced)]), "stop"
 
-    checks = [lambda t: place_redo(t, {"kitchen": 2}), lambda t: level_redo(t, {"kitchen": 3, "cupboard": 3}.get)]
-    out, _, fixes = relevel(_chars("V3 cupboard > A colour"), "stop", _text, _chars, model, checks)
-    assert _text(out) == "V3 kitchen > V3 cupboard > A colour" and calls == ["V2 kitchen", "V3"] and fixes == 2
+    checks = {"place": lambda t: place_redo(t, {"kitchen": 2}),
+              "level": lambda t: level_redo(t, {"kitchen": 3, "cupboard": 3}.get)}
+    out, _, made = relevel(_chars("V3 cupboard > A colour"), "stop", _text, _chars, model, checks)
+    assert _text(out) == "V3 kitchen > V3 cupboard > A colour" and calls == ["V2 kitchen", "V3"]
+    assert made == ["place", "level"]
 
 
 def test_relevel_keeps_the_answer_when_a_fix_cannot_be_made():
-    checks = [lambda t: place_redo(t, {"upstairs": 1}), lambda t: level_redo(t, {"kid": 4}.get)]
+    checks = {"place": lambda t: place_redo(t, {"upstairs": 1}), "level": lambda t: level_redo(t, {"kid": 4}.get)}
+    place = {"place": checks["place"]}
     # the grammar refuses the place: the level fix still runs
     calls = []
 
@@ -177,13 +181,13 @@ def test_relevel_keeps_the_answer_when_a_fix_cannot_be_made():
         calls.append(_text(forced))
         return None if _text(forced).startswith("V1") else (_chars(" kid > A state"), "stop")
 
-    out, reason, fixes = relevel(_chars("V3 kid > A state"), "stop", _text, _chars, refuses_the_place, checks)
-    assert (_text(out), reason, fixes) == ("V4 kid > A state", "stop", 1)
+    out, reason, made = relevel(_chars("V3 kid > A state"), "stop", _text, _chars, refuses_the_place, checks)
+    assert (_text(out), reason, made) == ("V4 kid > A state", "stop", ["level"])
     assert calls == ["V1 upstairs", "V4"]
     # a redone answer cut off at the token limit: the answer before it stands
-    out, reason, fixes = relevel(_chars("V4 kid > A state"), "stop", _text, _chars,
-                                 lambda forced: (_chars(" > V4 kid > V4 kid > V4"), "length"), checks[:1])
-    assert (_text(out), reason, fixes) == ("V4 kid > A state", "stop", 0)
+    out, reason, made = relevel(_chars("V4 kid > A state"), "stop", _text, _chars,
+                                lambda forced: (_chars(" > V4 kid > V4 kid > V4"), "length"), place)
+    assert (_text(out), reason, made) == ("V4 kid > A state", "stop", [])
     # a tokenizer that writes its own space before a text: the fallback (the digit alone) is
     # forced, where it tokenizes as written
     seen = []
@@ -192,7 +196,7 @@ def test_relevel_keeps_the_answer_when_a_fix_cannot_be_made():
         return _chars(text if text.isdigit() else f" {text}")
 
     relevel(_chars("V4 kid > A state"), "stop", _text, spaced,
-            lambda forced: seen.append(_text(forced)) or (_chars(" upstairs > V4 kid > A state"), "stop"), checks[:1])
+            lambda forced: seen.append(_text(forced)) or (_chars(" upstairs > V4 kid > A state"), "stop"), place)
     assert seen == ["V1"]
     # tokens that do not split where the fix goes: nothing forced
     seen.clear()
@@ -201,9 +205,9 @@ def test_relevel_keeps_the_answer_when_a_fix_cannot_be_made():
     def joined(ids):
         return "".join("V4" if i == v4 else chr(i) for i in ids)
 
-    out, _, fixes = relevel([v4, *_chars(" kid > A state")], "stop", joined, _chars,
-                            lambda forced: seen.append(forced) or ([], "stop"), checks[:1])
-    assert seen == [] and fixes == 0
+    out, _, made = relevel([v4, *_chars(" kid > A state")], "stop", joined, _chars,
+                           lambda forced: seen.append(forced) or ([], "stop"), place)
+    assert seen == [] and made == []
 
 
 def test_asked_value_drops_the_value_a_yes_no_question_tests():
@@ -293,23 +297,28 @@ def test_query_level_puts_a_query_where_rule_6_does():
         assert query_level(text) is None, text
 
 
-@pytest.mark.parametrize("question, answer, written, served", [
+@pytest.mark.parametrize("question, answer, written, served, made", [
     # the misnamed storey, then the where the question does not ask
     ("are any of the windows open upstairs", "V1 open upstairs > V3 window > A state",
      {"V1 upstairs": " > V3 window > V2 ?", "V1 upstairs > V3 window > A": " state"},
-     "V1 upstairs > V3 window > A state"),
+     "V1 upstairs > V3 window > A state", ["place", "where"]),
     # the generic thing made a query, which the model puts beside the tv, then at the tv's level
     ("what's the black object next to the tv", "V3 tv > V4 black object > A existence",
-     {"V3 tv > V4 ?": " (next to)", "V3 tv > V3 ? (next to)": ""}, "V3 tv > V3 ? (next to)"),
+     {"V3 tv > V4 ?": " (next to)", "V3 tv > V3 ? (next to)": ""}, "V3 tv > V3 ? (next to)",
+     ["generic", "query level"]),
+    # an offered room dropped, then the query at its level
+    ("is the hoover in the kitchen or the hall", "V2 kitchen > V4 hoover > V3 ?",
+     {"V4": " hoover > V3 ?", "V4 hoover > V2 ?": ""}, "V4 hoover > V2 ?", ["offered", "offered"]),
 ])
-def test_answer_checks_run_coarse_to_fine_and_relevel_makes_them_all(question, answer, written, served):
+def test_answer_checks_run_coarse_to_fine_and_relevel_makes_them_all(question, answer, written, served, made):
     """The served checks on a scripted model: what it writes after each forced beginning."""
     from ecqa.lexicon import load_lexicon
 
+    checks = answer_checks(question, load_lexicon())
+    assert list(checks) == list(CHECKS)
     out, reason, fixes = relevel(_chars(answer), "stop", _text, _chars,
-                                 lambda forced: (_chars(written[_text(forced)]), "stop"),
-                                 answer_checks(question, load_lexicon()))
-    assert (_text(out), reason, fixes) == (served, "stop", 2)
+                                 lambda forced: (_chars(written[_text(forced)]), "stop"), checks)
+    assert (_text(out), reason, fixes) == (served, "stop", made)
 
 
 def test_the_served_checks_leave_every_gold_pattern_alone():
@@ -327,8 +336,9 @@ def test_the_served_checks_leave_every_gold_pattern_alone():
     rows = [r for r in rows if r.get("split") != "human_test"]
     assert len(rows) > 900
     for r in rows:
-        offered, place, _level, *target = answer_checks(normalize_question(r["question"]), lexicon)
-        assert [check(r["pattern"]) for check in (offered, place, *target)] == [None] * (2 + len(target)), r["id"]
+        checks = answer_checks(normalize_question(r["question"]), lexicon)
+        del checks["level"]
+        assert {name: check(r["pattern"]) for name, check in checks.items()} == dict.fromkeys(checks), r["id"]
 
 
 def test_drafter_learns_continuations_and_stays_bounded():

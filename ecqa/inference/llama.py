@@ -25,6 +25,7 @@ import logging
 import math
 import os
 import time
+from collections import Counter
 from contextlib import nullcontext
 from pathlib import Path
 from typing import Literal
@@ -162,6 +163,7 @@ class LlamaModel:
         self.drafters = {task: Drafter(self.draft_tokens) if self.draft_tokens else None for task in self.slots}
         self.finish_reasons: list[str] = []  # generate(): "stop" or "length", one per conversation of the last call
         self.grammar_fallbacks = 0  # parses decoded under the free grammar after the question's failed
+        self.fixes: Counter[str] = Counter()  # levels: lexicon, the fixes made, by check (ecqa.decoding.CHECKS)
 
     def _new_slots(self, index: int) -> dict[str, KVSlot | SeqSlot]:
         if self.shared is None:
@@ -181,6 +183,7 @@ class LlamaModel:
         other.drafters = {task: Drafter(self.draft_tokens) if self.draft_tokens else None for task in other.slots}
         other._perceive = self._perceive.copy() if self._perceive is not None else None
         other.finish_reasons, other.grammar_fallbacks, other.forks_left, other.is_fork = [], 0, 0, True
+        other.fixes = Counter()
         return other
 
     @staticmethod
@@ -260,10 +263,11 @@ class LlamaModel:
             finally:
                 chooser.close()
             if task == "parse" and self.levels == "lexicon":
-                out, reason, _ = relevel(out, reason, self._text, self._tokens,
+                out, reason, made = relevel(out, reason, self._text, self._tokens,
                                          redecoder(self.slots[task], tokens, new_chooser, self.is_stop, limit,
                                                    deadline, self.drafters[task], self.fast_forward),
                                          answer_checks(question, self.lexicon))
+                self.fixes.update(made)
         return out, reason
 
     def generate(self, conversations: list[list[dict]], progress=None, task: Task = "parse") -> list[str]:

@@ -253,6 +253,7 @@ def test_levels_lexicon_redoes_a_known_name_from_its_level(engine, tiny_chat_ggu
     finally:
         del slot.eval
     assert engine.settings.levels == "lexicon" and after.text.startswith("V4 cup")
+    assert engine.fixes["level"] >= 1  # counted, for the server's ecqa_answer_fixes
     assert parse(after.text).steps[0].level == 4 and after.finish_reason == "stop"
     assert after.completion_tokens == len(engine.llm.tokenize(after.text.encode(), add_bos=False))
     gen = LlamaModel(tiny_chat_gguf, n_threads=1, max_tokens=24, grammar="question", levels="lexicon")
