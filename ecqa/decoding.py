@@ -624,10 +624,13 @@ def unnamed_place(text: str, places: dict[str, int]) -> tuple[int, int, str] | N
 
 # Where-words (PATTERNS.md rule 6: a query without a relation asks where): a question that says
 # none of them, and opens as a yes/no question or asks how many, asks for an attribute. "or"
-# offers places ("is the hoover in the kitchen or the hall"), "seen", "find", "leave", "put" make
-# an indirect where. Checked against the gold of every set we have: no location target lacks them.
-_WHERE = re.compile(r"\b(?:where|wheres|where's|whered|which|room|floor|storey|level|seen|find|lost|located|go|"
-                    r"gone|went|or|put|leave|left|keep|kept)\b")
+# offers places ("is the hoover in the kitchen or the hall"); "seen", "spotted", "find", "leave",
+# "put" make an indirect where. Checked against the gold of every set we have: no location target
+# lacks them. Wide on purpose ("room" in "living room", "left" as a side): a where-word only
+# keeps an answer as the model wrote it.
+_WHERE = re.compile(r"\b(?:where|wheres|where's|whered|which|room|floor|storey|level|see|saw|seen|spot|spotted|"
+                    r"notice|noticed|find|found|lost|located|go|gone|went|or|put|leave|left|keep|kept|anywhere|"
+                    r"somewhere)\b")
 _YES_NO = re.compile(r"(?:^|[,:;.!] )(?:is|are|was|were|isn't|aren't|has|have|does|do|did)\b")
 # the words of a question that asks for an attribute by name, not by testing one of its values
 _ASKS_BY_NAME = re.compile(r"\b(?:what|what's|whats|which|where|where's|who|who's|whose|how|tell|describe|know)\b")
@@ -673,13 +676,17 @@ def offered_places(question: str, places: dict[str, int]) -> tuple[str, str, int
 
 
 def offered_place(text: str, offered: tuple[str, str, int] | None) -> Redo | None:
-    """Places the question offers as alternatives (:func:`offered_places`) are what it asks
-    for: no node of the pattern, and its target the query at their level ("is the study
-    upstairs or downstairs" -> ``V2 study > V1 ?``). Checked against the gold of every set we
-    have: 360 such questions, every one so. A node named by one of them is dropped (the answer
-    redone from it with the next step's level), then a target that is not that query is redone as
-    it. None when there is nothing to fix, or nothing to drop it for (the node is the only one)."""
-    if offered is None or (parsed := _parsed(text)) is None:
+    """Places the question offers as alternatives (:func:`offered_places`) for a thing the
+    answer asks about with a query ("is the study upstairs or downstairs" -> ``V1 upstairs > V2
+    study > V3 ? (below)``) are what it asks: no node of the pattern, and its target the query
+    at their level (``V2 study > V1 ?``). Checked against the gold of every set we have: 360
+    such questions, every one so. An answer with an attribute target is left as the model wrote
+    it: "are there towels in the bathroom or the kitchen" asks existence. A node named by one of
+    the places is dropped (the answer redone from it with the next node's level), then a target
+    that is not that query is redone as it. None when there is nothing to fix, when the node is
+    followed by the target alone, or when the query would not be coarser than the node before it
+    (rule 2)."""
+    if offered is None or (parsed := _parsed(text)) is None or not isinstance(parsed[0].target, Query):
         return None
     (pattern, starts), (a, b, level) = parsed, offered
     steps = [*pattern.steps, pattern.target]
@@ -689,7 +696,7 @@ def offered_place(text: str, offered: tuple[str, str, int] | None) -> Redo | Non
             if not isinstance(after, Node):
                 return None
             return _redo_step(text, starts[i], f"V{after.level}")
-    if pattern.target == Query(level):
+    if pattern.target == Query(level) or rule_violation(pattern.steps[-1].level, Query(level)) is not None:
         return None
     return _redo_step(text, starts[-1], f"V{level} ?")
 
@@ -707,10 +714,11 @@ def asked_value(text: str, question: str, values_of) -> Redo | None:
     makes qualifiers the words that single a node out, and rule 6 makes the tested value the
     attribute asked for (``V3 door > A state``), so it is no qualifier. Redone from that node's
     qualifiers without it, then " >". Only where the question (up to its first "?") asks by a
-    value, not by name (no "what", "which", "tell", nor the attribute's own word: "what is the
-    activity of the girl sleeping" keeps ``(sleeping)``), and says exactly one value of the
-    attribute (``values_of(attribute)``, the lexicon's): "is the open window locked" tests
-    "locked" and keeps ``(open)``. None when there is nothing to fix."""
+    value, not by name (none of ``_ASKS_BY_NAME``: what, which, how, tell, know..., nor the
+    attribute's own word: "what is the activity of the girl sleeping" keeps ``(sleeping)``), says
+    exactly one value of the attribute (``values_of(attribute)``, the lexicon's), and ends with
+    it: "is the open window locked" tests "locked" and keeps ``(open)``, "is the made bed tidy"
+    keeps ``(made)``. None when there is nothing to fix."""
     if (parsed := _parsed(text)) is None:
         return None
     (pattern, starts), asked = parsed, question.split("?", 1)[0]
@@ -719,7 +727,9 @@ def asked_value(text: str, question: str, values_of) -> Redo | None:
         return None
     said = _said(asked, values_of(target.name))
     node = pattern.steps[-1]
-    if len(said) != 1 or said[0] not in node.qualifiers:
+    # the value a yes/no question tests ends it ("is the door open"); one before the end is a
+    # qualifier of a value the lexicon does not know ("is the made bed tidy")
+    if len(said) != 1 or said[0] not in node.qualifiers or not _ends_with(asked, said[0]):
         return None
     kept = [q for q in node.qualifiers if q != said[0]]
     pos = starts[len(pattern.steps) - 1] + len(f"V{node.level} {node.name}")
@@ -749,8 +759,13 @@ def unasked_location(text: str, question: str) -> Redo | None:
 # what such a thing is asks a query (rule 6: "What is the red object on the bed?" is `V3 bed > V4 ?
 # (on)`), unless it asks an attribute of it by name ("what is the colour of the thing on the shelf").
 GENERIC_HEADS = frozenset({"thing", "object", "item"})
-_WHAT_GENERIC = re.compile(r"\bwhat(?:'s| is| are|s)\s+(?:the|that|this|those|these)\s+(?:(?!of\b)[a-z'-]+\s+){0,3}?"
-                           r"(?:thing|object|item)s?\b")
+# "what's the round thing hanging on the wall": up to three words before the head, none a
+# preposition ("what is the name on the item" asks a name), and after it where it is, or nothing
+# ("what are those objects made of", "what's the thing's colour" ask an attribute)
+_WHAT_GENERIC = re.compile(r"\bwhat(?:'s| is| are|s)\s+(?:the|that|this|those|these)\s+"
+                           r"(?:(?!(?:of|on|in|at|for|from|with|by|to)\b)[a-z'-]+\s+){0,3}?(?:thing|object|item)s?"
+                           r"(?:$|\s+(?:on|in|under|next|by|beside|behind|near|above|below|inside|over|underneath|"
+                           r"beneath|around|against|at|to|left|right|hanging|sitting|lying|leaning|standing)\b)")
 
 
 def generic_node(text: str, question: str) -> Redo | None:
@@ -786,6 +801,11 @@ def query_level(text: str) -> Redo | None:
     return Redo(starts[-1] + 1, f"{level} ? ({query.relation})")  # "V" then the digit
 
 
+def _ends_with(text: str, phrase: str) -> bool:
+    """``text`` (a question up to its "?") ends with the words of ``phrase``."""
+    return re.search(rf"(?<![\w'-]){re.escape(phrase)}[\s.!,]*$", text) is not None
+
+
 def _said(text: str, phrases) -> list[str]:
     """The phrases ``text`` says as whole words, each time it says one (the longest where they overlap)."""
     if not phrases:
@@ -805,7 +825,9 @@ def answer_checks(question: str, lexicon) -> dict:
     query's level)."""
     places = question_places(question, lexicon.places_in)
     offered = offered_places(question, places)
-    checks = [lambda t: offered_place(t, offered), lambda t: place_redo(t, places),
+    # offered places are alternatives, never a node to put in
+    named = {p: lv for p, lv in places.items() if offered is None or p not in offered[:2]}
+    checks = [lambda t: offered_place(t, offered), lambda t: place_redo(t, named),
               lambda t: level_redo(t, lexicon.level_of), lambda t: asked_value(t, question, lexicon.attribute_values),
               lambda t: unasked_location(t, question), lambda t: generic_node(t, question), query_level]
     return dict(zip(CHECKS, checks, strict=True))
@@ -829,8 +851,8 @@ def relevel(tokens: list[int], reason: str, detokenize, tokenize, redecode, chec
     the cache), so the model writes the rest of the pattern after it rather than having its text
     patched. ``redecode(forced) -> (tokens after forced, reason)``, or None when the grammar
     refuses the forced tokens. A fix that cannot be made (the tokens do not split at ``pos``, the
-    grammar refuses, the redone answer would not end with "stop") leaves the answer as it was,
-    and the other checks go on. ``max_fixes``: six, as one fix can undo another that the next
+    grammar refuses, the redone answer would not end with "stop" or is the answer again) leaves
+    the answer as it was, and the other checks go on. ``max_fixes``: six, as one fix can undo another that the next
     pass makes again (a storey put in, the model wrote an offered room back as a node). Returns
     the tokens, the finish reason and the names of the checks whose fixes were made, in order.
     """
@@ -853,7 +875,8 @@ def relevel(tokens: list[int], reason: str, detokenize, tokenize, redecode, chec
                     forced = ids
                     break
             more = redecode(forced) if forced is not None else None
-            if more is None or more[1] != "stop":  # refused, or cut off: the answer before it stands
+            # refused, cut off, or the same answer again: the answer before it stands
+            if more is None or more[1] != "stop" or detokenize(forced + more[0]) == text:
                 continue
             tokens, reason = forced + more[0], more[1]
             made.append(name)

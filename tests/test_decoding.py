@@ -208,6 +208,11 @@ def test_relevel_keeps_the_answer_when_a_fix_cannot_be_made():
     out, _, made = relevel([v4, *_chars(" kid > A state")], "stop", joined, _chars,
                            lambda forced: seen.append(forced) or ([], "stop"), place)
     assert seen == [] and made == []
+    # a fix whose redone answer is the answer again is not made (nor counted)
+    out, _, made = relevel(_chars("V4 kid > A state"), "stop", _text, _chars,
+                           lambda forced: (_chars(" kid > A state"), "stop"),
+                           {"level": lambda t: Redo(1, "4")})
+    assert _text(out) == "V4 kid > A state" and made == []
 
 
 def test_asked_value_drops_the_value_a_yes_no_question_tests():
@@ -223,6 +228,8 @@ def test_asked_value_drops_the_value_a_yes_no_question_tests():
     assert asked_value(text, "is the cup the person sitting holds red", values) == Redo(text.index(" (red"), " >")
     # a value the question does not test stays a qualifier
     assert asked_value("V3 window (open) > A state", "is the open window locked", values) is None  # two values
+    assert asked_value("V3 bed (made) > A state", "is the made bed tidy", values) is None  # a value the lexicon lacks ends it
+    assert asked_value("V4 baby (sleeping) > A state", "can you check the sleeping baby", values) is None
     assert asked_value("V4 girl (sleeping) > A activity", "what is the activity of the girl sleeping", values) is None
     assert asked_value("V4 man (sitting) > A state", "can you check the state of the man sitting", values) is None
     assert asked_value("V3 lamp (brass) > A color", "hi! what is the color of the brass lamp", values) is None
@@ -241,7 +248,8 @@ def test_unasked_location_redoes_a_where_that_a_question_does_not_ask():
     assert unasked_location("V4 kid > V1 ?", "hey, are the kids awake yet upstairs") == Redo(len("V4 kid >"), " A")
     # a where the question asks, directly, indirectly or by offering places
     for question in ("where is my husband", "is the hoover in the kitchen or the hall", "have you seen my keys",
-                     "did i leave my keys in the car", "which room is the cat in", "is the cat upstairs or downstairs"):
+                     "did i leave my keys in the car", "which room is the cat in", "is the cat upstairs or downstairs",
+                     "did you see my purse", "have you spotted my purse", "is my purse anywhere"):
         assert unasked_location("V4 husband > V3 ?", question) is None, question
     # neither a yes/no question nor how many: telegraphic speech may ask where ("keys?")
     assert unasked_location("V4 key > V3 ?", "keys?") is None
@@ -270,9 +278,15 @@ def test_offered_place_drops_the_alternatives_and_asks_the_query_at_their_level(
     assert offered_place(text, where) == Redo(text.index(" V2"), " V4")  # with the space a token joins
     # then the target is the query at their level
     assert offered_place("V4 hoover > V3 ?", where) == Redo(len("V4 hoover >"), " V2 ?")
-    assert offered_place("V4 hoover > A existence", where) == Redo(len("V4 hoover >"), " V2 ?")
     assert offered_place("V4 hoover > V2 ?", where) is None and offered_place("V4 hoover > V2 ?", None) is None
     assert offered_place("V2 kitchen > V2 ?", where) is None  # nothing left to ask it of
+    assert offered_place("V2 utility room > V2 ?", where) is None  # V2 ? after a V2 node: rule 2
+    # an attribute target: the question asks something else of the places ("any towels in the
+    # bathroom or the kitchen?" asks existence)
+    assert offered_place("V2 kitchen > V4 hoover > A existence", where) is None
+    # nor does the place check put an offered place in
+    assert answer_checks("is the hoover in the kitchen or the hall", load_lexicon())["place"]("V4 hoover > V2 ?") is None
+    assert answer_checks("is the hoover in the kitchen", load_lexicon())["place"]("V4 hoover > A existence") is not None
 
 
 def test_generic_node_makes_the_thing_asked_about_a_query():
@@ -283,6 +297,9 @@ def test_generic_node_makes_the_thing_asked_about_a_query():
         == Redo(len("V3 tv > V"), "4 ?")
     # an attribute of the thing asked by name, a thing the question names, or no node to hang on
     assert generic_node("V3 shelf > V4 thing > A colour", "what is the colour of the thing on the shelf") is None
+    for question in ("what's the thing's colour", "what are those objects made of", "what is the name on the item",
+                     "what is this thing used for"):
+        assert generic_node("V3 shelf > V4 thing > A colour", question) is None, question
     assert generic_node("V3 shelf > V4 book > A title", "what's the title of the book on the shelf") is None
     assert generic_node("V4 thing > A colour", "what's the blue thing?") is None
     assert generic_node("V3 shelf > V4 ? (on)", "what's the blue thing on the shelf") is None
