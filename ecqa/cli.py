@@ -248,10 +248,10 @@ def make_parser() -> argparse.ArgumentParser:
                    help="GGUF and --openai: decode under the pattern grammar (free names, or the question's words "
                         "as served); default none for a GGUF (the model alone), question for --openai")
     p.add_argument("--levels", choices=["model", "lexicon"], default="model",
-                   help="GGUF only: lexicon redoes an answer from a node whose name the lexicon knows at another "
-                        "level, a storey or room the question names that the pattern leaves out, a tested value "
-                        "written as a qualifier or a where the question does not ask, as the server does by "
-                        "default (ecqa.decoding.answer_checks); default model, as the model wrote it")
+                   help="GGUF only: lexicon redoes an answer from where it breaks a reading the lexicon or the "
+                        "question settles (a name at another level, a place left out, a tested value as a "
+                        "qualifier, a where not asked...: ecqa.decoding.answer_checks, docs/pattern-readings.md), "
+                        "as the server does by default; default model, as the model wrote it")
     p.add_argument("--chat-template", metavar="GGUF", help="--openai: render the prompt with this GGUF's template "
                    "and send it to /v1/completions (default: the messages to /v1/chat/completions)")
     p.add_argument("--constraint", choices=["grammar", "guided_regex"], default="grammar",

@@ -752,7 +752,7 @@ def unasked_location(text: str, question: str) -> Redo | None:
     how_many = "how many" in asked
     if not how_many and not _YES_NO.search(asked):
         return None
-    return Redo(starts[-1] - 1, " A count" if how_many else " A")  # after the " >" before the target
+    return _redo_step(text, starts[-1], "A count" if how_many else "A")
 
 
 # Heads that name no kind of thing ("the round thing", "that white object"): a question that asks
@@ -763,7 +763,8 @@ GENERIC_HEADS = frozenset({"thing", "object", "item"})
 # preposition ("what is the name on the item" asks a name), and after it where it is, or nothing
 # ("what are those objects made of", "what's the thing's colour" ask an attribute)
 _WHAT_GENERIC = re.compile(r"\bwhat(?:'s| is| are|s)\s+(?:the|that|this|those|these)\s+"
-                           r"(?:(?!(?:of|on|in|at|for|from|with|by|to)\b)[a-z'-]+\s+){0,3}?(?:thing|object|item)s?"
+                           r"(?:(?!(?:of|on|in|at|for|from|with|by|to)\b)[a-z'-]+\s+){0,3}?"
+                           r"(?:" + "|".join(sorted(GENERIC_HEADS)) + r")s?"
                            r"(?:$|\s+(?:on|in|under|next|by|beside|behind|near|above|below|inside|over|underneath|"
                            r"beneath|around|against|at|to|left|right|hanging|sitting|lying|leaning|standing)\b)")
 
@@ -819,10 +820,10 @@ CHECKS = ("offered", "place", "level", "value", "where", "generic", "query level
 
 def answer_checks(question: str, lexicon) -> dict:
     """The checks ``levels: lexicon`` runs on a finished parse of ``question``, by name
-    (:data:`CHECKS`; each ``text -> Redo | None``; :func:`relevel`), coarse to fine: the places it offers as alternatives, the
-    storeys and rooms it names, the levels of the names the lexicon knows, then the target (the
-    value a yes/no question tests, a where it does not ask, a generic thing it asks about, a
-    query's level)."""
+    (:data:`CHECKS`; each ``text -> Redo | None``; :func:`relevel`), coarse to fine: the places
+    it offers as alternatives, the storeys and rooms it names, the levels of the names the
+    lexicon knows, then the target (the value a yes/no question tests, a where it does not ask,
+    a generic thing it asks about, a query's level)."""
     places = question_places(question, lexicon.places_in)
     offered = offered_places(question, places)
     # offered places are alternatives, never a node to put in
@@ -843,8 +844,8 @@ def relevel(tokens: list[int], reason: str, detokenize, tokenize, redecode, chec
     ("are the kids awake upstairs" -> ``V4 kid > A state``: rule 3 names what the question
     mentions, a storey is a V1 node by rule 7, a room word a V2 node by rule 4), keeps the value a
     yes/no question tests as a qualifier, makes a node of a place offered as an alternative
-    ("kitchen or hall?"), answers a yes/no question with a where, names the
-    generic thing a question asks about, or puts a query at another level than rule 6. The first
+    ("kitchen or hall?"), answers a yes/no question with a where, names the generic thing a
+    question asks about, or puts a query at another level than rule 6. The first
     check that returns a :class:`Redo` not tried before is made: the answer's tokens up to its
     ``pos``, the tokens of its ``text`` (``tokenize(text) -> ids``; its ``fallback`` where they do
     not detokenize as written), then ``redecode(forced)`` (greedy again, under the grammar, from
@@ -852,9 +853,10 @@ def relevel(tokens: list[int], reason: str, detokenize, tokenize, redecode, chec
     patched. ``redecode(forced) -> (tokens after forced, reason)``, or None when the grammar
     refuses the forced tokens. A fix that cannot be made (the tokens do not split at ``pos``, the
     grammar refuses, the redone answer would not end with "stop" or is the answer again) leaves
-    the answer as it was, and the other checks go on. ``max_fixes``: six, as one fix can undo another that the next
-    pass makes again (a storey put in, the model wrote an offered room back as a node). Returns
-    the tokens, the finish reason and the names of the checks whose fixes were made, in order.
+    the answer as it was, and the other checks go on. ``max_fixes``: six, as one fix can undo
+    another that the next pass makes again (a storey put in, the model wrote an offered room
+    back as a node). Returns the tokens, the finish reason and the names of the checks whose
+    fixes were made, in order.
     """
     made, tried = [], set()
     while len(made) < max_fixes and reason == "stop":

@@ -12,10 +12,11 @@ ordinary questions the ids are exactly those of ``apply_chat_template``). Decodi
 task so each task's instruction stays cached, speculative lookup drafts where this host's passes
 make them pay (the output is the greedy output). ``grammar``: "question" (the pattern grammar of
 PATTERNS.md with names, qualifiers and relations from the question: served), "free" (the grammar
-alone) or "none" (the model alone); ``levels``: "lexicon" (the answer is redone from a node whose name the lexicon knows at
-another level, a storey or room the question names but the pattern leaves out, the value a
-yes/no question tests written as a qualifier, or a where the question does not ask:
-``ecqa.decoding.answer_checks`` and ``relevel``; served) or "model".
+alone) or "none" (the model alone); ``levels``: "lexicon" (the answer is redone from where it
+breaks a reading the lexicon or the question settles: a name at another level than the
+lexicon's, a storey or room left out, an offered place made a node, a tested value as a
+qualifier, a where not asked, a generic thing named, a query's level; ``ecqa.decoding.answer_checks``
+and ``relevel``; served) or "model".
 """
 
 from __future__ import annotations

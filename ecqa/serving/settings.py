@@ -42,10 +42,10 @@ class ServeSettings:
     grammar: bool = True             # constrain decoding to PATTERNS.md's grammar (ecqa.pattern.regex); off only to measure it
     fast_forward: bool = True        # write the tokens the grammar forces without a choice, in one pass; off only to measure it
     names: Literal["question", "free"] = "question"  # under the grammar, names, qualifiers and relations are the question's (docs/pattern-readings.md)
-    # llama-cpp: with "lexicon" a name the lexicon knows sits at its level (V3 sofa, V4 cup), a
-    # storey or room the question names is in the pattern, the value a yes/no question tests is no
-    # qualifier and a question that asks no where gets no location target; where the model's answer
-    # breaks one, it is redone from there (ecqa.decoding.answer_checks, relevel).
+    # llama-cpp: with "lexicon" an answer that breaks a reading the lexicon or the question settles
+    # (a name the lexicon knows at another level, a storey or room left out, a tested value as a
+    # qualifier, a where not asked...; ecqa.decoding.answer_checks, docs/pattern-readings.md) is
+    # redone from there (ecqa.decoding.relevel).
     # "model": as the model wrote it (what the transformers and openai engines always return)
     levels: Literal["lexicon", "model"] = "lexicon"
     # speculative decoding with lookup drafts (ecqa.decoding.Drafter). It paid on the AVX-512 hosts
