@@ -500,7 +500,7 @@ def _regression_questions(n: int) -> list[str]:
 @pytest.mark.llama
 def test_parallel_decoders_share_their_passes_and_write_the_same_answers(tiny_chat_gguf):
     """Four decoders of one batched context (``parallel=4``), one per thread, write what one
-    decoder writes alone, question by question, in fewer passes than they ask for."""
+    decoder writes alone, question by question (up to rounding), in fewer passes than they ask for."""
     from ecqa.inference.llama import LlamaModel, complete_all
     from ecqa.prompts import perceive_messages
 
@@ -518,7 +518,10 @@ def test_parallel_decoders_share_their_passes_and_write_the_same_answers(tiny_ch
         with pytest.raises(RuntimeError, match="no fork left"):
             first.fork()
         got = complete_all(decoders, [parse_messages(q) for q in questions])
-        assert got == want
+        # up to the rounding of a pass over several sequences, which can flip a near tie of the
+        # random model (tests/serving/test_server.py); a mix-up of sequences changes most answers
+        differ = [(q, a, b) for q, a, b in zip(questions, got, want) if a != b]
+        assert len(differ) <= 2, differ
         asked = sum(s.passes for d in decoders for s in d.slots.values())
         assert first.shared.passes < 0.6 * asked, (first.shared.passes, asked)
         # each decoder's sequences are its own: a perception question after the parses
