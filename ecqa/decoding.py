@@ -21,7 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ecqa.pattern import SEPARATOR, Node, PatternError, Query, gbnf, parse, regex, rule_violation
+from ecqa.pattern import SEPARATOR, Attribute, Node, PatternError, Query, gbnf, parse, regex, rule_violation
 from ecqa.prompts import PERCEPTION_CLASSES
 from ecqa.words import question_words, said_relations, whole_words
 
@@ -662,6 +662,107 @@ def level_redo(text: str, level_of) -> Redo | None:
     return Redo(fix[0], str(fix[1]))
 
 
+def plural_name(text: str, singular_of) -> Redo | None:
+    """A node named in the plural ("where are the coat hangers" -> ``V4 coat hangers > V3 ?``):
+    rule 4 makes names singular, so the first such name is redone as its singular
+    (``singular_of(name)``, the lexicon's: None for a singular, a noun that exists only in the
+    plural, or a name made with "of"), with what followed it (" >" or " ("), so that the model
+    cannot write the plural's ending again, then goes on. Checked against the gold of every set
+    we have: no name it makes singular. None when there is nothing to fix."""
+    if (parsed := _parsed(text)) is None:
+        return None
+    pattern, starts = parsed
+    for step, start in zip(pattern.steps, starts):
+        if (one := singular_of(step.name)) is not None:
+            pos = start + len(f"V{step.level}")
+            end = pos + 1 + len(step.name)
+            return Redo(pos, f" {one}{text[end:end + 2]}")  # the space joins the word after it (" coat")
+    return None
+
+
+# Words that single nothing out (rules 4 and 5 drop articles, prepositions, determiners and
+# quantifiers): a qualifier of only these ("V3 bed (may)" for "how mnay beds", "V4 man (in)") is
+# none. Not "can", "on", "off", "up": things and states ("the shelf with the can", "the lamp that's on").
+_NO_QUALIFIER = frozenset(
+    "a an the of in at by to from for with into onto and or is are was were be been may might could would "
+    "should do does did many much any some all both most every each my your his her its our their this that "
+    "these those it there here what which who where how i me we us you they them him".split())
+# A relation to the node after it in the chain ("the lead the man is holding" -> ``V4 man > V4
+# lead``): the chain says it, as it says "held by the person" (rule 5)
+_HOLDING = frozenset({"holding", "carrying", "held", "carried"})
+
+
+def stray_qualifier(text: str) -> Redo | None:
+    """A qualifier that singles nothing out (rule 5): one of only articles, prepositions,
+    determiners, quantifiers, pronouns or auxiliaries (``_NO_QUALIFIER``: ``V3 bed (may)`` for
+    "how mnay beds upstairs", the speller's "may"), or "holding" / "carrying" on a node that another
+    node follows (``V4 man (holding) > V4 lead``: the chain is the relation). The first node
+    with one is redone from its qualifiers without it, then " >". Checked against the gold of
+    every set we have: none holds one. None when there is nothing to fix."""
+    if (parsed := _parsed(text)) is None:
+        return None
+    pattern, starts = parsed
+    for i, (step, start) in enumerate(zip(pattern.steps, starts)):
+        followed = i + 1 < len(pattern.steps)
+        kept = [q for q in step.qualifiers if not (set(q.split()) <= _NO_QUALIFIER or (followed and q in _HOLDING))]
+        if kept != list(step.qualifiers):
+            pos = start + len(f"V{step.level} {step.name}")
+            return Redo(pos, (f" ({', '.join(kept)})" if kept else "") + SEPARATOR.rstrip())
+    return None
+
+
+def room_node(text: str, places: dict[str, int], level_of) -> Redo | None:
+    """A V2 node that misnames a room (rule 4: a room word used as a modifier names the room, as
+    its own node): a room the question names and a thing's noun written as one name (``V2 hall
+    table > V3 ? (on)`` for "the silver thing on the hall table") is split into the room and the
+    thing at its level (``V2 hall > V3 table``), the model writing on after it; a room word that
+    a later node's name holds (``V2 gym > V4 gym bag`` for "which room is my gym bag in") is no
+    room, and that node is dropped (redone from it with the next node's level). Checked against
+    the gold of every set we have: no V2 name of either kind. None when there is nothing to fix."""
+    if (parsed := _parsed(text)) is None:
+        return None
+    pattern, starts = parsed
+    steps = [*pattern.steps, pattern.target]
+    for i, (step, start) in enumerate(zip(pattern.steps, starts)):
+        if step.level != 2:
+            continue
+        if any(f" {step.name} " in f" {later.name} " for later in pattern.steps[i + 1:]):
+            after = steps[i + 1]
+            return _redo_step(text, start, f"V{after.level}") if isinstance(after, Node) else None
+        words = step.name.split()
+        for j in range(1, len(words)):
+            room, thing = " ".join(words[:j]), " ".join(words[j:])
+            if places.get(room) == 2 and (level := level_of(thing)) in (3, 4):
+                end = start + len(f"V2 {step.name}")
+                return _redo_step(text, start, f"V2 {room} > V{level} {thing}{text[end:end + 2]}")
+    return None
+
+
+def asked_attribute(text: str, asked: tuple[str, frozenset[str]] | None) -> Redo | None:
+    """The attribute a question asks for by name (``asked``, :func:`attribute_asked`: "um so what
+    color did we end up painting the accent wall" -> ``V3 accent wall > V3 ? (next to)``): rule 6
+    makes the target the attribute the question asks for. A target that is not that attribute in
+    either spelling is redone as it, singular and as said (rule 4: "colours" -> ``A colour``).
+    Checked against the gold of every set we have: 1,700 questions say "what" or "which" and an
+    attribute, and every target is that attribute. None when there is nothing to fix."""
+    if asked is None or (parsed := _parsed(text)) is None:
+        return None
+    (pattern, starts), (said, spellings) = parsed, asked
+    if isinstance(pattern.target, Attribute) and pattern.target.name in spellings:
+        return None
+    return _redo_step(text, starts[-1], f"A {said}")
+
+
+def attribute_asked(question: str, attributes: dict[str, frozenset[str]]) -> tuple[str, frozenset[str]] | None:
+    """The attribute a question (up to its first "?") names after "what" or "which" ("what
+    colours", "which brand"), as said and singular, and its spellings; None if it names none.
+    ``attributes``: each attribute's name -> its spellings (``Lexicon.attribute_spellings``)."""
+    names = sorted(attributes, key=len, reverse=True)
+    match = re.search(r"\b(?:what|which) (" + "|".join(map(re.escape, names)) + r")s?(?![\w'-])",
+                      question.split("?", 1)[0])
+    return None if match is None else (match[1], attributes[match[1]])
+
+
 def offered_places(question: str, places: dict[str, int]) -> tuple[str, str, int] | None:
     """Two storeys or two rooms of ``places`` (:func:`question_places`) that the question offers
     as alternatives ("is the hoover in the kitchen or the hall", "upstairs or downstairs"): the
@@ -815,22 +916,27 @@ def _said(text: str, phrases) -> list[str]:
     return re.findall(r"(?<![\w'-])(" + "|".join(map(re.escape, names)) + r")(?![\w'-])", text)
 
 
-CHECKS = ("offered", "place", "level", "value", "where", "generic", "query level")
+CHECKS = ("offered", "place", "room", "plural", "level", "qualifier", "attribute", "value", "where", "generic",
+          "query level")
 
 
 def answer_checks(question: str, lexicon) -> dict:
     """The checks ``levels: lexicon`` runs on a finished parse of ``question``, by name
     (:data:`CHECKS`; each ``text -> Redo | None``; :func:`relevel`), coarse to fine: the places
-    it offers as alternatives, the storeys and rooms it names, the levels of the names the
-    lexicon knows, then the target (the value a yes/no question tests, a where it does not ask,
-    a generic thing it asks about, a query's level)."""
+    it offers as alternatives, the storeys and rooms it names, a room misnamed, names in the
+    plural, the levels of the names the lexicon knows, qualifiers that single nothing out, then
+    the target (the attribute it asks for by name, the value a yes/no question tests, a where it
+    does not ask, a generic thing it asks about, a query's level)."""
     places = question_places(question, lexicon.places_in)
     offered = offered_places(question, places)
     # offered places are alternatives, never a node to put in
     named = {p: lv for p, lv in places.items() if offered is None or p not in offered[:2]}
+    asked = attribute_asked(question, lexicon.attribute_spellings)
     checks = [lambda t: offered_place(t, offered), lambda t: place_redo(t, named),
-              lambda t: level_redo(t, lexicon.level_of), lambda t: asked_value(t, question, lexicon.attribute_values),
-              lambda t: unasked_location(t, question), lambda t: generic_node(t, question), query_level]
+              lambda t: room_node(t, places, lexicon.level_of), lambda t: plural_name(t, lexicon.singular_of),
+              lambda t: level_redo(t, lexicon.level_of), stray_qualifier, lambda t: asked_attribute(t, asked),
+              lambda t: asked_value(t, question, lexicon.attribute_values), lambda t: unasked_location(t, question),
+              lambda t: generic_node(t, question), query_level]
     return dict(zip(CHECKS, checks, strict=True))
 
 
@@ -844,8 +950,10 @@ def relevel(tokens: list[int], reason: str, detokenize, tokenize, redecode, chec
     ("are the kids awake upstairs" -> ``V4 kid > A state``: rule 3 names what the question
     mentions, a storey is a V1 node by rule 7, a room word a V2 node by rule 4), keeps the value a
     yes/no question tests as a qualifier, makes a node of a place offered as an alternative
-    ("kitchen or hall?"), answers a yes/no question with a where, names the generic thing a
-    question asks about, or puts a query at another level than rule 6. The first
+    ("kitchen or hall?"), writes a room and a thing as one name (``V2 hall table``) or a name in
+    the plural, keeps a qualifier that singles nothing out, answers a yes/no question with a
+    where or a "what colour" question with another target, names the generic thing a question
+    asks about, or puts a query at another level than rule 6. The first
     check that returns a :class:`Redo` not tried before is made: the answer's tokens up to its
     ``pos``, the tokens of its ``text`` (``tokenize(text) -> ids``; its ``fallback`` where they do
     not detokenize as written), then ``redecode(forced)`` (greedy again, under the grammar, from

@@ -15,7 +15,9 @@ from ecqa.decoding import (
     KVSlot,
     Redo,
     answer_checks,
+    asked_attribute,
     asked_value,
+    attribute_asked,
     check_llama_cpp,
     choose_draft,
     end_of_generation,
@@ -27,9 +29,12 @@ from ecqa.decoding import (
     offered_place,
     offered_places,
     place_redo,
+    plural_name,
     query_level,
     question_places,
     relevel,
+    room_node,
+    stray_qualifier,
     unasked_location,
     unnamed_place,
 )
@@ -314,6 +319,70 @@ def test_query_level_puts_a_query_where_rule_6_does():
         assert query_level(text) is None, text
 
 
+def test_plural_name_makes_a_name_singular_as_rule_4_does():
+    from ecqa.lexicon import load_lexicon
+
+    singular_of = load_lexicon().singular_of
+    assert plural_name("V4 coat hangers > V3 ?", singular_of) == Redo(2, " coat hanger >")
+    text = " V2 bedroom > V4 cushions (red) > A count"  # leading space, as decoded
+    assert plural_name(text, singular_of) == Redo(text.index(" cushions"), " cushion (")
+    assert plural_name("V3 shelves > V4 ? (on)", singular_of) == Redo(2, " shelf >")
+    assert plural_name("V4 people > A count", singular_of) == Redo(2, " person >")
+    # singulars, nouns that exist only in the plural, names made with "of", the target's name
+    for text in ("V4 key > V3 ?", "V4 glasses > V3 ?", "V4 scissors > V3 ?", "V3 stairs > A color",
+                 "V4 pair of shoes > V3 ?", "V3 chest of drawers > A color", "V4 wine glass > A count",
+                 "V3 table > A colors", "no pattern"):
+        assert plural_name(text, singular_of) is None, text
+    assert singular_of("drawers") == "drawer" and singular_of("wine glasses") == "wine glass"
+
+
+def test_stray_qualifier_drops_what_singles_nothing_out():
+    assert stray_qualifier("V1 upstairs > V3 bed (may) > A count") == Redo(len("V1 upstairs > V3 bed"), " >")
+    assert stray_qualifier(" V4 man (in, blue tunic) > A activity") == Redo(len(" V4 man"), " (blue tunic) >")
+    text = "V2 garden > V4 man (holding) > V4 lead > A colour"  # the chain is the relation
+    assert stray_qualifier(text) == Redo(len("V2 garden > V4 man"), " >")
+    # a thing or a state that reads like a function word, "holding" with no node after it
+    for text in ("V3 shelf (can) > A color", "V4 lamp (on) > A state", "V4 man (holding) > A activity",
+                 "V4 book (open) > A title", "V3 sofa > A color", "no pattern"):
+        assert stray_qualifier(text) is None, text
+
+
+def test_room_node_splits_a_room_and_a_thing_and_drops_a_room_word_of_a_name():
+    from ecqa.lexicon import load_lexicon
+
+    lexicon = load_lexicon()
+
+    def room(text, question):
+        return room_node(text, question_places(question, lexicon.places_in), lexicon.level_of)
+
+    assert room("V2 hall table > V3 ? (on)", "what's that silver thing on the hall table?") \
+        == Redo(0, "V2 hall > V3 table >")
+    assert room(" V2 kitchen counter (white) > A color", "what colour is the white kitchen counter") \
+        == Redo(0, " V2 kitchen > V3 counter (")
+    assert room("V2 gym > V4 gym bag > V2 ?", "which room is my gym bag in") == Redo(0, "V4")
+    for text, question in (("V2 hall > V3 table > V4 ? (on)", "what's on the hall table"),
+                           ("V2 guest bathroom > V3 towel rail > A color", "what colour is the guest bathroom's rail"),
+                           ("V2 kitchen > V3 cabinet > A color", "what colour are the kitchen cabinets"),
+                           ("V2 gym > V2 ?", "which room is the gym")):
+        assert room(text, question) is None, text
+
+
+def test_asked_attribute_makes_the_target_the_attribute_asked_by_name():
+    from ecqa.lexicon import load_lexicon
+
+    spellings = load_lexicon().attribute_spellings
+    asked = attribute_asked("um so what color did we end up painting the accent wall", spellings)
+    assert asked == ("color", frozenset({"color", "colour"}))
+    assert asked_attribute("V3 accent wall > V3 ? (next to)", asked) == Redo(len("V3 accent wall >"), " A color")
+    assert asked_attribute("V3 accent wall > A colour", asked) is None  # either spelling
+    colours = attribute_asked("what colours are the chairs?", spellings)
+    assert asked_attribute("V3 chair > A existence", colours) == Redo(len("V3 chair >"), " A colour")  # singular
+    assert attribute_asked("which brand is the kettle", spellings)[0] == "brand"
+    for question in ("what is the colour of the sofa", "what's on the table", "is the sofa red? what colours suit it"):
+        assert attribute_asked(question, spellings) is None, question
+    assert asked_attribute("V3 sofa > A color", None) is None
+
+
 @pytest.mark.parametrize("question, answer, written, served, made", [
     # the misnamed storey, then the where the question does not ask
     ("are any of the windows open upstairs", "V1 open upstairs > V3 window > A state",
@@ -326,6 +395,9 @@ def test_query_level_puts_a_query_where_rule_6_does():
     # an offered room dropped, then the query at its level
     ("is the hoover in the kitchen or the hall", "V2 kitchen > V4 hoover > V3 ?",
      {"V4": " hoover > V3 ?", "V4 hoover > V2 ?": ""}, "V4 hoover > V2 ?", ["offered", "offered"]),
+    # a name in the plural made singular, the model writing on after it
+    ("how many cushions are on the sofa", "V3 sofa > V4 cushions > A count",
+     {"V3 sofa > V4 cushion >": " A count"}, "V3 sofa > V4 cushion > A count", ["plural"]),
 ])
 def test_answer_checks_run_coarse_to_fine_and_relevel_makes_them_all(question, answer, written, served, made):
     """The served checks on a scripted model: what it writes after each forced beginning."""

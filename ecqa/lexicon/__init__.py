@@ -182,6 +182,51 @@ class Lexicon:
         return self._attribute_values.get(attribute, frozenset())
 
     @functools.cached_property
+    def attribute_spellings(self) -> dict[str, frozenset[str]]:
+        """Each attribute the perception table names, in American and British spelling
+        ("color", "colour") -> both spellings."""
+        out: dict[str, set[str]] = {}
+        for a in self.perception:  # the table may hold both spellings ("color", "colour")
+            both = {a, " ".join(self.spellings.get(w, w) for w in a.split())}
+            for said in both:
+                out.setdefault(said, set()).update(both)
+        return {said: frozenset(both) for said, both in out.items()}
+
+    def singular_of(self, name: str) -> str | None:
+        """The singular of a name the lexicon knows as a plural ("coffee tables" -> "coffee
+        table"), or of a name whose last word it knows as one ("coat hangers" -> "coat hanger");
+        None for a singular, a noun that exists only in the plural ("glasses", "clothes"), a word
+        that is also a singular ("glasses" of "wine glasses" is not made "glass" on its own), and a
+        name made with "of" ("pair of shoes" names one thing, PATTERNS.md rule 4)."""
+        if name in self._singulars or " of " in f" {name} ":
+            return None
+        if name in self._plurals:
+            return self._plurals[name]
+        *head, last = name.split()
+        return " ".join([*head, self._plurals[last]]) if head and last in self._plurals else None
+
+    @functools.cached_property
+    def _singulars(self) -> frozenset[str]:
+        return frozenset(noun.singular for section in SECTION_LEVELS for kind in getattr(self, section).values()
+                         for noun in kind.nouns)
+
+    @functools.cached_property
+    def _plurals(self) -> dict[str, str]:
+        """plural -> singular, for the nouns and the last words of nouns, but no word any noun
+        says in the singular ("glasses": a plural-only noun and the plural of "glass")."""
+        # the head of a name made with "of" is not its last word ("drawers" of "chest of drawers")
+        said_singular = self._singulars | {n.split()[-1] for n in self._singulars if " of " not in n}
+        out: dict[str, str] = {}
+        for section in SECTION_LEVELS:
+            for kind in getattr(self, section).values():
+                for noun in kind.nouns:
+                    pairs = [(noun.plural, noun.singular), (noun.plural.split()[-1], noun.singular.split()[-1])]
+                    for plural, singular in pairs:
+                        if plural != singular and plural not in said_singular:
+                            out.setdefault(plural, singular)
+        return out
+
+    @functools.cached_property
     def _attribute_values(self) -> dict[str, frozenset[str]]:
         pools: dict[str, set[str]] = {}
         for section in ("big", "parts", "items", "beings"):
