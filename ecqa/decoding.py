@@ -686,19 +686,21 @@ def plural_name(text: str, singular_of) -> Redo | None:
 _NO_QUALIFIER = frozenset(
     "a an the of in at by to from for with into onto and or is are was were be been may might could would "
     "should do does did many much any some all both most every each my your his her its our their this that "
-    "these those it there here what which who where how i me we us you they them him".split())
+    "these those it there here what which who where how i me we you they them him".split())
 # A relation to the node after it in the chain ("the lead the man is holding" -> ``V4 man > V4
-# lead``): the chain says it, as it says "held by the person" (rule 5)
-_HOLDING = frozenset({"holding", "carrying", "held", "carried"})
+# lead``): the chain says it, as it says "held by the person" (rule 5). Not "held" or "carried":
+# "the dog being carried" is singled out by it (``V4 dog (carried) > V4 collar``).
+_HOLDING = frozenset({"holding", "carrying"})
 
 
 def stray_qualifier(text: str) -> Redo | None:
     """A qualifier that singles nothing out (rule 5): one of only articles, prepositions,
-    determiners, quantifiers, pronouns or auxiliaries (``_NO_QUALIFIER``: ``V3 bed (may)`` for
-    "how mnay beds upstairs", the speller's "may"), or "holding" / "carrying" on a node that another
-    node follows (``V4 man (holding) > V4 lead``: the chain is the relation). The first node
-    with one is redone from its qualifiers without it, then " >". Checked against the gold of
-    every set we have: none holds one. None when there is nothing to fix."""
+    determiners, quantifiers, pronouns, question words, auxiliaries or modals (``_NO_QUALIFIER``:
+    ``V3 bed (may)`` for "how mnay beds upstairs", the speller's "may"), or "holding" /
+    "carrying" on a node that another node follows (``V4 man (holding) > V4 lead``: the chain
+    is the relation). The first node with one is redone from its qualifiers without it, then
+    " >". Checked against the gold of every set we have: none holds one. None when there is
+    nothing to fix."""
     if (parsed := _parsed(text)) is None:
         return None
     pattern, starts = parsed
@@ -711,22 +713,25 @@ def stray_qualifier(text: str) -> Redo | None:
     return None
 
 
-def room_node(text: str, places: dict[str, int], level_of) -> Redo | None:
-    """A V2 node that misnames a room (rule 4: a room word used as a modifier names the room, as
-    its own node): a room the question names and a thing's noun written as one name (``V2 hall
-    table > V3 ? (on)`` for "the silver thing on the hall table") is split into the room and the
-    thing at its level (``V2 hall > V3 table``), the model writing on after it; a room word that
-    a later node's name holds (``V2 gym > V4 gym bag`` for "which room is my gym bag in") is no
-    room, and that node is dropped (redone from it with the next node's level). Checked against
-    the gold of every set we have: no V2 name of either kind. None when there is nothing to fix."""
+def room_node(text: str, question: str, places: dict[str, int], level_of) -> Redo | None:
+    """A V2 node that misnames a room. A room word and a thing's noun written as one V2 name
+    (``V2 hall table > V3 ? (on)`` for "the silver thing on the hall table") is the room word
+    used as a modifier, which rule 4 makes the room's own node: it is split into the room and
+    the thing at its lexicon level (``V2 hall > V3 table``), the model writing on after it. A room
+    word said only inside a name that a later node holds (``V2 gym > V4 gym bag`` for "which room
+    is my gym bag in") makes no second node of the same words (rule 3): that V2 node is dropped
+    (redone from it with the next node's level); "is my gym bag in the gym" names the room on
+    its own and keeps it. Checked against the gold of every set we have: no V2 name of either
+    kind. None when there is nothing to fix."""
     if (parsed := _parsed(text)) is None:
         return None
-    pattern, starts = parsed
+    (pattern, starts), asked = parsed, question.split("?", 1)[0]
     steps = [*pattern.steps, pattern.target]
     for i, (step, start) in enumerate(zip(pattern.steps, starts)):
         if step.level != 2:
             continue
-        if any(f" {step.name} " in f" {later.name} " for later in pattern.steps[i + 1:]):
+        holders = [later.name for later in pattern.steps[i + 1:] if f" {step.name} " in f" {later.name} "]
+        if holders and step.name not in _said(asked, [step.name, *holders]):  # the longest said: "gym bag"
             after = steps[i + 1]
             return _redo_step(text, start, f"V{after.level}") if isinstance(after, Node) else None
         words = step.name.split()
@@ -738,27 +743,42 @@ def room_node(text: str, places: dict[str, int], level_of) -> Redo | None:
     return None
 
 
-def asked_attribute(text: str, asked: tuple[str, frozenset[str]] | None) -> Redo | None:
+def asked_attribute(text: str, question: str, asked: tuple[str, frozenset[str]] | None) -> Redo | None:
     """The attribute a question asks for by name (``asked``, :func:`attribute_asked`: "um so what
     color did we end up painting the accent wall" -> ``V3 accent wall > V3 ? (next to)``): rule 6
     makes the target the attribute the question asks for. A target that is not that attribute in
     either spelling is redone as it, singular and as said (rule 4: "colours" -> ``A colour``).
-    Checked against the gold of every set we have: 1,700 questions say "what" or "which" and an
-    attribute, and every target is that attribute. None when there is nothing to fix."""
+    A location query stays where the question also asks where ("what colour is it and where did
+    I put it"). Checked against the gold of every set we have: 1,870 questions ask an attribute
+    so, and every target is that attribute. None when there is nothing to fix."""
     if asked is None or (parsed := _parsed(text)) is None:
         return None
     (pattern, starts), (said, spellings) = parsed, asked
     if isinstance(pattern.target, Attribute) and pattern.target.name in spellings:
         return None
+    # a where the question asks too ("what colour is it and where did i put it") keeps its query
+    where = isinstance(pattern.target, Query) and pattern.target.relation is None
+    if where and _WHERE.search(re.sub(r"\bwhich\b", "", question)):
+        return None
     return _redo_step(text, starts[-1], f"A {said}")
 
 
+# Attributes a "what ..." question does not ask by that name: where something is is a query
+# (rule 6: "what location is the fridge in" asks ``V2 ?``), and "what number of people" a count
+_NOT_ASKED_BY_NAME = frozenset({"location", "position", "existence", "count", "number of people"})
+# what follows "what colour" when it asks for the colour: a verb ("what colour is the sofa", "what
+# colour did we paint the wall") or nothing, not a noun ("what label maker is on the desk") nor
+# the rest of an aside ("i forgot what colour it is")
+_ASKING_VERB = r"(?:is|are|was|were|'s|s|does|do|did|has|have|had|would|should|could|will|can)"
+
+
 def attribute_asked(question: str, attributes: dict[str, frozenset[str]]) -> tuple[str, frozenset[str]] | None:
-    """The attribute a question (up to its first "?") names after "what" or "which" ("what
-    colours", "which brand"), as said and singular, and its spellings; None if it names none.
-    ``attributes``: each attribute's name -> its spellings (``Lexicon.attribute_spellings``)."""
-    names = sorted(attributes, key=len, reverse=True)
-    match = re.search(r"\b(?:what|which) (" + "|".join(map(re.escape, names)) + r")s?(?![\w'-])",
+    """The attribute a question (up to its first "?") asks for after "what" or "which" and before
+    a verb or the end ("what colours are the chairs", "which brand is the kettle"), as said and
+    singular, and its spellings; None if it asks none. ``attributes``: each attribute's name ->
+    its spellings (``Lexicon.attribute_spellings``)."""
+    names = sorted((a for a in attributes if a not in _NOT_ASKED_BY_NAME), key=len, reverse=True)
+    match = re.search(r"\b(?:what|which) (" + "|".join(map(re.escape, names)) + rf")s?(?:'s|\s+{_ASKING_VERB}\b|\s*$)",
                       question.split("?", 1)[0])
     return None if match is None else (match[1], attributes[match[1]])
 
@@ -933,8 +953,8 @@ def answer_checks(question: str, lexicon) -> dict:
     named = {p: lv for p, lv in places.items() if offered is None or p not in offered[:2]}
     asked = attribute_asked(question, lexicon.attribute_spellings)
     checks = [lambda t: offered_place(t, offered), lambda t: place_redo(t, named),
-              lambda t: room_node(t, places, lexicon.level_of), lambda t: plural_name(t, lexicon.singular_of),
-              lambda t: level_redo(t, lexicon.level_of), stray_qualifier, lambda t: asked_attribute(t, asked),
+              lambda t: room_node(t, question, places, lexicon.level_of), lambda t: plural_name(t, lexicon.singular_of),
+              lambda t: level_redo(t, lexicon.level_of), stray_qualifier, lambda t: asked_attribute(t, question, asked),
               lambda t: asked_value(t, question, lexicon.attribute_values), lambda t: unasked_location(t, question),
               lambda t: generic_node(t, question), query_level]
     return dict(zip(CHECKS, checks, strict=True))

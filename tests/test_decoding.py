@@ -334,6 +334,7 @@ def test_plural_name_makes_a_name_singular_as_rule_4_does():
                  "V3 table > A colors", "no pattern"):
         assert plural_name(text, singular_of) is None, text
     assert singular_of("drawers") == "drawer" and singular_of("wine glasses") == "wine glass"
+    assert singular_of("bathroom lights") == "bathroom light" and singular_of("fairy lights") is None
 
 
 def test_stray_qualifier_drops_what_singles_nothing_out():
@@ -343,6 +344,7 @@ def test_stray_qualifier_drops_what_singles_nothing_out():
     assert stray_qualifier(text) == Redo(len("V2 garden > V4 man"), " >")
     # a thing or a state that reads like a function word, "holding" with no node after it
     for text in ("V3 shelf (can) > A color", "V4 lamp (on) > A state", "V4 man (holding) > A activity",
+                 "V4 dog (carried) > V4 collar > A colour",
                  "V4 book (open) > A title", "V3 sofa > A color", "no pattern"):
         assert stray_qualifier(text) is None, text
 
@@ -353,13 +355,14 @@ def test_room_node_splits_a_room_and_a_thing_and_drops_a_room_word_of_a_name():
     lexicon = load_lexicon()
 
     def room(text, question):
-        return room_node(text, question_places(question, lexicon.places_in), lexicon.level_of)
+        return room_node(text, question, question_places(question, lexicon.places_in), lexicon.level_of)
 
     assert room("V2 hall table > V3 ? (on)", "what's that silver thing on the hall table?") \
         == Redo(0, "V2 hall > V3 table >")
     assert room(" V2 kitchen counter (white) > A color", "what colour is the white kitchen counter") \
         == Redo(0, " V2 kitchen > V3 counter (")
     assert room("V2 gym > V4 gym bag > V2 ?", "which room is my gym bag in") == Redo(0, "V4")
+    assert room("V2 gym > V4 gym bag > A existence", "is my gym bag in the gym") is None  # the room said on its own
     for text, question in (("V2 hall > V3 table > V4 ? (on)", "what's on the hall table"),
                            ("V2 guest bathroom > V3 towel rail > A color", "what colour is the guest bathroom's rail"),
                            ("V2 kitchen > V3 cabinet > A color", "what colour are the kitchen cabinets"),
@@ -373,14 +376,20 @@ def test_asked_attribute_makes_the_target_the_attribute_asked_by_name():
     spellings = load_lexicon().attribute_spellings
     asked = attribute_asked("um so what color did we end up painting the accent wall", spellings)
     assert asked == ("color", frozenset({"color", "colour"}))
-    assert asked_attribute("V3 accent wall > V3 ? (next to)", asked) == Redo(len("V3 accent wall >"), " A color")
-    assert asked_attribute("V3 accent wall > A colour", asked) is None  # either spelling
+    assert asked_attribute("V3 accent wall > V3 ? (next to)", "", asked) == Redo(len("V3 accent wall >"), " A color")
+    assert asked_attribute("V3 accent wall > A colour", "", asked) is None  # either spelling
     colours = attribute_asked("what colours are the chairs?", spellings)
-    assert asked_attribute("V3 chair > A existence", colours) == Redo(len("V3 chair >"), " A colour")  # singular
+    assert asked_attribute("V3 chair > A existence", "", colours) == Redo(len("V3 chair >"), " A colour")  # singular
     assert attribute_asked("which brand is the kettle", spellings)[0] == "brand"
-    for question in ("what is the colour of the sofa", "what's on the table", "is the sofa red? what colours suit it"):
+    assert attribute_asked("sofa, what colour", spellings)[0] == attribute_asked("what colour's the sofa", spellings)[0]
+    # not asked by that name: an aside, a noun after it, a where (rule 6), an afterthought
+    for question in ("what is the colour of the sofa", "what's on the table", "is the sofa red? what colours suit it",
+                     "can you find my scarf i forgot what colour it is", "what label maker is on the desk",
+                     "what location is the fridge in", "what number of people are in the kitchen"):
         assert attribute_asked(question, spellings) is None, question
-    assert asked_attribute("V3 sofa > A color", None) is None
+    mug = attribute_asked("what colour is it and where did i put it", spellings)
+    assert asked_attribute("V4 mug > V3 ?", "what colour is it and where did i put it", mug) is None
+    assert asked_attribute("V3 sofa > A color", "", None) is None
 
 
 @pytest.mark.parametrize("question, answer, written, served, made", [

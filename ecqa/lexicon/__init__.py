@@ -212,18 +212,18 @@ class Lexicon:
 
     @functools.cached_property
     def _plurals(self) -> dict[str, str]:
-        """plural -> singular, for the nouns and the last words of nouns, but no word any noun
-        says in the singular ("glasses": a plural-only noun and the plural of "glass")."""
-        # the head of a name made with "of" is not its last word ("drawers" of "chest of drawers")
-        said_singular = self._singulars | {n.split()[-1] for n in self._singulars if " of " not in n}
+        """plural -> singular, for the nouns and the last words of nouns, but no word a noun says
+        in the singular ("glasses": a plural-only noun and the plural of "glass")."""
+        nouns = [noun for section in SECTION_LEVELS for kind in getattr(self, section).values() for noun in kind.nouns]
+        # the last word of a name made with "of" is not its head ("drawers" of "chest of drawers"),
+        # nor is that of a plural-only name a singular ("lights" of "fairy lights")
+        said_singular = self._singulars | {n.singular.split()[-1] for n in nouns
+                                           if " of " not in n.singular and not n.plural_only}
         out: dict[str, str] = {}
-        for section in SECTION_LEVELS:
-            for kind in getattr(self, section).values():
-                for noun in kind.nouns:
-                    pairs = [(noun.plural, noun.singular), (noun.plural.split()[-1], noun.singular.split()[-1])]
-                    for plural, singular in pairs:
-                        if plural != singular and plural not in said_singular:
-                            out.setdefault(plural, singular)
+        for noun in nouns:
+            for plural, singular in ((noun.plural, noun.singular), (noun.plural.split()[-1], noun.singular.split()[-1])):
+                if plural != singular and plural not in said_singular:
+                    out.setdefault(plural, singular)
         return out
 
     @functools.cached_property
