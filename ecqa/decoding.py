@@ -713,27 +713,18 @@ def stray_qualifier(text: str) -> Redo | None:
     return None
 
 
-def room_node(text: str, question: str, places: dict[str, int], level_of) -> Redo | None:
-    """A V2 node that misnames a room. A room word and a thing's noun written as one V2 name
-    (``V2 hall table > V3 ? (on)`` for "the silver thing on the hall table") is the room word
-    used as a modifier, which rule 4 makes the room's own node: it is split into the room and
-    the thing at its lexicon level (``V2 hall > V3 table``), the model writing on after it. A room
-    word said only inside a name that a later node holds (``V2 gym > V4 gym bag`` for "which room
-    is my gym bag in") makes no second node of the same words (rule 3): that V2 node is dropped
-    (redone from it with the next node's level); "is my gym bag in the gym" names the room on
-    its own and keeps it. Checked against the gold of every set we have: no V2 name of either
-    kind. None when there is nothing to fix."""
+def room_node(text: str, places: dict[str, int], level_of) -> Redo | None:
+    """A room word and a thing's noun written as one V2 name (``V2 hall table > V3 ? (on)`` for
+    "the silver thing on the hall table"): rule 4 makes a room word used as a modifier the room's
+    own node, so the name is split into the room and the thing at its lexicon level (``V2 hall >
+    V3 table``), the model writing on after it. Checked against the gold of every set we have: no
+    V2 name of this kind. None when there is nothing to fix."""
     if (parsed := _parsed(text)) is None:
         return None
-    (pattern, starts), asked = parsed, question.split("?", 1)[0]
-    steps = [*pattern.steps, pattern.target]
-    for i, (step, start) in enumerate(zip(pattern.steps, starts)):
+    pattern, starts = parsed
+    for step, start in zip(pattern.steps, starts):
         if step.level != 2:
             continue
-        holders = [later.name for later in pattern.steps[i + 1:] if f" {step.name} " in f" {later.name} "]
-        if holders and step.name not in _said(asked, [step.name, *holders]):  # the longest said: "gym bag"
-            after = steps[i + 1]
-            return _redo_step(text, start, f"V{after.level}") if isinstance(after, Node) else None
         words = step.name.split()
         for j in range(1, len(words)):
             room, thing = " ".join(words[:j]), " ".join(words[j:])
@@ -953,7 +944,7 @@ def answer_checks(question: str, lexicon) -> dict:
     named = {p: lv for p, lv in places.items() if offered is None or p not in offered[:2]}
     asked = attribute_asked(question, lexicon.attribute_spellings)
     checks = [lambda t: offered_place(t, offered), lambda t: place_redo(t, named),
-              lambda t: room_node(t, question, places, lexicon.level_of), lambda t: plural_name(t, lexicon.singular_of),
+              lambda t: room_node(t, places, lexicon.level_of), lambda t: plural_name(t, lexicon.singular_of),
               lambda t: level_redo(t, lexicon.level_of), stray_qualifier, lambda t: asked_attribute(t, question, asked),
               lambda t: asked_value(t, question, lexicon.attribute_values), lambda t: unasked_location(t, question),
               lambda t: generic_node(t, question), query_level]

@@ -349,20 +349,21 @@ def test_stray_qualifier_drops_what_singles_nothing_out():
         assert stray_qualifier(text) is None, text
 
 
-def test_room_node_splits_a_room_and_a_thing_and_drops_a_room_word_of_a_name():
+def test_room_node_splits_a_room_and_a_thing_written_as_one_name():
     from ecqa.lexicon import load_lexicon
 
     lexicon = load_lexicon()
 
     def room(text, question):
-        return room_node(text, question, question_places(question, lexicon.places_in), lexicon.level_of)
+        return room_node(text, question_places(question, lexicon.places_in), lexicon.level_of)
 
     assert room("V2 hall table > V3 ? (on)", "what's that silver thing on the hall table?") \
         == Redo(0, "V2 hall > V3 table >")
     assert room(" V2 kitchen counter (white) > A color", "what colour is the white kitchen counter") \
         == Redo(0, " V2 kitchen > V3 counter (")
-    assert room("V2 gym > V4 gym bag > V2 ?", "which room is my gym bag in") == Redo(0, "V4")
-    assert room("V2 gym > V4 gym bag > A existence", "is my gym bag in the gym") is None  # the room said on its own
+    # a room word inside a later name ("gym bag") is left as written: our reading of rule 4 makes
+    # it the room (docs/pattern-readings.md), the human-written labels keep the name whole
+    assert room("V2 gym > V4 gym bag > V2 ?", "which room is my gym bag in") is None
     for text, question in (("V2 hall > V3 table > V4 ? (on)", "what's on the hall table"),
                            ("V2 guest bathroom > V3 towel rail > A color", "what colour is the guest bathroom's rail"),
                            ("V2 kitchen > V3 cabinet > A color", "what colour are the kitchen cabinets"),
