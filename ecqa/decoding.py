@@ -708,8 +708,7 @@ def stray_qualifier(text: str) -> Redo | None:
         followed = i + 1 < len(pattern.steps)
         kept = [q for q in step.qualifiers if not (set(q.split()) <= _NO_QUALIFIER or (followed and q in _HOLDING))]
         if kept != list(step.qualifiers):
-            pos = start + len(f"V{step.level} {step.name}")
-            return Redo(pos, (f" ({', '.join(kept)})" if kept else "") + SEPARATOR.rstrip())
+            return _requalified(start, step, kept)
     return None
 
 
@@ -843,9 +842,13 @@ def asked_value(text: str, question: str, values_of) -> Redo | None:
     # qualifier of a value the lexicon does not know ("is the made bed tidy")
     if len(said) != 1 or said[0] not in node.qualifiers or not _ends_with(asked, said[0]):
         return None
-    kept = [q for q in node.qualifiers if q != said[0]]
-    pos = starts[len(pattern.steps) - 1] + len(f"V{node.level} {node.name}")
-    return Redo(pos, (f" ({', '.join(kept)})" if kept else "") + SEPARATOR.rstrip())
+    return _requalified(starts[len(pattern.steps) - 1], node, [q for q in node.qualifiers if q != said[0]])
+
+
+def _requalified(start: int, node: Node, kept: list[str]) -> Redo:
+    """A :class:`Redo` of the node at ``start`` from after its name: only the qualifiers
+    ``kept``, then " >", the model writing on."""
+    return Redo(start + len(f"V{node.level} {node.name}"), (f" ({', '.join(kept)})" if kept else "") + SEPARATOR.rstrip())
 
 
 def unasked_location(text: str, question: str) -> Redo | None:
