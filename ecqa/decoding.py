@@ -23,7 +23,7 @@ import numpy as np
 
 from ecqa.pattern import SEPARATOR, Attribute, Node, PatternError, Query, gbnf, parse, regex, rule_violation
 from ecqa.prompts import PERCEPTION_CLASSES
-from ecqa.words import question_words, said_relations, whole_words
+from ecqa.words import one_edit, question_words, said_relations, whole_words
 
 # Draft tokens per pass at most. Whether drafting pays depends on the host: on the AVX-512 hosts
 # a pass over 2-4 tokens of SmolLM2 Q4_K_M cost about what a pass over one did (22-29 ms against
@@ -759,18 +759,33 @@ _NOT_ASKED_BY_NAME = frozenset({"location", "position", "existence", "count", "n
 # what follows "what colour" when it asks for the colour: a verb ("what colour is the sofa", "what
 # colour did we paint the wall") or nothing, not a noun ("what label maker is on the desk") nor
 # the rest of an aside ("i forgot what colour it is")
+# a word that asks for an attribute of a longer name ("what time does the clock say": ``time shown``)
+_ASKED_AS = {"time": "time shown"}
 _ASKING_VERB = r"(?:is|are|was|were|'s|s|does|do|did|has|have|had|would|should|could|will|can)"
 
 
 def attribute_asked(question: str, attributes: dict[str, frozenset[str]]) -> tuple[str, frozenset[str]] | None:
-    """The attribute a question (up to its first "?") asks for after "what" or "which" and before
-    a verb or the end ("what colours are the chairs", "which brand is the kettle"), as said and
-    singular, and its spellings; None if it asks none. ``attributes``: each attribute's name ->
-    its spellings (``Lexicon.attribute_spellings``)."""
-    names = sorted((a for a in attributes if a not in _NOT_ASKED_BY_NAME), key=len, reverse=True)
+    """The attribute a question (up to its first "?") asks for, as the pattern writes it and its
+    spellings (``attributes``: each attribute's name -> its spellings, ``Lexicon.attribute_spellings``),
+    or None if it asks none by its words:
+    - a name after "what" or "which" and before a verb or the end ("what colours are the
+      chairs", "which brand is the kettle"), as said and singular; "what time" asks ``time shown``;
+    - "how many", or a misspelling of "many" after "how" ("how mnay beds": the speller leaves a
+      word two real words are one edit from as typed): ``count`` (rule 6);
+    - "what does ... say" that names no attribute ("what does the note on the fridge say"):
+      ``writing``, the generator's reading ("what does the label of the jar say" names ``label``)."""
+    asked = question.split("?", 1)[0]
+    names = sorted((a for a in [*attributes, *_ASKED_AS] if a not in _NOT_ASKED_BY_NAME), key=len, reverse=True)
     match = re.search(r"\b(?:what|which) (" + "|".join(map(re.escape, names)) + rf")s?(?:'s|\s+{_ASKING_VERB}\b|\s*$)",
-                      question.split("?", 1)[0])
-    return None if match is None else (match[1], attributes[match[1]])
+                      asked)
+    if match is not None:
+        said = _ASKED_AS.get(match[1], match[1])
+        return said, attributes[said]
+    if (how := re.search(r"\bhow ([a-z]+)\b", asked)) and (how[1] == "many" or len(how[1]) >= 4 and one_edit(how[1], "many")):
+        return "count", attributes["count"]
+    if re.search(r"\bwhat (?:does|do|did)\b.*\bsays?\b", asked) and not _said(asked, attributes):
+        return "writing", attributes["writing"]
+    return None
 
 
 def offered_places(question: str, places: dict[str, int]) -> tuple[str, str, int] | None:
@@ -843,6 +858,36 @@ def asked_value(text: str, question: str, values_of) -> Redo | None:
     if len(said) != 1 or said[0] not in node.qualifiers or not _ends_with(asked, said[0]):
         return None
     return _requalified(starts[len(pattern.steps) - 1], node, [q for q in node.qualifiers if q != said[0]])
+
+
+# a yes/no question about whether something is there, not about a value of a thing it names
+_IS_THERE = re.compile(r"\b(?:there|theres|there's|anything|anyone|anybody|something|someone|somebody|count|"
+                       r"do we have|have we got|number of)\b")
+
+
+def state_tested(text: str, question: str, states: frozenset[str], attributes) -> Redo | None:
+    """The state a yes/no question tests by ending with one (``states``: the lexicon's values of
+    ``state``, "on", "open", "asleep"...; "hob on?", "kettle on?", "are any of the windows
+    open"): rule 6 makes the target the attribute tested, ``A state`` (not ``A existence`` nor a
+    where). Only where the question (up to its first "?") asks by a value, not by name (none of
+    ``_ASKS_BY_NAME``, a misspelt "where" or an attribute's name: "the brand of the stove that's
+    on"), nor whether something is there (``_IS_THERE``), nor where (``_WHERE``), and ends with
+    the state, not said as a noun ("in the flat"). Checked against the gold of every set we
+    have: 483 questions end so, every one labelled ``A state``. Redone from the target, the model
+    writing on. None when there is nothing to fix."""
+    if (parsed := _parsed(text)) is None:
+        return None
+    (pattern, starts), asked = parsed, question.split("?", 1)[0].strip(" .!,")
+    words = asked.split()
+    if (_ASKS_BY_NAME.search(asked) or _IS_THERE.search(asked) or _WHERE.search(question) or _said(asked, attributes)
+            or any(one_edit(w, where) for w in words if len(w) >= 4 for where in ("where", "wheres", "which"))):  # "wheer"
+        return None
+    # a state said as a noun is none tested ("in the flat")
+    if not any(len(words) > n and words[-n - 1] not in _NO_QUALIFIER and " ".join(words[-n:]) in states for n in (1, 2, 3)):
+        return None
+    if pattern.target == Attribute("state"):
+        return None
+    return _redo_step(text, starts[-1], "A state")
 
 
 def _requalified(start: int, node: Node, kept: list[str]) -> Redo:
@@ -930,8 +975,8 @@ def _said(text: str, phrases) -> list[str]:
     return re.findall(r"(?<![\w'-])(" + "|".join(map(re.escape, names)) + r")(?![\w'-])", text)
 
 
-CHECKS = ("offered", "place", "room", "plural", "level", "qualifier", "attribute", "value", "where", "generic",
-          "query level")
+CHECKS = ("offered", "place", "room", "plural", "level", "qualifier", "attribute", "value", "state", "where",
+          "generic", "query level")
 
 
 def answer_checks(question: str, lexicon) -> dict:
@@ -939,8 +984,9 @@ def answer_checks(question: str, lexicon) -> dict:
     (:data:`CHECKS`; each ``text -> Redo | None``; :func:`relevel`), coarse to fine: the places
     it offers as alternatives, the storeys and rooms it names, a room misnamed, names in the
     plural, the levels of the names the lexicon knows, qualifiers that single nothing out, then
-    the target (the attribute it asks for by name, the value a yes/no question tests, a where it
-    does not ask, a generic thing it asks about, a query's level)."""
+    the target (the attribute it asks for by name, the value a yes/no question tests, the
+    state it tests, a where it does not ask, a generic thing it asks about, a query's
+    level)."""
     places = question_places(question, lexicon.places_in)
     offered = offered_places(question, places)
     # offered places are alternatives, never a node to put in
@@ -948,9 +994,11 @@ def answer_checks(question: str, lexicon) -> dict:
     asked = attribute_asked(question, lexicon.attribute_spellings)
     checks = [lambda t: offered_place(t, offered), lambda t: place_redo(t, named),
               lambda t: room_node(t, places, lexicon.level_of), lambda t: plural_name(t, lexicon.singular_of),
-              lambda t: level_redo(t, lexicon.level_of), stray_qualifier, lambda t: asked_attribute(t, question, asked),
-              lambda t: asked_value(t, question, lexicon.attribute_values), lambda t: unasked_location(t, question),
-              lambda t: generic_node(t, question), query_level]
+              lambda t: level_redo(t, lexicon.level_of), stray_qualifier,
+              lambda t: asked_attribute(t, question, asked),
+              lambda t: asked_value(t, question, lexicon.attribute_values),
+              lambda t: state_tested(t, question, lexicon.attribute_values("state"), lexicon.attribute_spellings),
+              lambda t: unasked_location(t, question), lambda t: generic_node(t, question), query_level]
     return dict(zip(CHECKS, checks, strict=True))
 
 
@@ -963,12 +1011,12 @@ def relevel(tokens: list[int], reason: str, detokenize, tokenize, redecode, chec
     name it knows at the wrong level ("V3 speaker"), drops a storey or a room the question names
     ("are the kids awake upstairs" -> ``V4 kid > A state``: rule 3 names what the question
     mentions, a storey is a V1 node by rule 7, a room word a V2 node by rule 4), keeps the value a
-    yes/no question tests as a qualifier, makes a node of a place offered as an alternative
-    ("kitchen or hall?"), writes a room and a thing as one name (``V2 hall table``) or a name in
-    the plural, keeps a qualifier that singles nothing out, answers a yes/no question with a
-    where or a "what colour" question with another target, names the generic thing a question
-    asks about, or puts a query at another level than rule 6. The first
-    check that returns a :class:`Redo` not tried before is made: the answer's tokens up to its
+    yes/no question tests as a qualifier or asks another attribute ("hob on?" -> ``A existence``),
+    makes a node of a place offered as an alternative ("kitchen or hall?"), writes a room and a
+    thing as one name (``V2 hall table``) or a name in the plural, keeps a qualifier that singles
+    nothing out, answers a yes/no question with a where or a "what colour", "how many" or "what
+    does it say" question with another target, names the generic thing a question asks about, or
+    puts a query at another level than rule 6. The first check that returns a :class:`Redo` not tried before is made: the answer's tokens up to its
     ``pos``, the tokens of its ``text`` (``tokenize(text) -> ids``; its ``fallback`` where they do
     not detokenize as written), then ``redecode(forced)`` (greedy again, under the grammar, from
     the cache), so the model writes the rest of the pattern after it rather than having its text

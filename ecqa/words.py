@@ -220,7 +220,7 @@ def said_relations(question: str, vocabulary: Vocabulary | None = None) -> froze
     tokens = _WORD.findall(question.lower())
 
     def same(said: str, word: str) -> bool:
-        return said == word or (len(word) >= MIN_CORRECTED and _one_edit(said, word))
+        return said == word or (len(word) >= MIN_CORRECTED and one_edit(said, word))
 
     out = set()
     for phrase, relation in vocab.relation_words.items():
@@ -339,14 +339,14 @@ def _one_edit_neighbours(index: dict[str, set[str]], word: str) -> set[str]:
     near: set[str] = set()
     for key in {word, *_deletions(word)}:  # one deletion from either side covers all four edits
         near.update(index.get(key, ()))
-    return {w for w in near if _one_edit(w, word)}
+    return {w for w in near if one_edit(w, word)}
 
 
 def _deletions(word: str) -> set[str]:
     return {word[:i] + word[i + 1:] for i in range(len(word))}
 
 
-def _one_edit(a: str, b: str) -> bool:
+def one_edit(a: str, b: str) -> bool:
     """Damerau-Levenshtein distance exactly 1: one letter dropped, added, changed, or two
     neighbours swapped."""
     if a == b or abs(len(a) - len(b)) > 1:

@@ -34,6 +34,7 @@ from ecqa.decoding import (
     question_places,
     relevel,
     room_node,
+    state_tested,
     stray_qualifier,
     unasked_location,
     unnamed_place,
@@ -388,9 +389,43 @@ def test_asked_attribute_makes_the_target_the_attribute_asked_by_name():
                      "can you find my scarf i forgot what colour it is", "what label maker is on the desk",
                      "what location is the fridge in", "what number of people are in the kitchen"):
         assert attribute_asked(question, spellings) is None, question
+    # "what time" asks the time a thing shows; "how many" a count, "many" misspelled too; "what
+    # does it say" the writing, unless the question names what says it ("the label of the jar")
+    assert attribute_asked("what time does the grandfather clock in the hall say", spellings)[0] == "time shown"
+    for question in ("how many beds upstairs", "how mnay beds upstairs?", "do you know how manny cups are here"):
+        assert attribute_asked(question, spellings) == ("count", frozenset({"count"})), question
+    assert asked_attribute("V1 upstairs > V3 bed > A color", "", attribute_asked("how mnay beds upstairs?", spellings)) \
+        == Redo(len("V1 upstairs > V3 bed >"), " A count")
+    assert attribute_asked("what does the note on the fridge say", spellings)[0] == "writing"
+    assert attribute_asked("what does it say on the fridge magnet", spellings)[0] == "writing"
+    for question in ("what does the label of the jar say", "how may i help", "how are the kids", "what does the sign mean"):
+        assert attribute_asked(question, spellings) is None, question
     mug = attribute_asked("what colour is it and where did i put it", spellings)
     assert asked_attribute("V4 mug > V3 ?", "what colour is it and where did i put it", mug) is None
     assert asked_attribute("V3 sofa > A color", "", None) is None
+
+
+def test_state_tested_makes_the_target_the_state_a_yes_no_question_ends_with():
+    from ecqa.lexicon import load_lexicon
+
+    lexicon = load_lexicon()
+    tested = lambda text, question: state_tested(text, question, lexicon.attribute_values("state"),  # noqa: E731
+                                                 lexicon.attribute_spellings)
+    assert tested("V3 hob > A existence", "hob on?") == Redo(len("V3 hob >"), " A state")
+    assert tested("V4 kettle > V3 ?", "kettle on?") == Redo(len("V4 kettle >"), " A state")
+    assert tested("V3 window > A existence", "are any of the windows open") == Redo(len("V3 window >"), " A state")
+    assert tested("V4 man > A existence", "is the man lying down") == Redo(len("V4 man >"), " A state")  # two words
+    assert tested("V3 hob > A state", "hob on?") is None
+    # asked by name, or whether something is there, or where; a value said as a noun; no value at the end
+    for text, question in (("V3 stove (on) > A brand", "can you check the brand of the stove that's on"),
+                           ("V4 light (on) > A existence", "is there a light on?"),
+                           ("V4 man (sitting) > V3 ?", "have you seen the man sitting?"),
+                           ("V4 person (asleep) > V3 ?", "hi! wheer is the person sitting asleep?"),
+                           ("V3 chair > A existence", "do we have a chair in the flat?"),
+                           ("V3 door > V4 tuxedo > A count", "number of tuxedos on the door open?"),
+                           ("V3 lamp > A existence", "is the lamp on the table"),
+                           ("V3 door > A state", "what's the kettle on")):
+        assert tested(text, question) is None, question
 
 
 @pytest.mark.parametrize("question, answer, written, served, made", [
