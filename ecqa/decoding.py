@@ -21,7 +21,18 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ecqa.pattern import SEPARATOR, Attribute, Node, PatternError, Query, gbnf, parse, regex, rule_violation
+from ecqa.pattern import (
+    SEPARATOR,
+    Attribute,
+    Node,
+    PatternError,
+    Query,
+    gbnf,
+    parse,
+    regex,
+    rule_violation,
+    validate_steps,
+)
 from ecqa.prompts import PERCEPTION_CLASSES
 from ecqa.words import one_edit, question_words, said_relations, whole_words
 
@@ -712,6 +723,72 @@ def stray_qualifier(text: str) -> Redo | None:
     return None
 
 
+_DETERMINERS = frozenset({"the", "a", "an", "some", "my", "our", "your", "his", "her", "its", "their"})
+
+
+def _with_phrases(question: str):
+    """For each "with" of ``question`` (up to its first "?"): the words before it, and up to four
+    words after it less a determiner ("the box with the red lid on top" -> ``red lid on top``)."""
+    words = re.findall(r"[a-z0-9][a-z0-9'-]*", question.split("?", 1)[0])
+    for i, word in enumerate(words):
+        if word == "with" and 0 < i < len(words) - 1:
+            after = words[i + 1:]
+            yield words[:i], after[after[0] in _DETERMINERS:][:4]
+
+
+def with_qualifier(text: str, question: str, singular_of, level_of) -> Redo | None:
+    """What a thing is "with" is one qualifier of it, as said (rule 5: "the wall with the
+    whiteboard" -> ``V3 wall (whiteboard)``, "the cabinet with the glass doors" -> ``V3 cabinet
+    (glass doors)``). Redone where the answer cuts it in two (``V3 wardrobe (long, mirror)`` for
+    "the wardrobe with the long mirror": one qualifier, ``long mirror``) or makes it a node of its
+    own (``V4 christmas lights > V4 box`` for "the box with the christmas lights": ``V4 box
+    (christmas lights)``, the node dropped; where the answer lacks the thing named before "with",
+    as in ``V3 lid (red)`` for "the box with the red lid", that node becomes the thing, at its
+    lexicon level). ``singular_of``, ``level_of``: the lexicon's (a name said in the plural, the
+    level of a name). Checked against the gold of every set we have: 1,160 questions say "with"
+    before a thing, and every one makes it a qualifier. None when there is nothing to fix, or
+    when the pattern redone would break rule 2."""
+    if (parsed := _parsed(text)) is None:
+        return None
+    (pattern, starts), steps = parsed, list(parsed[0].steps)
+
+    def said(name: str, words: list[str]) -> bool:
+        phrase = " ".join(words)
+        return name == phrase or singular_of(phrase) == name
+
+    for before, after in _with_phrases(question):
+        phrases = [after[:k] for k in range(len(after), 0, -1)]  # the longest first
+        owner = next((i for n in (3, 2, 1) for i, s in enumerate(steps) if len(before) >= n and said(s.name, before[-n:])),
+                     None)
+        if owner is not None:
+            quals = steps[owner].qualifiers
+            for a in range(len(quals)):
+                for b in range(len(quals), a + 1, -1):
+                    if quals[a:b] and any(" ".join(quals[a:b]) == " ".join(p) for p in phrases):
+                        return _requalified(starts[owner], steps[owner], [*quals[:a], " ".join(quals[a:b]), *quals[b:]])
+        thing = next(((i, p) for p in phrases for i, s in enumerate(steps) if i != owner
+                      and said(" ".join((*s.qualifiers, s.name)), p)), None)
+        if thing is None:
+            continue
+        i, phrase = thing
+        if owner is not None:
+            node = steps[owner]
+            steps[owner] = Node(node.level, node.name, (*node.qualifiers, " ".join(phrase)))
+            del steps[i]
+            first = min(i, owner)
+        else:  # the thing before "with" left out: the node written for what it is with is that thing
+            name = next((singular_of(" ".join(before[-n:])) or " ".join(before[-n:]) for n in (3, 2, 1)
+                         if len(before) >= n and level_of(singular_of(" ".join(before[-n:])) or " ".join(before[-n:]))),
+                        None)
+            if name is None:
+                continue
+            steps[i], first = Node(level_of(name), name, (" ".join(phrase),)), i
+        if validate_steps(tuple(steps), pattern.target) is not None:
+            return None
+        return _redo_step(text, starts[first], SEPARATOR.join([*(s.to_text() for s in steps[first:]), pattern.target.to_text()]))
+    return None
+
+
 def room_node(text: str, places: dict[str, int], level_of) -> Redo | None:
     """A room word and a thing's noun written as one V2 name (``V2 hall table > V3 ? (on)`` for
     "the silver thing on the hall table"): rule 4 makes a room word used as a modifier the room's
@@ -865,16 +942,18 @@ _IS_THERE = re.compile(r"\b(?:there|theres|there's|anything|anyone|anybody|somet
                        r"do we have|have we got|number of)\b")
 
 
-def state_tested(text: str, question: str, states: frozenset[str], attributes) -> Redo | None:
-    """The state a yes/no question tests by ending with one (``states``: the lexicon's values of
-    ``state``, "on", "open", "asleep"...; "hob on?", "kettle on?", "are any of the windows
-    open"): rule 6 makes the target the attribute tested, ``A state`` (not ``A existence`` nor a
-    where). Only where the question (up to its first "?") asks by a value, not by name (none of
-    ``_ASKS_BY_NAME``, a misspelt "where" or an attribute's name: "the brand of the stove that's
-    on"), nor whether something is there (``_IS_THERE``), nor where (``_WHERE``), and ends with
-    the state, not said as a noun ("in the flat"). Checked against the gold of every set we
-    have: 483 questions end so, every one labelled ``A state``. Redone from the target, the model
-    writing on. None when there is nothing to fix."""
+def value_tested(text: str, question: str, attribute_of_value, attributes) -> Redo | None:
+    """The attribute a yes/no question tests by ending with one of its values ("hob on?", "kettle
+    on?", "is the duvet stripy", "are any of the windows open"): rule 6 makes the target the
+    attribute tested (``V3 hob > A state``, not ``A existence`` nor a where; "Is the mug red?" ->
+    ``A color``). ``attribute_of_value(value)``: that attribute, or None (``Lexicon.attribute_of_value``).
+    Only where the question (up to its first "?") asks by a value, not by name (none of
+    ``_ASKS_BY_NAME``, a misspelt "where", nor an attribute's name: "the brand of the stove
+    that's on"), nor whether something is there (``_IS_THERE``), nor where (``_WHERE``), and
+    ends with the value, not said as a noun ("in the flat"). Checked against the gold of every
+    set we have: 832 questions end so, every one labelled with that attribute. A target in either
+    spelling stands ("colour"); any other is redone as the attribute, the model writing on. None
+    when there is nothing to fix."""
     if (parsed := _parsed(text)) is None:
         return None
     (pattern, starts), asked = parsed, question.split("?", 1)[0].strip(" .!,")
@@ -882,12 +961,13 @@ def state_tested(text: str, question: str, states: frozenset[str], attributes) -
     if (_ASKS_BY_NAME.search(asked) or _IS_THERE.search(asked) or _WHERE.search(question) or _said(asked, attributes)
             or any(one_edit(w, where) for w in words if len(w) >= 4 for where in ("where", "wheres", "which"))):  # "wheer"
         return None
-    # a state said as a noun is none tested ("in the flat")
-    if not any(len(words) > n and words[-n - 1] not in _NO_QUALIFIER and " ".join(words[-n:]) in states for n in (1, 2, 3)):
+    # a value said as a noun is none tested ("in the flat")
+    tested = next((a for n in (3, 2, 1) if len(words) > n and words[-n - 1] not in _NO_QUALIFIER
+                   and (a := attribute_of_value(" ".join(words[-n:])))), None)
+    target = pattern.target
+    if tested is None or isinstance(target, Attribute) and target.name in attributes.get(tested, ()):
         return None
-    if pattern.target == Attribute("state"):
-        return None
-    return _redo_step(text, starts[-1], "A state")
+    return _redo_step(text, starts[-1], f"A {tested}")
 
 
 def _requalified(start: int, node: Node, kept: list[str]) -> Redo:
@@ -975,7 +1055,7 @@ def _said(text: str, phrases) -> list[str]:
     return re.findall(r"(?<![\w'-])(" + "|".join(map(re.escape, names)) + r")(?![\w'-])", text)
 
 
-CHECKS = ("offered", "place", "room", "plural", "level", "qualifier", "attribute", "value", "state", "where",
+CHECKS = ("offered", "place", "room", "plural", "level", "qualifier", "with", "attribute", "value", "tested", "where",
           "generic", "query level")
 
 
@@ -984,8 +1064,8 @@ def answer_checks(question: str, lexicon) -> dict:
     (:data:`CHECKS`; each ``text -> Redo | None``; :func:`relevel`), coarse to fine: the places
     it offers as alternatives, the storeys and rooms it names, a room misnamed, names in the
     plural, the levels of the names the lexicon knows, qualifiers that single nothing out, then
-    the target (the attribute it asks for by name, the value a yes/no question tests, the
-    state it tests, a where it does not ask, a generic thing it asks about, a query's
+    the target (the attribute it asks for by name, the value a yes/no question tests as a
+    qualifier and as its target, a where it does not ask, a generic thing it asks about, a query's
     level)."""
     places = question_places(question, lexicon.places_in)
     offered = offered_places(question, places)
@@ -995,9 +1075,10 @@ def answer_checks(question: str, lexicon) -> dict:
     checks = [lambda t: offered_place(t, offered), lambda t: place_redo(t, named),
               lambda t: room_node(t, places, lexicon.level_of), lambda t: plural_name(t, lexicon.singular_of),
               lambda t: level_redo(t, lexicon.level_of), stray_qualifier,
+              lambda t: with_qualifier(t, question, lexicon.singular_of, lexicon.level_of),
               lambda t: asked_attribute(t, question, asked),
               lambda t: asked_value(t, question, lexicon.attribute_values),
-              lambda t: state_tested(t, question, lexicon.attribute_values("state"), lexicon.attribute_spellings),
+              lambda t: value_tested(t, question, lexicon.attribute_of_value, lexicon.attribute_spellings),
               lambda t: unasked_location(t, question), lambda t: generic_node(t, question), query_level]
     return dict(zip(CHECKS, checks, strict=True))
 

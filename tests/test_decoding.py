@@ -34,10 +34,11 @@ from ecqa.decoding import (
     question_places,
     relevel,
     room_node,
-    state_tested,
     stray_qualifier,
     unasked_location,
     unnamed_place,
+    value_tested,
+    with_qualifier,
 )
 from ecqa.prompts import parse_messages
 
@@ -405,17 +406,48 @@ def test_asked_attribute_makes_the_target_the_attribute_asked_by_name():
     assert asked_attribute("V3 sofa > A color", "", None) is None
 
 
-def test_state_tested_makes_the_target_the_state_a_yes_no_question_ends_with():
+def test_with_qualifier_keeps_what_a_thing_is_with_as_one_qualifier_of_it():
     from ecqa.lexicon import load_lexicon
 
     lexicon = load_lexicon()
-    tested = lambda text, question: state_tested(text, question, lexicon.attribute_values("state"),  # noqa: E731
+    fix = lambda text, question: with_qualifier(text, question, lexicon.singular_of, lexicon.level_of)  # noqa: E731
+    # cut in two
+    assert fix("V3 wardrobe (long, mirror) > A colour", "what colour is the wardrobe with the long mirror?") \
+        == Redo(len("V3 wardrobe"), " (long mirror) >")
+    # made a node of its own, before or after the thing, said in the plural
+    assert fix("V4 christmas lights > V4 box > V3 ?", "wheres the box with the christmas lights") \
+        == Redo(0, "V4 box (christmas lights) > V3 ?")
+    assert fix("V3 cabinet > V3 door (glass) > A color", "what color is the cabinet with the glass doors") \
+        == Redo(0, "V3 cabinet (glass doors) > A color")
+    # the thing before "with" left out: the node written for what it is with becomes it, at its level
+    assert fix("V3 wardrobe > V3 lid (red) > V4 ? (in)", "what's in the box with the red lid on top of the wardrobe?") \
+        == Redo(len("V3 wardrobe >"), " V4 box (red lid) > V4 ? (in)")
+    for text, question in (("V3 wardrobe (long mirror) > A colour", "what colour is the wardrobe with the long mirror"),
+                           ("V4 key > V3 ?", "what did you do with my keys"),  # no thing before "with"
+                           ("V4 boy > V4 dog > A state", "is the boy playing with the dog"),
+                           ("V3 tv > A state", "what's wrong with the tv"),
+                           ("V4 man > V4 dog > A color", "what color is the dog of the man with the hat")):
+        assert fix(text, question) is None, question
+    # a query's anchor is the thing the phrase qualifies, not the thing said after "with"
+    assert fix("V3 shelf > V4 box (red) > V4 ? (on)", "what's on the shelf with the red box") \
+        == Redo(0, "V3 shelf (red box) > V4 ? (on)")
+
+
+def test_value_tested_makes_the_target_the_attribute_a_yes_no_question_tests():
+    from ecqa.lexicon import load_lexicon
+
+    lexicon = load_lexicon()
+    assert (lexicon.attribute_of_value("on"), lexicon.attribute_of_value("stripy")) == ("state", "pattern")
+    assert lexicon.attribute_of_value("gold") is None  # a colour and a material
+    tested = lambda text, question: value_tested(text, question, lexicon.attribute_of_value,  # noqa: E731
                                                  lexicon.attribute_spellings)
     assert tested("V3 hob > A existence", "hob on?") == Redo(len("V3 hob >"), " A state")
     assert tested("V4 kettle > V3 ?", "kettle on?") == Redo(len("V4 kettle >"), " A state")
     assert tested("V3 window > A existence", "are any of the windows open") == Redo(len("V3 window >"), " A state")
     assert tested("V4 man > A existence", "is the man lying down") == Redo(len("V4 man >"), " A state")  # two words
+    assert tested("V4 duvet > A material", "is the duvet stripy?") == Redo(len("V4 duvet >"), " A pattern")
     assert tested("V3 hob > A state", "hob on?") is None
+    assert tested("V4 mug > A colour", "is the mug red") is None  # either spelling
     # asked by name, or whether something is there, or where; a value said as a noun; no value at the end
     for text, question in (("V3 stove (on) > A brand", "can you check the brand of the stove that's on"),
                            ("V4 light (on) > A existence", "is there a light on?"),

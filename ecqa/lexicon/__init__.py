@@ -125,6 +125,9 @@ class BeingKind:
 # The level of each section's kinds (PATTERNS.md: V1 storeys, V2 rooms, V3 big objects and their
 # parts, V4 small objects and living beings); ecqa.datagen.homes places every node so.
 SECTION_LEVELS = {"floors": 1, "rooms": 2, "parts": 3, "big": 3, "items": 4, "beings": 4}
+# the attributes a yes/no question tests by saying a value ("is the mug red", "is the rug
+# woollen"), not by naming them; a text ("is the label 'jam'") or a brand is asked by name
+TESTED_BY_VALUE = ("state", "color", "pattern", "material", "shape", "size", "texture")
 
 
 @dataclass(frozen=True)
@@ -180,6 +183,21 @@ class Lexicon:
         or the question's "colour"), in American and British spelling; for "state" the poses of
         people and pets too ("asleep", "sitting"). Empty for an attribute no kind has."""
         return self._attribute_values.get(attribute, frozenset())
+
+    def attribute_of_value(self, value: str) -> str | None:
+        """The attribute a yes/no question that ends with ``value`` tests (PATTERNS.md rule 6:
+        "Is the door open?" -> ``A state``, "Is the mug red?" -> ``A color``): the one of
+        ``TESTED_BY_VALUE`` the lexicon's kinds have ``value`` for, as a pattern names it. None for
+        a value of none of them or of several ("gold": a color and a material)."""
+        return self._attribute_of_value.get(value)
+
+    @functools.cached_property
+    def _attribute_of_value(self) -> dict[str, str]:
+        of: dict[str, set[str]] = {}
+        for attribute in TESTED_BY_VALUE:
+            for value in self.attribute_values(attribute):
+                of.setdefault(value, set()).add(attribute)
+        return {value: attributes.pop() for value, attributes in of.items() if len(attributes) == 1}
 
     @functools.cached_property
     def attribute_spellings(self) -> dict[str, frozenset[str]]:
