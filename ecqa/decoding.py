@@ -736,18 +736,21 @@ def _with_phrases(question: str):
             yield words[:i], after[after[0] in _DETERMINERS:][:4]
 
 
-def with_qualifier(text: str, question: str, singular_of, level_of) -> Redo | None:
+def with_qualifier(text: str, question: str, singular_of, level_of, states: frozenset[str]) -> Redo | None:
     """What a thing is "with" is one qualifier of it, as said (rule 5: "the wall with the
     whiteboard" -> ``V3 wall (whiteboard)``, "the cabinet with the glass doors" -> ``V3 cabinet
     (glass doors)``). Redone where the answer cuts it in two (``V3 wardrobe (long, mirror)`` for
-    "the wardrobe with the long mirror": one qualifier, ``long mirror``) or makes it a node of its
-    own (``V4 christmas lights > V4 box`` for "the box with the christmas lights": ``V4 box
-    (christmas lights)``, the node dropped; where the answer lacks the thing named before "with",
-    as in ``V3 lid (red)`` for "the box with the red lid", that node becomes the thing, at its
-    lexicon level). ``singular_of``, ``level_of``: the lexicon's (a name said in the plural, the
-    level of a name). Checked against the gold of every set we have: 1,160 questions say "with"
-    before a thing, and every one makes it a qualifier. None when there is nothing to fix, or
-    when the pattern redone would break rule 2."""
+    "the wardrobe with the long mirror": one qualifier, ``long mirror``; not a pose after it,
+    "the man with the hat sitting": ``(hat, sitting)``) or makes it a node of its own (``V4
+    christmas lights > V4 box`` for "the box with the christmas lights": ``V4 box (christmas
+    lights)``, the node dropped; where the answer lacks the thing named before "with", as in ``V3
+    lid (red)`` for "the box with the red lid", that node becomes the thing, at its lexicon
+    level, unless the answer has the thing's word in a qualifier: "the boy in the red hat with
+    his dad"). Not where "with" is what the question asks ("is grandma with the kids").
+    ``singular_of``, ``level_of``: the lexicon's (a name said in the plural, the level of a
+    name); ``states``: its values of ``state`` (poses too). Checked against the gold of every set
+    we have: 1,160 questions say "with" before a thing, and every one makes it a qualifier. None
+    when there is nothing to fix, or when the pattern redone would break rule 2."""
     if (parsed := _parsed(text)) is None:
         return None
     (pattern, starts), steps = parsed, list(parsed[0].steps)
@@ -756,15 +759,19 @@ def with_qualifier(text: str, question: str, singular_of, level_of) -> Redo | No
         phrase = " ".join(words)
         return name == phrase or singular_of(phrase) == name
 
+    qualifier_words = {w for step in steps for q in step.qualifiers for w in q.split()}
     for before, after in _with_phrases(question):
         phrases = [after[:k] for k in range(len(after), 0, -1)]  # the longest first
-        owner = next((i for n in (3, 2, 1) for i, s in enumerate(steps) if len(before) >= n and said(s.name, before[-n:])),
-                     None)
+        owner, n = next(((i, n) for n in (3, 2, 1) for i, s in enumerate(steps) if len(before) >= n
+                         and said(s.name, before[-n:])), (None, 0))
+        # "is grandma with the kids": the question asks it, it singles grandma out of nothing
+        if owner is not None and before[0] in _BE and len(before) == 1 + (before[1] in _DETERMINERS) + n:
+            continue
         if owner is not None:
             quals = steps[owner].qualifiers
             for a in range(len(quals)):
                 for b in range(len(quals), a + 1, -1):
-                    if quals[a:b] and any(" ".join(quals[a:b]) == " ".join(p) for p in phrases):
+                    if quals[b - 1] not in states and any(" ".join(quals[a:b]) == " ".join(p) for p in phrases):
                         return _requalified(starts[owner], steps[owner], [*quals[:a], " ".join(quals[a:b]), *quals[b:]])
         thing = next(((i, p) for p in phrases for i, s in enumerate(steps) if i != owner
                       and said(" ".join((*s.qualifiers, s.name)), p)), None)
@@ -777,9 +784,10 @@ def with_qualifier(text: str, question: str, singular_of, level_of) -> Redo | No
             del steps[i]
             first = min(i, owner)
         else:  # the thing before "with" left out: the node written for what it is with is that thing
-            name = next((singular_of(" ".join(before[-n:])) or " ".join(before[-n:]) for n in (3, 2, 1)
-                         if len(before) >= n and level_of(singular_of(" ".join(before[-n:])) or " ".join(before[-n:]))),
-                        None)
+            if before[-1] in qualifier_words:
+                continue
+            name = next((name for n in (3, 2, 1) if len(before) >= n
+                         and level_of(name := singular_of(" ".join(before[-n:])) or " ".join(before[-n:]))), None)
             if name is None:
                 continue
             steps[i], first = Node(level_of(name), name, (" ".join(phrase),)), i
@@ -787,6 +795,9 @@ def with_qualifier(text: str, question: str, singular_of, level_of) -> Redo | No
             return None
         return _redo_step(text, starts[first], SEPARATOR.join([*(s.to_text() for s in steps[first:]), pattern.target.to_text()]))
     return None
+
+
+_BE = frozenset({"is", "are", "was", "were"})
 
 
 def room_node(text: str, places: dict[str, int], level_of) -> Redo | None:
@@ -836,33 +847,45 @@ _NOT_ASKED_BY_NAME = frozenset({"location", "position", "existence", "count", "n
 # what follows "what colour" when it asks for the colour: a verb ("what colour is the sofa", "what
 # colour did we paint the wall") or nothing, not a noun ("what label maker is on the desk") nor
 # the rest of an aside ("i forgot what colour it is")
-# a word that asks for an attribute of a longer name ("what time does the clock say": ``time shown``)
-_ASKED_AS = {"time": "time shown"}
 _ASKING_VERB = r"(?:is|are|was|were|'s|s|does|do|did|has|have|had|would|should|could|will|can)"
 
 
 def attribute_asked(question: str, attributes: dict[str, frozenset[str]]) -> tuple[str, frozenset[str]] | None:
-    """The attribute a question (up to its first "?") asks for, as the pattern writes it and its
-    spellings (``attributes``: each attribute's name -> its spellings, ``Lexicon.attribute_spellings``),
-    or None if it asks none by its words:
+    """The attribute a question (up to its first "?") asks for by its words, as the pattern
+    writes it, and the targets that answer it (``attributes``: each attribute's name -> its
+    spellings, ``Lexicon.attribute_spellings``); None if it asks none so:
     - a name after "what" or "which" and before a verb or the end ("what colours are the
-      chairs", "which brand is the kettle"), as said and singular; "what time" asks ``time shown``;
+      chairs", "which brand is the kettle"), as said and singular;
+    - "what time is it" or "what time does ... say" (show, read...): ``time shown``, not "what
+      time did the kids go to bed";
     - "how many", or a misspelling of "many" after "how" ("how mnay beds": the speller leaves a
-      word two real words are one edit from as typed): ``count`` (rule 6);
-    - "what does ... say" that names no attribute ("what does the note on the fridge say"):
-      ``writing``, the generator's reading ("what does the label of the jar say" names ``label``)."""
+      word two real words are one edit from as typed; not "how mary is doing"), with no unit
+      after it ("how many degrees is the oven set to"): ``count`` (rule 6);
+    - "what does ... say" in one clause, naming no attribute ("what does the note on the fridge
+      say"; not "what does the label of the jar say", "what do they do, the nanny says...", nor
+      what someone said, "what did grandma say"):
+      ``writing``, the generator's reading, or what a display shows (``time shown``, ``screen
+      content``...: "what does the clock say")."""
     asked = question.split("?", 1)[0]
-    names = sorted((a for a in [*attributes, *_ASKED_AS] if a not in _NOT_ASKED_BY_NAME), key=len, reverse=True)
+    names = sorted((a for a in attributes if a not in _NOT_ASKED_BY_NAME), key=len, reverse=True)
     match = re.search(r"\b(?:what|which) (" + "|".join(map(re.escape, names)) + rf")s?(?:'s|\s+{_ASKING_VERB}\b|\s*$)",
                       asked)
     if match is not None:
-        said = _ASKED_AS.get(match[1], match[1])
-        return said, attributes[said]
-    if (how := re.search(r"\bhow ([a-z]+)\b", asked)) and (how[1] == "many" or len(how[1]) >= 4 and one_edit(how[1], "many")):
+        return match[1], attributes[match[1]]
+    if re.search(rf"\bwhat time (?:is it\b|{_ASKING_VERB}\b[^,;.!]*\b(?:says?|shows?|shown|reads?|displays?)\b)", asked):
+        return "time shown", attributes["time shown"]
+    how = re.search(rf"\bhow ([a-z]+) (?!{_ASKING_VERB}\b|{_UNITS}\b)", asked + " ")
+    if how and (how[1] == "many" or len(how[1]) >= 4 and one_edit(how[1], "many")):
         return "count", attributes["count"]
-    if re.search(r"\bwhat (?:does|do|did)\b.*\bsays?\b", asked) and not _said(asked, attributes):
-        return "writing", attributes["writing"]
+    if re.search(r"\bwhat (?:does|do)\b[^,;.!]*\bsay\b", asked) and not _said(asked, attributes):
+        return "writing", frozenset({"writing", *(a for a in _SHOWN if a in attributes)})
     return None
+
+
+# what "how many" counts that is no thing ("how many degrees is the oven set to": a setting)
+_UNITS = r"(?:degrees|minutes|hours|seconds|days|weeks|months|years|times|percent|miles|metres|meters|inches|feet)"
+# what a thing may say besides its writing: a display's reading ("what does the clock say")
+_SHOWN = ("text", "time shown", "number shown", "month shown", "screen content", "temperature")
 
 
 def offered_places(question: str, places: dict[str, int]) -> tuple[str, str, int] | None:
@@ -942,6 +965,17 @@ _IS_THERE = re.compile(r"\b(?:there|theres|there's|anything|anyone|anybody|somet
                        r"do we have|have we got|number of)\b")
 
 
+# a yes/no question whose last word is a value it does not test: what a sign says ("does the
+# sign say closed"), a name ("is the dog called honey"), what a thing has on ("does the cat have
+# a collar on"), a setting ("is the heating turned up"), what is done to it ("being worn")
+_NOT_A_TEST = re.compile(r"\b(?:say|says|said|read|reads|written|name|named|called|have|has|had|got|wear|wears|"
+                         r"wearing|being|turn|turned|set)\b")
+# values that end a yes/no question in another sense: "is the hallway clear", "is the picture
+# straight", "is the milk still fresh" (its freshness)
+_OTHER_SENSE = frozenset({"clear", "natural", "straight", "fresh", "stale"})
+_BEFORE_A_NOUN = _NO_QUALIFIER | {"last", "first", "other"}  # "did the kids eat the last orange"
+
+
 def value_tested(text: str, question: str, attribute_of_value, attributes) -> Redo | None:
     """The attribute a yes/no question tests by ending with one of its values ("hob on?", "kettle
     on?", "is the duvet stripy", "are any of the windows open"): rule 6 makes the target the
@@ -958,14 +992,18 @@ def value_tested(text: str, question: str, attribute_of_value, attributes) -> Re
         return None
     (pattern, starts), asked = parsed, question.split("?", 1)[0].strip(" .!,")
     words = asked.split()
-    if (_ASKS_BY_NAME.search(asked) or _IS_THERE.search(asked) or _WHERE.search(question) or _said(asked, attributes)
+    if (_ASKS_BY_NAME.search(asked) or _IS_THERE.search(asked) or _NOT_A_TEST.search(asked) or _WHERE.search(question)
+            or _said(asked, attributes)
             or any(one_edit(w, where) for w in words if len(w) >= 4 for where in ("where", "wheres", "which"))):  # "wheer"
         return None
-    # a value said as a noun is none tested ("in the flat")
-    tested = next((a for n in (3, 2, 1) if len(words) > n and words[-n - 1] not in _NO_QUALIFIER
-                   and (a := attribute_of_value(" ".join(words[-n:])))), None)
+    # a value said as a noun is none tested ("in the flat", "the last orange"), nor one that ends a name ("is the
+    # spoon in the wine glass", "are we out of toilet paper")
+    value, tested = next(((v, a) for n in (3, 2, 1) if len(words) > n and words[-n - 1] not in _BEFORE_A_NOUN
+                          and (v := " ".join(words[-n:])) not in _OTHER_SENSE and (a := attribute_of_value(v))),
+                         (None, None))
     target = pattern.target
-    if tested is None or isinstance(target, Attribute) and target.name in attributes.get(tested, ()):
+    if (tested is None or isinstance(target, Attribute) and target.name in attributes.get(tested, ())
+            or any(f" {step.name}".endswith(f" {value}") for step in pattern.steps)):
         return None
     return _redo_step(text, starts[-1], f"A {tested}")
 
@@ -1071,11 +1109,11 @@ def answer_checks(question: str, lexicon) -> dict:
     offered = offered_places(question, places)
     # offered places are alternatives, never a node to put in
     named = {p: lv for p, lv in places.items() if offered is None or p not in offered[:2]}
-    asked = attribute_asked(question, lexicon.attribute_spellings)
+    asked, states = attribute_asked(question, lexicon.attribute_spellings), lexicon.attribute_values("state")
     checks = [lambda t: offered_place(t, offered), lambda t: place_redo(t, named),
               lambda t: room_node(t, places, lexicon.level_of), lambda t: plural_name(t, lexicon.singular_of),
               lambda t: level_redo(t, lexicon.level_of), stray_qualifier,
-              lambda t: with_qualifier(t, question, lexicon.singular_of, lexicon.level_of),
+              lambda t: with_qualifier(t, question, lexicon.singular_of, lexicon.level_of, states),
               lambda t: asked_attribute(t, question, asked),
               lambda t: asked_value(t, question, lexicon.attribute_values),
               lambda t: value_tested(t, question, lexicon.attribute_of_value, lexicon.attribute_spellings),

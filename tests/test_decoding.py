@@ -399,7 +399,11 @@ def test_asked_attribute_makes_the_target_the_attribute_asked_by_name():
         == Redo(len("V1 upstairs > V3 bed >"), " A count")
     assert attribute_asked("what does the note on the fridge say", spellings)[0] == "writing"
     assert attribute_asked("what does it say on the fridge magnet", spellings)[0] == "writing"
-    for question in ("what does the label of the jar say", "how may i help", "how are the kids", "what does the sign mean"):
+    assert attribute_asked("what time is it on the oven clock", spellings)[0] == "time shown"
+    assert "time shown" in attribute_asked("what does the clock say", spellings)[1]  # what a display shows answers it
+    for question in ("what does the label of the jar say", "how may i help", "how are the kids", "what does the sign mean",
+                     "what time did the kids go to bed", "how many degrees is the oven set to", "can you check how mary is doing",
+                     "what did grandma say about the vase", "what do the kids do, the nanny says they are painting"):
         assert attribute_asked(question, spellings) is None, question
     mug = attribute_asked("what colour is it and where did i put it", spellings)
     assert asked_attribute("V4 mug > V3 ?", "what colour is it and where did i put it", mug) is None
@@ -410,7 +414,8 @@ def test_with_qualifier_keeps_what_a_thing_is_with_as_one_qualifier_of_it():
     from ecqa.lexicon import load_lexicon
 
     lexicon = load_lexicon()
-    fix = lambda text, question: with_qualifier(text, question, lexicon.singular_of, lexicon.level_of)  # noqa: E731
+    fix = lambda text, question: with_qualifier(text, question, lexicon.singular_of, lexicon.level_of,  # noqa: E731
+                                                 lexicon.attribute_values("state"))
     # cut in two
     assert fix("V3 wardrobe (long, mirror) > A colour", "what colour is the wardrobe with the long mirror?") \
         == Redo(len("V3 wardrobe"), " (long mirror) >")
@@ -426,7 +431,10 @@ def test_with_qualifier_keeps_what_a_thing_is_with_as_one_qualifier_of_it():
                            ("V4 key > V3 ?", "what did you do with my keys"),  # no thing before "with"
                            ("V4 boy > V4 dog > A state", "is the boy playing with the dog"),
                            ("V3 tv > A state", "what's wrong with the tv"),
-                           ("V4 man > V4 dog > A color", "what color is the dog of the man with the hat")):
+                           ("V4 man > V4 dog > A color", "what color is the dog of the man with the hat"),
+                           ("V4 man (hat, sitting) > A activity", "what is the man with the hat sitting on the sofa doing"),
+                           ("V4 dad > V4 boy (red hat) > A existence", "is the boy in the red hat with his dad"),
+                           ("V4 grandma > V4 kid > A existence", "is grandma with the kids")):  # what it asks
         assert fix(text, question) is None, question
     # a query's anchor is the thing the phrase qualifies, not the thing said after "with"
     assert fix("V3 shelf > V4 box (red) > V4 ? (on)", "what's on the shelf with the red box") \
@@ -456,7 +464,14 @@ def test_value_tested_makes_the_target_the_attribute_a_yes_no_question_tests():
                            ("V3 chair > A existence", "do we have a chair in the flat?"),
                            ("V3 door > V4 tuxedo > A count", "number of tuxedos on the door open?"),
                            ("V3 lamp > A existence", "is the lamp on the table"),
-                           ("V3 door > A state", "what's the kettle on")):
+                           ("V3 door > A state", "what's the kettle on"),
+                           # a value in another sense: what a sign says, the end of a name, a setting, clear
+                           ("V4 sign > A writing", "does the sign on the door say closed"),
+                           ("V4 wine glass > V4 spoon > A existence", "is the spoon in the wine glass"),
+                           ("V4 cat > V4 collar > A existence", "does the cat have a collar on"),
+                           ("V3 heating > A setting", "is the heating turned up"),
+                           ("V2 hallway > A state", "is the hallway clear"),
+                           ("V4 kid > A activity", "did the kids eat the last orange")):
         assert tested(text, question) is None, question
 
 
