@@ -724,6 +724,7 @@ def stray_qualifier(text: str) -> Redo | None:
 
 
 _DETERMINERS = frozenset({"the", "a", "an", "some", "my", "our", "your", "his", "her", "its", "their"})
+_BE = frozenset({"is", "are", "was", "were"})
 
 
 def _with_phrases(question: str):
@@ -765,7 +766,8 @@ def with_qualifier(text: str, question: str, singular_of, level_of, states: froz
         owner, n = next(((i, n) for n in (3, 2, 1) for i, s in enumerate(steps) if len(before) >= n
                          and said(s.name, before[-n:])), (None, 0))
         # "is grandma with the kids": the question asks it, it singles grandma out of nothing
-        if owner is not None and before[0] in _BE and len(before) == 1 + (before[1] in _DETERMINERS) + n:
+        determiner = len(before) > 1 and before[1] in _DETERMINERS
+        if owner is not None and before[0] in _BE and len(before) == 1 + determiner + n:
             continue
         if owner is not None:
             quals = steps[owner].qualifiers
@@ -795,9 +797,6 @@ def with_qualifier(text: str, question: str, singular_of, level_of, states: froz
             return None
         return _redo_step(text, starts[first], SEPARATOR.join([*(s.to_text() for s in steps[first:]), pattern.target.to_text()]))
     return None
-
-
-_BE = frozenset({"is", "are", "was", "were"})
 
 
 def room_node(text: str, places: dict[str, int], level_of) -> Redo | None:
@@ -863,9 +862,8 @@ def attribute_asked(question: str, attributes: dict[str, frozenset[str]]) -> tup
       after it ("how many degrees is the oven set to"): ``count`` (rule 6);
     - "what does ... say" in one clause, naming no attribute ("what does the note on the fridge
       say"; not "what does the label of the jar say", "what do they do, the nanny says...", nor
-      what someone said, "what did grandma say"):
-      ``writing``, the generator's reading, or what a display shows (``time shown``, ``screen
-      content``...: "what does the clock say")."""
+      what someone said, "what did grandma say"): ``writing``, the generator's reading, or what a
+      display shows (``time shown``, ``screen content``...: "what does the clock say")."""
     asked = question.split("?", 1)[0]
     names = sorted((a for a in attributes if a not in _NOT_ASKED_BY_NAME), key=len, reverse=True)
     match = re.search(r"\b(?:what|which) (" + "|".join(map(re.escape, names)) + rf")s?(?:'s|\s+{_ASKING_VERB}\b|\s*$)",
@@ -960,15 +958,12 @@ def asked_value(text: str, question: str, values_of) -> Redo | None:
     return _requalified(starts[len(pattern.steps) - 1], node, [q for q in node.qualifiers if q != said[0]])
 
 
-# a yes/no question about whether something is there, not about a value of a thing it names
-_IS_THERE = re.compile(r"\b(?:there|theres|there's|anything|anyone|anybody|something|someone|somebody|count|"
-                       r"do we have|have we got|number of)\b")
-
-
-# a yes/no question whose last word is a value it does not test: what a sign says ("does the
-# sign say closed"), a name ("is the dog called honey"), what a thing has on ("does the cat have
-# a collar on"), a setting ("is the heating turned up"), what is done to it ("being worn")
-_NOT_A_TEST = re.compile(r"\b(?:say|says|said|read|reads|written|name|named|called|have|has|had|got|wear|wears|"
+# a question whose last word is a value it does not test: whether something is there ("is
+# there a light on"), how many, what a sign says ("does the sign say closed"), a name ("is the
+# dog called honey"), what a thing has on ("does the cat have a collar on"), a setting ("is the
+# heating turned up"), what is done to it ("being worn")
+_NOT_A_TEST = re.compile(r"\b(?:there|theres|there's|anything|anyone|anybody|something|someone|somebody|count|"
+                         r"number of|say|says|said|read|reads|written|name|named|called|have|has|had|got|wear|wears|"
                          r"wearing|being|turn|turned|set)\b")
 # values that end a yes/no question in another sense: "is the hallway clear", "is the picture
 # straight", "is the milk still fresh" (its freshness)
@@ -983,21 +978,22 @@ def value_tested(text: str, question: str, attribute_of_value, attributes) -> Re
     ``A color``). ``attribute_of_value(value)``: that attribute, or None (``Lexicon.attribute_of_value``).
     Only where the question (up to its first "?") asks by a value, not by name (none of
     ``_ASKS_BY_NAME``, a misspelt "where", nor an attribute's name: "the brand of the stove
-    that's on"), nor whether something is there (``_IS_THERE``), nor where (``_WHERE``), and
-    ends with the value, not said as a noun ("in the flat"). Checked against the gold of every
-    set we have: 832 questions end so, every one labelled with that attribute. A target in either
-    spelling stands ("colour"); any other is redone as the attribute, the model writing on. None
-    when there is nothing to fix."""
+    that's on"), nor where (``_WHERE``), nor in another sense (``_NOT_A_TEST``: whether
+    something is there, what a sign says, a setting...), and ends with the value, not said as a
+    noun ("in the flat"), not the end of a name the answer holds ("the wine glass"), not a word
+    of ``_OTHER_SENSE`` ("is the hallway clear"). Checked against the gold of every set we have:
+    811 questions end so, every one labelled with that attribute. A target in either spelling
+    stands ("colour"); any other is redone as the attribute, the model writing on. None when
+    there is nothing to fix."""
     if (parsed := _parsed(text)) is None:
         return None
     (pattern, starts), asked = parsed, question.split("?", 1)[0].strip(" .!,")
     words = asked.split()
-    if (_ASKS_BY_NAME.search(asked) or _IS_THERE.search(asked) or _NOT_A_TEST.search(asked) or _WHERE.search(question)
-            or _said(asked, attributes)
+    if (_ASKS_BY_NAME.search(asked) or _NOT_A_TEST.search(asked) or _WHERE.search(question) or _said(asked, attributes)
             or any(one_edit(w, where) for w in words if len(w) >= 4 for where in ("where", "wheres", "which"))):  # "wheer"
         return None
-    # a value said as a noun is none tested ("in the flat", "the last orange"), nor one that ends a name ("is the
-    # spoon in the wine glass", "are we out of toilet paper")
+    # a value said as a noun is none tested ("in the flat", "the last orange"), nor one that ends
+    # a name ("is the spoon in the wine glass", "are we out of toilet paper")
     value, tested = next(((v, a) for n in (3, 2, 1) if len(words) > n and words[-n - 1] not in _BEFORE_A_NOUN
                           and (v := " ".join(words[-n:])) not in _OTHER_SENSE and (a := attribute_of_value(v))),
                          (None, None))
@@ -1135,11 +1131,11 @@ def relevel(tokens: list[int], reason: str, detokenize, tokenize, redecode, chec
     thing as one name (``V2 hall table``) or a name in the plural, keeps a qualifier that singles
     nothing out, answers a yes/no question with a where or a "what colour", "how many" or "what
     does it say" question with another target, names the generic thing a question asks about, or
-    puts a query at another level than rule 6. The first check that returns a :class:`Redo` not tried before is made: the answer's tokens up to its
-    ``pos``, the tokens of its ``text`` (``tokenize(text) -> ids``; its ``fallback`` where they do
-    not detokenize as written), then ``redecode(forced)`` (greedy again, under the grammar, from
-    the cache), so the model writes the rest of the pattern after it rather than having its text
-    patched. ``redecode(forced) -> (tokens after forced, reason)``, or None when the grammar
+    puts a query at another level than rule 6. The first check that returns a :class:`Redo` not
+    tried before is made: the answer's tokens up to its ``pos``, the tokens of its ``text``
+    (``tokenize(text) -> ids``; its ``fallback`` where they do not detokenize as written), then
+    ``redecode(forced)`` (greedy again, under the grammar, from the cache), so the model writes
+    the rest of the pattern after it rather than having its text patched. ``redecode(forced) -> (tokens after forced, reason)``, or None when the grammar
     refuses the forced tokens. A fix that cannot be made (the tokens do not split at ``pos``, the
     grammar refuses, the redone answer would not end with "stop" or is the answer again) leaves
     the answer as it was, and the other checks go on. ``max_fixes``: six, as one fix can undo

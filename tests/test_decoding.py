@@ -434,7 +434,8 @@ def test_with_qualifier_keeps_what_a_thing_is_with_as_one_qualifier_of_it():
                            ("V4 man > V4 dog > A color", "what color is the dog of the man with the hat"),
                            ("V4 man (hat, sitting) > A activity", "what is the man with the hat sitting on the sofa doing"),
                            ("V4 dad > V4 boy (red hat) > A existence", "is the boy in the red hat with his dad"),
-                           ("V4 grandma > V4 kid > A existence", "is grandma with the kids")):  # what it asks
+                           ("V4 grandma > V4 kid > A existence", "is grandma with the kids"),  # what it asks
+                           ("V3 is > A x", "is with the door open")):  # a model that names a node "is"
         assert fix(text, question) is None, question
     # a query's anchor is the thing the phrase qualifies, not the thing said after "with"
     assert fix("V3 shelf > V4 box (red) > V4 ? (on)", "what's on the shelf with the red box") \
