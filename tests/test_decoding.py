@@ -5,6 +5,8 @@ from __future__ import annotations
 import math
 
 import pytest
+from hypothesis import example, given, settings
+from hypothesis import strategies as st
 
 from ecqa.decoding import (
     CHECKS,
@@ -727,3 +729,30 @@ def test_a_failed_batched_pass_reaches_every_decoder_and_the_next_pass_runs(tiny
     finally:
         other.close()
         gen.close()
+
+
+
+_FUZZ_WORDS = ["is", "are", "the", "with", "how", "many", "mnay", "what", "time", "does", "say", "on", "off", "open",
+               "red", "box", "lid", "christmas", "lights", "man", "hat", "sitting", "kitchen", "upstairs", "where",
+               "there", "a", "of", "or", "colour", "gold", "in", "?"]
+_FUZZ_NAMES = st.lists(st.sampled_from(_FUZZ_WORDS[:-1]), min_size=1, max_size=2).map(" ".join)
+
+
+@given(st.lists(st.sampled_from(_FUZZ_WORDS), max_size=12),
+       st.lists(st.tuples(st.integers(1, 4), _FUZZ_NAMES, st.lists(_FUZZ_NAMES, max_size=2)), min_size=1, max_size=4),
+       st.sampled_from(["A state", "A color", "A count", "A writing", "V1 ?", "V4 ? (on)"]))
+@example(["is", "with", "the", "door", "open"], [(3, "is", [])], "A state")  # the one-word start once raised
+@settings(max_examples=300, deadline=None)
+def test_no_check_raises_on_any_question_and_answer(question, nodes, target):
+    """The checks run on every served answer: a question of any words (a one-word start, "with"
+    at the end, a misspelt "many") and an answer of any names (a node named "is") give a Redo
+    inside the answer or None, never an exception (a 500)."""
+    from ecqa.lexicon import load_lexicon
+    from ecqa.pattern import Node, is_valid
+
+    text = " > ".join([*(Node(level, name, tuple(quals)).to_text() for level, name, quals in sorted(nodes)), target])
+    if not is_valid(text):  # a query at a level rule 2 forbids after these nodes
+        text = text.rsplit(" > ", 1)[0] + " > A state"
+    for name, check in answer_checks(" ".join(question), load_lexicon()).items():
+        redo = check(text)
+        assert redo is None or 0 <= redo.pos <= len(text), (name, text)
