@@ -799,6 +799,93 @@ def with_qualifier(text: str, question: str, singular_of, level_of, states: froz
     return None
 
 
+_ENDS_A_NAME = _NO_QUALIFIER - {"of"}  # "the chest of drawers" is one name
+_STOREY_WORDS = frozenset({"first", "second", "third", "fourth", "ground", "top", "upper", "lower", "main", "bottom",
+                           "middle"})
+
+
+def anchor_node(text: str, question: str, relation_words, singular_of, level_of, kind_of,
+                states: frozenset[str], values: frozenset[str]) -> Redo | None:
+    """A thing the question places another by ("the controllers next to the xbox", "the thermos
+    in the lunch bag", "my husband asleep in his armchair") is a node, before the thing it
+    places (rule 2: coarse to fine, the robot goes to the anchor first): where the answer holds
+    the placed thing (said just before the relation, or before a pose: ``states``) but not the
+    anchor, a thing the lexicon knows at V3 or V4 (``level_of``; said in the plural too,
+    ``singular_of``; not a person or a pet, ``kind_of``: "the coat on, my daughter wants it"; nor
+    a small thing a person or a pet is "in": "the girl in the red dress" wears it),
+    the anchor is put in before it, at its level (``V4 xbox > V4 controller > A count``), the
+    model writing its qualifiers and the rest of the pattern after it. Within
+    one clause of the question: "the television. sorry, i'm in the car" places nothing.
+    ``relation_words``: what people say for each relation (``Lexicon.relation_words``), and
+    "at". Not where the anchor's words are in the answer already (a qualifier, "the man in a
+    black shirt"), nor where the pattern would break rule 2. Checked against the gold of every
+    set we have: no gold pattern leaves such an anchor out. None when there is nothing to fix."""
+    if (parsed := _parsed(text)) is None:
+        return None
+    (pattern, starts), steps = parsed, list(parsed[0].steps)
+    held = {w for step in steps for phrase in (step.name, *step.qualifiers) for w in phrase.split()}
+    for clause in re.split(r"[.,;:!]", question.split("?", 1)[0]):
+        if (redo := _anchor_in(clause, text, pattern, starts, steps, held, relation_words, singular_of, level_of,
+                               kind_of, states, values)) is not None:
+            return redo
+    return None
+
+
+def _anchor_in(clause, text, pattern, starts, steps, held, relation_words, singular_of, level_of, kind_of, states,
+               values):
+    """:func:`anchor_node` on one clause of the question."""
+    words = re.findall(r"[a-z0-9][a-z0-9'-]*", clause)
+    relations = sorted((*relation_words, "at"), key=lambda r: -len(r.split()))
+    firsts = {r.split()[0] for r in relations}
+
+    def anchor_at(j: int) -> str | None:
+        """The thing named by the phrase from words[j] to the next function word or relation:
+        its longest span the lexicon knows, the leftmost of those, outside the values it says
+        ("the light brown base cabinet in the hall" -> "base cabinet", "the towel on the
+        radiator orange?" -> "radiator"), singular; None if that is no V3 or V4 thing ("the tv
+        room"), nor where it is one of alternatives the question asks between."""
+        end = next((k for k in range(j, min(j + 6, len(words))) if words[k] in _ENDS_A_NAME or words[k] in firsts),
+                   min(j + 6, len(words)))
+        if words[end:end + 1] == ["or"]:  # alternatives it asks between ("on the table or the shelf")
+            return None
+        valued = [(k, m) for k in range(j, end) for m in range(k + 1, end + 1) if " ".join(words[k:m]) in values]
+
+        def in_a_value(a: int, b: int) -> bool:  # "orange", or the "light" of "light blue"; not "double bed"
+            return any((a, b) == (k, m) or (m - k > 1 and a < m and k < b and not (a <= k and m <= b)) for k, m in valued)
+
+        known = [(m - k, -k, name) for k in range(j, end) for m in range(k + 1, end + 1) if not in_a_value(k, m)
+                 and level_of(name := singular_of(" ".join(words[k:m])) or " ".join(words[k:m])) is not None]
+        if not known:
+            return None
+        _, minus_start, name = max(known)  # the longest, then the leftmost
+        if name == "floor" and -minus_start > j and words[-minus_start - 1] in _STOREY_WORDS:  # a storey (rule 7)
+            return None
+        return name if level_of(name) in (3, 4) and (kind_of(name) or ("",))[0] != "beings" else None
+
+    for i in range(1, len(words)):
+        relation = next((r for r in relations if words[i:i + len(r.split())] == r.split()), None)
+        if relation is None:
+            continue
+        j = i + len(relation.split())
+        j += j < len(words) and words[j] in _DETERMINERS
+        if (name := anchor_at(j)) is None or not held.isdisjoint(name.split()):
+            continue
+        # the thing placed: a node of the answer named just before the relation, a pose between
+        placed = next((k for back in (0, 1, 2) if set(words[i - back:i]) <= states for n in (3, 2, 1)
+                       for k, step in enumerate(steps) if i - back - n >= 0
+                       and step.name in {said := " ".join(words[i - back - n:i - back]), singular_of(said)}), None)
+        if placed is None:
+            continue
+        # a person or a pet "in" a small thing wears it ("the girl in the red dress")
+        if relation == "in" and level_of(name) == 4 and (kind_of(steps[placed].name) or ("",))[0] == "beings":
+            continue
+        node = Node(level_of(name), name)
+        if validate_steps((*steps[:placed], node, *steps[placed:]), pattern.target) is not None:
+            return None
+        return _redo_step(text, starts[placed], node.to_text())  # the model writes its qualifiers and the rest
+    return None
+
+
 def room_node(text: str, places: dict[str, int], level_of) -> Redo | None:
     """A room word and a thing's noun written as one V2 name (``V2 hall table > V3 ? (on)`` for
     "the silver thing on the hall table"): rule 4 makes a room word used as a modifier the room's
@@ -863,7 +950,8 @@ def attribute_asked(question: str, attributes: dict[str, frozenset[str]]) -> tup
     - "what does ... say" in one clause, naming no attribute ("what does the note on the fridge
       say"; not "what does the label of the jar say", "what do they do, the nanny says...", nor
       what someone said, "what did grandma say"): ``writing``, the generator's reading, or what a
-      display shows (``time shown``, ``screen content``...: "what does the clock say")."""
+      display shows (``time shown``, ``screen content``...: "what does the clock say");
+    - "what is ... doing" in one clause ("what are the kids doing upstairs"): ``activity``."""
     asked = question.split("?", 1)[0]
     names = sorted((a for a in attributes if a not in _NOT_ASKED_BY_NAME), key=len, reverse=True)
     match = re.search(r"\b(?:what|which) (" + "|".join(map(re.escape, names)) + rf")s?(?:'s|\s+{_ASKING_VERB}\b|\s*$)",
@@ -877,6 +965,8 @@ def attribute_asked(question: str, attributes: dict[str, frozenset[str]]) -> tup
         return "count", attributes["count"]
     if re.search(r"\bwhat (?:does|do)\b[^,;.!]*\bsay\b", asked) and not _said(asked, attributes):
         return "writing", frozenset({"writing", *(a for a in _SHOWN if a in attributes)})
+    if re.search(r"\bwhat(?:'s|s| is| are| was| were)\b[^,;.!]*\bdoing\b", asked):
+        return "activity", attributes["activity"]
     return None
 
 
@@ -1089,7 +1179,7 @@ def _said(text: str, phrases) -> list[str]:
     return re.findall(r"(?<![\w'-])(" + "|".join(map(re.escape, names)) + r")(?![\w'-])", text)
 
 
-CHECKS = ("offered", "place", "room", "plural", "level", "qualifier", "with", "attribute", "value", "tested", "where",
+CHECKS = ("offered", "place", "room", "plural", "level", "qualifier", "with", "anchor", "attribute", "value", "tested", "where",
           "generic", "query level")
 
 
@@ -1097,7 +1187,8 @@ def answer_checks(question: str, lexicon) -> dict:
     """The checks ``levels: lexicon`` runs on a finished parse of ``question``, by name
     (:data:`CHECKS`; each ``text -> Redo | None``; :func:`relevel`), coarse to fine: the places
     it offers as alternatives, the storeys and rooms it names, a room misnamed, names in the
-    plural, the levels of the names the lexicon knows, qualifiers that single nothing out, then
+    plural, the levels of the names the lexicon knows, qualifiers that single nothing out or
+    are cut in two, the things it places others by, then
     the target (the attribute it asks for by name, the value a yes/no question tests as a
     qualifier and as its target, a where it does not ask, a generic thing it asks about, a query's
     level)."""
@@ -1110,6 +1201,8 @@ def answer_checks(question: str, lexicon) -> dict:
               lambda t: room_node(t, places, lexicon.level_of), lambda t: plural_name(t, lexicon.singular_of),
               lambda t: level_redo(t, lexicon.level_of), stray_qualifier,
               lambda t: with_qualifier(t, question, lexicon.singular_of, lexicon.level_of, states),
+              lambda t: anchor_node(t, question, lexicon.relation_words, lexicon.singular_of, lexicon.level_of,
+                                    lexicon.kind_of, states, lexicon.tested_values),
               lambda t: asked_attribute(t, question, asked),
               lambda t: asked_value(t, question, lexicon.attribute_values),
               lambda t: value_tested(t, question, lexicon.attribute_of_value, lexicon.attribute_spellings),
@@ -1129,7 +1222,8 @@ def relevel(tokens: list[int], reason: str, detokenize, tokenize, redecode, chec
     yes/no question tests as a qualifier or asks another attribute ("hob on?" -> ``A existence``),
     makes a node of a place offered as an alternative ("kitchen or hall?"), writes a room and a
     thing as one name (``V2 hall table``) or a name in the plural, keeps a qualifier that singles
-    nothing out, answers a yes/no question with a where or a "what colour", "how many" or "what
+    nothing out, cuts what a thing is "with" in two, leaves out the thing another is placed by
+    ("the controllers next to the xbox"), answers a yes/no question with a where or a "what colour", "how many" or "what
     does it say" question with another target, names the generic thing a question asks about, or
     puts a query at another level than rule 6. The first check that returns a :class:`Redo` not
     tried before is made: the answer's tokens up to its ``pos``, the tokens of its ``text``

@@ -16,6 +16,7 @@ from ecqa.decoding import (
     Greedy,
     KVSlot,
     Redo,
+    anchor_node,
     answer_checks,
     asked_attribute,
     asked_value,
@@ -403,6 +404,7 @@ def test_asked_attribute_makes_the_target_the_attribute_asked_by_name():
     assert attribute_asked("what does it say on the fridge magnet", spellings)[0] == "writing"
     assert attribute_asked("what time is it on the oven clock", spellings)[0] == "time shown"
     assert "time shown" in attribute_asked("what does the clock say", spellings)[1]  # what a display shows answers it
+    assert attribute_asked("what are the kids doing upstairs, its gone awfully quiet", spellings)[0] == "activity"
     for question in ("what does the label of the jar say", "how may i help", "how are the kids", "what does the sign mean",
                      "what time did the kids go to bed", "how many degrees is the oven set to", "can you check how mary is doing",
                      "what did grandma say about the vase", "what do the kids do, the nanny says they are painting"):
@@ -442,6 +444,36 @@ def test_with_qualifier_keeps_what_a_thing_is_with_as_one_qualifier_of_it():
     # a query's anchor is the thing the phrase qualifies, not the thing said after "with"
     assert fix("V3 shelf > V4 box (red) > V4 ? (on)", "what's on the shelf with the red box") \
         == Redo(0, "V3 shelf (red box) > V4 ? (on)")
+
+
+def test_anchor_node_puts_in_the_thing_the_question_places_another_by():
+    from ecqa.lexicon import load_lexicon
+
+    lexicon = load_lexicon()
+
+    def fix(text, question):
+        return anchor_node(text, question, lexicon.relation_words, lexicon.singular_of, lexicon.level_of,
+                           lexicon.kind_of, lexicon.attribute_values("state"), lexicon.tested_values)
+
+    # before the thing it places, at its level; the model writes the anchor's qualifiers and the rest
+    assert fix("V4 controller > A count", "how many controllers next to the xbox") == Redo(0, "V4 xbox")
+    assert fix("V3 bar stool > A count", "how many bar stools at the counter") == Redo(0, "V3 counter")
+    assert fix("V4 husband > A state", "is my husband asleep in his armchair? i don't want to wake him") \
+        == Redo(0, "V3 armchair")  # a pose between
+    assert fix("V2 hall > V4 broom > A material", "the broom in the light brown base cabinet in the hall") \
+        == Redo(len("V2 hall >"), " V3 base cabinet")  # not the "light" of "light brown"
+    assert fix("V4 towel > A color", "towel on the radiator orange?") == Redo(0, "V3 radiator")  # not the value
+    assert fix("V4 shorts > A color", "are your shorts on the chest of drawers black") == Redo(0, "V3 chest of drawers")
+    for text, question in (("V3 table > V4 cup > A state", "is the cup on the table clean"),  # there already
+                           ("V4 man (black shirt) > A state", "is the man in a black shirt asleep"),  # a qualifier
+                           ("V4 girl > A activity", "what is the girl in the red dress doing"),  # worn
+                           ("V4 phone > A existence", "is the phone next to grandma"),  # a person
+                           ("V3 smoke alarm > A count", "how many smoke alarms on the first floor"),  # a storey
+                           ("V2 tv room > V4 boy > A state", "is the boy in the tv room asleep"),  # a room
+                           ("V3 television > A brand", "the brand of the television. sorry, i'm in the car"),
+                           ("V4 book > V3 ?", "is the book on the table or the shelf"),  # alternatives
+                           ("V4 controller > A count", "how many are next to the xbox")):  # nothing placed
+        assert fix(text, question) is None, question
 
 
 def test_value_tested_makes_the_target_the_attribute_a_yes_no_question_tests():

@@ -192,6 +192,11 @@ class Lexicon:
         return self._attribute_of_value.get(value)
 
     @functools.cached_property
+    def tested_values(self) -> frozenset[str]:
+        """Every value of the attributes of ``TESTED_BY_VALUE`` ("light blue", "oak", "open")."""
+        return frozenset().union(*(self.attribute_values(a) for a in TESTED_BY_VALUE))
+
+    @functools.cached_property
     def _attribute_of_value(self) -> dict[str, str]:
         of: dict[str, set[str]] = {}
         for attribute in TESTED_BY_VALUE:
