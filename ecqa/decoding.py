@@ -800,6 +800,9 @@ def with_qualifier(text: str, question: str, singular_of, level_of, states: froz
 
 
 _ENDS_A_NAME = _NO_QUALIFIER - {"of"}  # "the chest of drawers" is one name
+# where a person is seen rather than placed ("is the baby on the monitor asleep", "is dad on the computer")
+_SEEN_ON = frozenset({"tv", "television", "computer", "screen", "monitor", "mirror", "camera", "photo", "picture",
+                      "laptop", "tablet", "phone"})
 _STOREY_WORDS = frozenset({"first", "second", "third", "fourth", "ground", "top", "upper", "lower", "main", "bottom",
                            "middle"})
 
@@ -808,21 +811,30 @@ def anchor_node(text: str, question: str, relation_words, singular_of, level_of,
                 states: frozenset[str], values: frozenset[str]) -> Redo | None:
     """A thing the question places another by ("the controllers next to the xbox", "the thermos
     in the lunch bag", "my husband asleep in his armchair") is a node, before the thing it
-    places (rule 2: coarse to fine, the robot goes to the anchor first): where the answer holds
+    places (rule 2: coarse to fine, the robot goes to the anchor first). Where the answer holds
     the placed thing (said just before the relation, or before a pose: ``states``) but not the
-    anchor, a thing the lexicon knows at V3 or V4 (``level_of``; said in the plural too,
-    ``singular_of``; not a person or a pet, ``kind_of``: "the coat on, my daughter wants it"; nor
-    a small thing a person or a pet is "in": "the girl in the red dress" wears it),
-    the anchor is put in before it, at its level (``V4 xbox > V4 controller > A count``), the
-    model writing its qualifiers and the rest of the pattern after it. Within
-    one clause of the question: "the television. sorry, i'm in the car" places nothing.
-    ``relation_words``: what people say for each relation (``Lexicon.relation_words``), and
-    "at". Not where the anchor's words are in the answer already (a qualifier, "the man in a
-    black shirt"), nor where the pattern would break rule 2. Checked against the gold of every
-    set we have: no gold pattern leaves such an anchor out. None when there is nothing to fix."""
+    anchor, the anchor is put in before it: a thing the lexicon knows at V3 or V4 (``level_of``;
+    said in the plural too, ``singular_of``), at its level, with the words said before its name
+    as qualifiers (``values``: the lexicon's, so that "light gray" is one), the rest of the
+    answer after it (``V4 xbox > V4 controller > A count``). ``relation_words``: what people
+    say for each relation (``Lexicon.relation_words``), and "at". Within one clause of the
+    question ("the television. sorry, i'm in the car" places nothing) and only with a
+    determiner after the relation ("on fire", "at night", "the book on plants" place nothing).
+    Not an anchor: a person or a pet (``kind_of``), a storey, a room, a value ("on the radiator
+    orange?"), one of alternatives ("on the table or the shelf"), a small thing a person or a
+    pet is in, on or at (they wear it or use it: "the girl in the red dress", "is mum on the
+    phone"), a screen or a mirror a person is seen on (``_SEEN_ON``), "the light" one is in, the
+    state a yes/no question tests ("is the kettle on the cups are out"), or a thing whose words
+    the answer holds already ("the man in a black shirt", ``V3 nightstand``). Nor where the
+    target is a where of a question that says "or", nor where the pattern would break rule 2.
+    Checked against the gold of every set we have: no gold pattern leaves such an anchor out.
+    None when there is nothing to fix."""
     if (parsed := _parsed(text)) is None:
         return None
     (pattern, starts), steps = parsed, list(parsed[0].steps)
+    # places offered as alternatives for where a thing is are what it asks ("on the table, or in the drawer?")
+    if isinstance(pattern.target, Query) and pattern.target.relation is None and re.search(r"\bor\b", question):
+        return None
     held = {w for step in steps for phrase in (step.name, *step.qualifiers) for w in phrase.split()}
     for clause in re.split(r"[.,;:!]", question.split("?", 1)[0]):
         if (redo := _anchor_in(clause, text, pattern, starts, steps, held, relation_words, singular_of, level_of,
@@ -838,37 +850,50 @@ def _anchor_in(clause, text, pattern, starts, steps, held, relation_words, singu
     relations = sorted((*relation_words, "at"), key=lambda r: -len(r.split()))
     firsts = {r.split()[0] for r in relations}
 
-    def anchor_at(j: int) -> str | None:
+    def anchor_at(j: int) -> Node | None:
         """The thing named by the phrase from words[j] to the next function word or relation:
         its longest span the lexicon knows, the leftmost of those, outside the values it says
         ("the light brown base cabinet in the hall" -> "base cabinet", "the towel on the
-        radiator orange?" -> "radiator"), singular; None if that is no V3 or V4 thing ("the tv
-        room"), nor where it is one of alternatives the question asks between."""
+        radiator orange?" -> "radiator"), singular, at its level, the words said before it its
+        qualifiers (``V3 base cabinet (light brown)``, ``V3 shelf (bottom, blue)``); None if that is no V3 or V4 thing ("the
+        tv room"), nor where it is one of alternatives the question asks between."""
         end = next((k for k in range(j, min(j + 6, len(words))) if words[k] in _ENDS_A_NAME or words[k] in firsts),
                    min(j + 6, len(words)))
-        if words[end:end + 1] == ["or"]:  # alternatives it asks between ("on the table or the shelf")
-            return None
         valued = [(k, m) for k in range(j, end) for m in range(k + 1, end + 1) if " ".join(words[k:m]) in values]
 
         def in_a_value(a: int, b: int) -> bool:  # "orange", or the "light" of "light blue"; not "double bed"
             return any((a, b) == (k, m) or (m - k > 1 and a < m and k < b and not (a <= k and m <= b)) for k, m in valued)
 
-        known = [(m - k, -k, name) for k in range(j, end) for m in range(k + 1, end + 1) if not in_a_value(k, m)
+        known = [(m - k, -k, name, m) for k in range(j, end) for m in range(k + 1, end + 1) if not in_a_value(k, m)
                  and level_of(name := singular_of(" ".join(words[k:m])) or " ".join(words[k:m])) is not None]
         if not known:
             return None
-        _, minus_start, name = max(known)  # the longest, then the leftmost
-        if name == "floor" and -minus_start > j and words[-minus_start - 1] in _STOREY_WORDS:  # a storey (rule 7)
+        _, minus_start, name, stop = max(known)  # the longest, then the leftmost
+        start = -minus_start
+        if words[stop:stop + 1] == ["or"]:  # alternatives it asks between ("on the table or the shelf")
             return None
-        return name if level_of(name) in (3, 4) and (kind_of(name) or ("",))[0] != "beings" else None
+        if name == "floor" and start > j and words[start - 1] in _STOREY_WORDS:  # a storey (rule 7)
+            return None
+        if level_of(name) not in (3, 4) or (kind_of(name) or ("",))[0] == "beings":
+            return None
+        quals, k = [], j  # the words before the name, each value of several words one qualifier ("light gray")
+        while k < start:
+            m = max((m for m in range(k + 1, start + 1) if " ".join(words[k:m]) in values), default=k + 1)
+            quals.append(" ".join(words[k:m]))
+            k = m
+        return Node(level_of(name), name, tuple(quals))
 
     for i in range(1, len(words)):
         relation = next((r for r in relations if words[i:i + len(r.split())] == r.split()), None)
         if relation is None:
             continue
         j = i + len(relation.split())
-        j += j < len(words) and words[j] in _DETERMINERS
-        if (name := anchor_at(j)) is None or not held.isdisjoint(name.split()):
+        # a thing placed is said with its determiner ("in the lunch bag", "in his armchair"), not
+        # a state, a time or a topic ("on fire", "at night", "the book on plants")
+        if words[j:j + 1] == [] or words[j] not in _DETERMINERS:
+            continue
+        if (node := anchor_at(j + 1)) is None or not held.isdisjoint(node.name.split()) \
+                or node.name.replace(" ", "") in {step.name.replace(" ", "") for step in steps}:  # "night stand"
             continue
         # the thing placed: a node of the answer named just before the relation, a pose between
         placed = next((k for back in (0, 1, 2) if set(words[i - back:i]) <= states for n in (3, 2, 1)
@@ -876,13 +901,22 @@ def _anchor_in(clause, text, pattern, starts, steps, held, relation_words, singu
                        and step.name in {said := " ".join(words[i - back - n:i - back]), singular_of(said)}), None)
         if placed is None:
             continue
-        # a person or a pet "in" a small thing wears it ("the girl in the red dress")
-        if relation == "in" and level_of(name) == 4 and (kind_of(steps[placed].name) or ("",))[0] == "beings":
+        # a person or a pet "in" or "on" a small thing wears it or uses it ("the girl in the red
+        # dress", "is mum on the phone", "the dog on its lead"), and one on a screen is seen there
+        being = (kind_of(steps[placed].name) or ("",))[0] == "beings"
+        if being and (node.level == 4 and relation in ("in", "on", "at") or node.name in _SEEN_ON):
             continue
-        node = Node(level_of(name), name)
-        if validate_steps((*steps[:placed], node, *steps[placed:]), pattern.target) is not None:
+        # "is the kettle on the cups are out": the state it tests, then another sentence
+        target = pattern.target
+        if isinstance(target, Attribute) and target.name == "state" and relation in states and placed == len(steps) - 1:
+            continue
+        if node.name == "light" and relation == "in":  # "is the plant in the light"
+            continue
+        steps.insert(placed, node)
+        if validate_steps(tuple(steps), pattern.target) is not None:
             return None
-        return _redo_step(text, starts[placed], node.to_text())  # the model writes its qualifiers and the rest
+        return _redo_step(text, starts[placed],
+                          SEPARATOR.join([*(s.to_text() for s in steps[placed:]), pattern.target.to_text()]))
     return None
 
 
@@ -936,7 +970,7 @@ _NOT_ASKED_BY_NAME = frozenset({"location", "position", "existence", "count", "n
 _ASKING_VERB = r"(?:is|are|was|were|'s|s|does|do|did|has|have|had|would|should|could|will|can)"
 
 
-def attribute_asked(question: str, attributes: dict[str, frozenset[str]]) -> tuple[str, frozenset[str]] | None:
+def attribute_asked(question: str, attributes: dict[str, frozenset[str]], kind_of=None) -> tuple[str, frozenset[str]] | None:
     """The attribute a question (up to its first "?") asks for by its words, as the pattern
     writes it, and the targets that answer it (``attributes``: each attribute's name -> its
     spellings, ``Lexicon.attribute_spellings``); None if it asks none so:
@@ -951,7 +985,10 @@ def attribute_asked(question: str, attributes: dict[str, frozenset[str]]) -> tup
       say"; not "what does the label of the jar say", "what do they do, the nanny says...", nor
       what someone said, "what did grandma say"): ``writing``, the generator's reading, or what a
       display shows (``time shown``, ``screen content``...: "what does the clock say");
-    - "what is ... doing" in one clause ("what are the kids doing upstairs"): ``activity``."""
+    - "what is ... doing" that opens the question, of a person or a pet ("what are the kids doing
+      upstairs", "what is the girl on the sofa doing"; ``kind_of``, the lexicon's, or he, she,
+      they): ``activity``; not "what is the
+      washing machine doing", nor "what are my keys doing in the fridge"."""
     asked = question.split("?", 1)[0]
     names = sorted((a for a in attributes if a not in _NOT_ASKED_BY_NAME), key=len, reverse=True)
     match = re.search(r"\b(?:what|which) (" + "|".join(map(re.escape, names)) + rf")s?(?:'s|\s+{_ASKING_VERB}\b|\s*$)",
@@ -965,7 +1002,10 @@ def attribute_asked(question: str, attributes: dict[str, frozenset[str]]) -> tup
         return "count", attributes["count"]
     if re.search(r"\bwhat (?:does|do)\b[^,;.!]*\bsay\b", asked) and not _said(asked, attributes):
         return "writing", frozenset({"writing", *(a for a in _SHOWN if a in attributes)})
-    if re.search(r"\bwhat(?:'s|s| is| are| was| were)\b[^,;.!]*\bdoing\b", asked):
+    doing = re.search(r"\bwhat(?:'s|s| is| are| was| were) ([^,;.!]*?) ?\bdoing\b(?! in\b| on\b)", asked)
+    if doing and asked.find("what") == doing.start() and (subject := doing[1].split()) and kind_of is not None and (
+            subject[-1] in ("he", "she", "they") or any((kind_of(" ".join(subject[k:k + n])) or ("",))[0] == "beings"
+                                                        for n in (1, 2) for k in range(len(subject)))):
         return "activity", attributes["activity"]
     return None
 
@@ -1196,7 +1236,7 @@ def answer_checks(question: str, lexicon) -> dict:
     offered = offered_places(question, places)
     # offered places are alternatives, never a node to put in
     named = {p: lv for p, lv in places.items() if offered is None or p not in offered[:2]}
-    asked, states = attribute_asked(question, lexicon.attribute_spellings), lexicon.attribute_values("state")
+    asked, states = attribute_asked(question, lexicon.attribute_spellings, lexicon.kind_of), lexicon.attribute_values("state")
     checks = [lambda t: offered_place(t, offered), lambda t: place_redo(t, named),
               lambda t: room_node(t, places, lexicon.level_of), lambda t: plural_name(t, lexicon.singular_of),
               lambda t: level_redo(t, lexicon.level_of), stray_qualifier,

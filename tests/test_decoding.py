@@ -404,7 +404,12 @@ def test_asked_attribute_makes_the_target_the_attribute_asked_by_name():
     assert attribute_asked("what does it say on the fridge magnet", spellings)[0] == "writing"
     assert attribute_asked("what time is it on the oven clock", spellings)[0] == "time shown"
     assert "time shown" in attribute_asked("what does the clock say", spellings)[1]  # what a display shows answers it
-    assert attribute_asked("what are the kids doing upstairs, its gone awfully quiet", spellings)[0] == "activity"
+    kind_of = load_lexicon().kind_of
+    assert attribute_asked("what are the kids doing upstairs, its gone awfully quiet", spellings, kind_of)[0] == "activity"
+    assert attribute_asked("what is the girl on the sofa doing", spellings, kind_of)[0] == "activity"
+    for question in ("what is the washing machine doing", "what are my keys doing in the fridge",
+                     "what's on the tv the kids are watching, what are they doing"):
+        assert attribute_asked(question, spellings, kind_of) is None, question
     for question in ("what does the label of the jar say", "how may i help", "how are the kids", "what does the sign mean",
                      "what time did the kids go to bed", "how many degrees is the oven set to", "can you check how mary is doing",
                      "what did grandma say about the vase", "what do the kids do, the nanny says they are painting"):
@@ -455,15 +460,19 @@ def test_anchor_node_puts_in_the_thing_the_question_places_another_by():
         return anchor_node(text, question, lexicon.relation_words, lexicon.singular_of, lexicon.level_of,
                            lexicon.kind_of, lexicon.attribute_values("state"), lexicon.tested_values)
 
-    # before the thing it places, at its level; the model writes the anchor's qualifiers and the rest
-    assert fix("V4 controller > A count", "how many controllers next to the xbox") == Redo(0, "V4 xbox")
-    assert fix("V3 bar stool > A count", "how many bar stools at the counter") == Redo(0, "V3 counter")
+    # before the thing it places, at its level, with the words said before its name as qualifiers
+    assert fix("V4 controller > A count", "how many controllers next to the xbox") \
+        == Redo(0, "V4 xbox > V4 controller > A count")
+    assert fix("V3 bar stool > A count", "how many bar stools at the counter") == Redo(0, "V3 counter > V3 bar stool > A count")
     assert fix("V4 husband > A state", "is my husband asleep in his armchair? i don't want to wake him") \
-        == Redo(0, "V3 armchair")  # a pose between
+        == Redo(0, "V3 armchair > V4 husband > A state")  # a pose between
+    assert fix("V4 thermos > A state", "is the thermos in the lunch bag full or empty?") \
+        == Redo(0, "V4 lunch bag > V4 thermos > A state")  # alternatives of the state, not of the place
     assert fix("V2 hall > V4 broom > A material", "the broom in the light brown base cabinet in the hall") \
-        == Redo(len("V2 hall >"), " V3 base cabinet")  # not the "light" of "light brown"
-    assert fix("V4 towel > A color", "towel on the radiator orange?") == Redo(0, "V3 radiator")  # not the value
-    assert fix("V4 shorts > A color", "are your shorts on the chest of drawers black") == Redo(0, "V3 chest of drawers")
+        == Redo(len("V2 hall >"), " V3 base cabinet (light brown) > V4 broom > A material")  # not the "light" of it
+    assert fix("V4 towel > A color", "towel on the radiator orange?") == Redo(0, "V3 radiator > V4 towel > A color")
+    assert fix("V4 shorts > A color", "are your shorts on the chest of drawers black") \
+        == Redo(0, "V3 chest of drawers > V4 shorts > A color")
     for text, question in (("V3 table > V4 cup > A state", "is the cup on the table clean"),  # there already
                            ("V4 man (black shirt) > A state", "is the man in a black shirt asleep"),  # a qualifier
                            ("V4 girl > A activity", "what is the girl in the red dress doing"),  # worn
@@ -472,6 +481,12 @@ def test_anchor_node_puts_in_the_thing_the_question_places_another_by():
                            ("V2 tv room > V4 boy > A state", "is the boy in the tv room asleep"),  # a room
                            ("V3 television > A brand", "the brand of the television. sorry, i'm in the car"),
                            ("V4 book > V3 ?", "is the book on the table or the shelf"),  # alternatives
+                           ("V4 key > V3 ?", "did i leave my keys on the table, or in the drawer?"),
+                           ("V4 mum > A activity", "is mum on the phone?"),  # using it
+                           ("V4 baby > A state", "is the baby on the monitor asleep?"),  # seen there
+                           ("V4 iron > A state", "is the iron on the shirt needs ironing?"),  # the state tested
+                           ("V3 shelf > V4 book > A existence", "is the book on plants on the shelf?"),  # a topic
+                           ("V3 nightstand > V4 phone > A state", "is the phone on the night stand charged?"),
                            ("V4 controller > A count", "how many are next to the xbox")):  # nothing placed
         assert fix(text, question) is None, question
 
