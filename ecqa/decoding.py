@@ -855,8 +855,9 @@ def _anchor_in(clause, text, pattern, starts, steps, held, relation_words, singu
         its longest span the lexicon knows, the leftmost of those, outside the values it says
         ("the light brown base cabinet in the hall" -> "base cabinet", "the towel on the
         radiator orange?" -> "radiator"), singular, at its level, the words said before it its
-        qualifiers (``V3 base cabinet (light brown)``, ``V3 shelf (bottom, blue)``); None if that is no V3 or V4 thing ("the
-        tv room"), nor where it is one of alternatives the question asks between."""
+        qualifiers (``V3 base cabinet (light brown)``, ``V3 shelf (bottom, blue)``); None if
+        that is no V3 or V4 thing ("the tv room"), nor where it is one of alternatives the
+        question asks between."""
         end = next((k for k in range(j, min(j + 6, len(words))) if words[k] in _ENDS_A_NAME or words[k] in firsts),
                    min(j + 6, len(words)))
         valued = [(k, m) for k in range(j, end) for m in range(k + 1, end + 1) if " ".join(words[k:m]) in values]
@@ -912,11 +913,10 @@ def _anchor_in(clause, text, pattern, starts, steps, held, relation_words, singu
             continue
         if node.name == "light" and relation == "in":  # "is the plant in the light"
             continue
-        steps.insert(placed, node)
-        if validate_steps(tuple(steps), pattern.target) is not None:
+        redone = (node, *steps[placed:])
+        if validate_steps((*steps[:placed], *redone), pattern.target) is not None:
             return None
-        return _redo_step(text, starts[placed],
-                          SEPARATOR.join([*(s.to_text() for s in steps[placed:]), pattern.target.to_text()]))
+        return _redo_step(text, starts[placed], SEPARATOR.join([*(s.to_text() for s in redone), pattern.target.to_text()]))
     return None
 
 
