@@ -996,17 +996,17 @@ def attribute_asked(question: str, attributes: dict[str, frozenset[str]], kind_o
     if match is not None:
         return match[1], attributes[match[1]]
     if re.search(rf"\bwhat time (?:is it\b|{_ASKING_VERB}\b[^,;.!]*\b(?:says?|shows?|shown|reads?|displays?)\b)", asked):
-        return "time shown", attributes["time shown"]
+        return "time shown", attributes.get("time shown", frozenset({"time shown"}))
     how = re.search(rf"\bhow ([a-z]+) (?!{_ASKING_VERB}\b|{_UNITS}\b)", asked + " ")
     if how and (how[1] == "many" or len(how[1]) >= 4 and one_edit(how[1], "many")):
-        return "count", attributes["count"]
+        return "count", attributes.get("count", frozenset({"count"}))
     if re.search(r"\bwhat (?:does|do)\b[^,;.!]*\bsay\b", asked) and not _said(asked, attributes):
         return "writing", frozenset({"writing", *(a for a in _SHOWN if a in attributes)})
     doing = re.search(r"\bwhat(?:'s|s| is| are| was| were) ([^,;.!]*?) ?\bdoing\b(?! in\b| on\b)", asked)
     if doing and asked.find("what") == doing.start() and (subject := doing[1].split()) and kind_of is not None and (
             subject[-1] in ("he", "she", "they") or any((kind_of(" ".join(subject[k:k + n])) or ("",))[0] == "beings"
                                                         for n in (1, 2) for k in range(len(subject)))):
-        return "activity", attributes["activity"]
+        return "activity", attributes.get("activity", frozenset({"activity"}))
     return None
 
 
