@@ -34,7 +34,7 @@ from ecqa.pattern import (
     validate_steps,
 )
 from ecqa.prompts import PERCEPTION_CLASSES
-from ecqa.words import one_edit, question_words, said_relations, whole_words
+from ecqa.words import WORD, one_edit, question_words, said_relations, whole_words
 
 # Draft tokens per pass at most. Whether drafting pays depends on the host: on the AVX-512 hosts
 # a pass over 2-4 tokens of SmolLM2 Q4_K_M cost about what a pass over one did (22-29 ms against
@@ -730,7 +730,7 @@ _BE = frozenset({"is", "are", "was", "were"})
 def _with_phrases(question: str):
     """For each "with" of ``question`` (up to its first "?"): the words before it, and up to four
     words after it less a determiner ("the box with the red lid on top" -> ``red lid on top``)."""
-    words = re.findall(r"[a-z0-9][a-z0-9'-]*", question.split("?", 1)[0])
+    words = WORD.findall(question.split("?", 1)[0])
     for i, word in enumerate(words):
         if word == "with" and 0 < i < len(words) - 1:
             after = words[i + 1:]
@@ -807,7 +807,7 @@ _STOREY_WORDS = frozenset({"first", "second", "third", "fourth", "ground", "top"
                            "middle"})
 
 
-def anchor_node(text: str, question: str, relation_words, singular_of, level_of, kind_of,
+def anchor_node(text: str, question: str, relation_words, singular_of, level_of, is_being,
                 states: frozenset[str], values: frozenset[str]) -> Redo | None:
     """A thing the question places another by ("the controllers next to the xbox", "the thermos
     in the lunch bag", "my husband asleep in his armchair") is a node, before the thing it
@@ -820,7 +820,7 @@ def anchor_node(text: str, question: str, relation_words, singular_of, level_of,
     say for each relation (``Lexicon.relation_words``), and "at". Within one clause of the
     question ("the television. sorry, i'm in the car" places nothing) and only with a
     determiner after the relation ("on fire", "at night", "the book on plants" place nothing).
-    Not an anchor: a person or a pet (``kind_of``), a storey, a room, a value ("on the radiator
+    Not an anchor: a person or a pet (``is_being``), a storey, a room, a value ("on the radiator
     orange?"), one of alternatives ("on the table or the shelf"), a small thing a person or a
     pet is in, on or at (they wear it or use it: "the girl in the red dress", "is mum on the
     phone"), a screen or a mirror a person is seen on (``_SEEN_ON``), "the light" one is in, the
@@ -836,18 +836,18 @@ def anchor_node(text: str, question: str, relation_words, singular_of, level_of,
     if isinstance(pattern.target, Query) and pattern.target.relation is None and re.search(r"\bor\b", question):
         return None
     held = {w for step in steps for phrase in (step.name, *step.qualifiers) for w in phrase.split()}
+    relations = sorted((*relation_words, "at"), key=lambda r: -len(r.split()))  # "in front of" before "in"
     for clause in re.split(r"[.,;:!]", question.split("?", 1)[0]):
-        if (redo := _anchor_in(clause, text, pattern, starts, steps, held, relation_words, singular_of, level_of,
-                               kind_of, states, values)) is not None:
+        if (redo := _anchor_in(clause, text, pattern, starts, steps, held, relations, singular_of, level_of,
+                               is_being, states, values)) is not None:
             return redo
     return None
 
 
-def _anchor_in(clause, text, pattern, starts, steps, held, relation_words, singular_of, level_of, kind_of, states,
+def _anchor_in(clause, text, pattern, starts, steps, held, relations, singular_of, level_of, is_being, states,
                values):
     """:func:`anchor_node` on one clause of the question."""
-    words = re.findall(r"[a-z0-9][a-z0-9'-]*", clause)
-    relations = sorted((*relation_words, "at"), key=lambda r: -len(r.split()))
+    words = WORD.findall(clause)
     firsts = {r.split()[0] for r in relations}
 
     def anchor_at(j: int) -> Node | None:
@@ -875,7 +875,7 @@ def _anchor_in(clause, text, pattern, starts, steps, held, relation_words, singu
             return None
         if name == "floor" and start > j and words[start - 1] in _STOREY_WORDS:  # a storey (rule 7)
             return None
-        if level_of(name) not in (3, 4) or (kind_of(name) or ("",))[0] == "beings":
+        if level_of(name) not in (3, 4) or is_being(name):
             return None
         quals, k = [], j  # the words before the name, each value of several words one qualifier ("light gray")
         while k < start:
@@ -904,8 +904,7 @@ def _anchor_in(clause, text, pattern, starts, steps, held, relation_words, singu
             continue
         # a person or a pet "in" or "on" a small thing wears it or uses it ("the girl in the red
         # dress", "is mum on the phone", "the dog on its lead"), and one on a screen is seen there
-        being = (kind_of(steps[placed].name) or ("",))[0] == "beings"
-        if being and (node.level == 4 and relation in ("in", "on", "at") or node.name in _SEEN_ON):
+        if is_being(steps[placed].name) and (node.level == 4 and relation in ("in", "on", "at") or node.name in _SEEN_ON):
             continue
         # "is the kettle on the cups are out": the state it tests, then another sentence
         target = pattern.target
@@ -970,7 +969,8 @@ _NOT_ASKED_BY_NAME = frozenset({"location", "position", "existence", "count", "n
 _ASKING_VERB = r"(?:is|are|was|were|'s|s|does|do|did|has|have|had|would|should|could|will|can)"
 
 
-def attribute_asked(question: str, attributes: dict[str, frozenset[str]], kind_of=None) -> tuple[str, frozenset[str]] | None:
+def attribute_asked(question: str, attributes: dict[str, frozenset[str]],
+                    is_being=None) -> tuple[str, frozenset[str]] | None:
     """The attribute a question (up to its first "?") asks for by its words, as the pattern
     writes it, and the targets that answer it (``attributes``: each attribute's name -> its
     spellings, ``Lexicon.attribute_spellings``); None if it asks none so:
@@ -986,7 +986,7 @@ def attribute_asked(question: str, attributes: dict[str, frozenset[str]], kind_o
       what someone said, "what did grandma say"): ``writing``, the generator's reading, or what a
       display shows (``time shown``, ``screen content``...: "what does the clock say");
     - "what is ... doing" that opens the question, of a person or a pet ("what are the kids doing
-      upstairs", "what is the girl on the sofa doing"; ``kind_of``, the lexicon's, or he, she,
+      upstairs", "what is the girl on the sofa doing"; ``is_being``, the lexicon's, or he, she,
       they): ``activity``; not "what is the
       washing machine doing", nor "what are my keys doing in the fridge"."""
     asked = question.split("?", 1)[0]
@@ -1003,9 +1003,9 @@ def attribute_asked(question: str, attributes: dict[str, frozenset[str]], kind_o
     if re.search(r"\bwhat (?:does|do)\b[^,;.!]*\bsay\b", asked) and not _said(asked, attributes):
         return "writing", frozenset({"writing", *(a for a in _SHOWN if a in attributes)})
     doing = re.search(r"\bwhat(?:'s|s| is| are| was| were) ([^,;.!]*?) ?\bdoing\b(?! in\b| on\b)", asked)
-    if doing and asked.find("what") == doing.start() and (subject := doing[1].split()) and kind_of is not None and (
-            subject[-1] in ("he", "she", "they") or any((kind_of(" ".join(subject[k:k + n])) or ("",))[0] == "beings"
-                                                        for n in (1, 2) for k in range(len(subject)))):
+    if doing and asked.find("what") == doing.start() and (subject := doing[1].split()) and is_being is not None and (
+            subject[-1] in ("he", "she", "they")
+            or any(is_being(" ".join(subject[k:k + n])) for n in (1, 2) for k in range(len(subject)))):
         return "activity", attributes.get("activity", frozenset({"activity"}))
     return None
 
@@ -1236,13 +1236,13 @@ def answer_checks(question: str, lexicon) -> dict:
     offered = offered_places(question, places)
     # offered places are alternatives, never a node to put in
     named = {p: lv for p, lv in places.items() if offered is None or p not in offered[:2]}
-    asked, states = attribute_asked(question, lexicon.attribute_spellings, lexicon.kind_of), lexicon.attribute_values("state")
+    asked, states = attribute_asked(question, lexicon.attribute_spellings, lexicon.is_being), lexicon.attribute_values("state")
     checks = [lambda t: offered_place(t, offered), lambda t: place_redo(t, named),
               lambda t: room_node(t, places, lexicon.level_of), lambda t: plural_name(t, lexicon.singular_of),
               lambda t: level_redo(t, lexicon.level_of), stray_qualifier,
               lambda t: with_qualifier(t, question, lexicon.singular_of, lexicon.level_of, states),
               lambda t: anchor_node(t, question, lexicon.relation_words, lexicon.singular_of, lexicon.level_of,
-                                    lexicon.kind_of, states, lexicon.tested_values),
+                                    lexicon.is_being, states, lexicon.tested_values),
               lambda t: asked_attribute(t, question, asked),
               lambda t: asked_value(t, question, lexicon.attribute_values),
               lambda t: value_tested(t, question, lexicon.attribute_of_value, lexicon.attribute_spellings),

@@ -43,7 +43,7 @@ from pathlib import Path
 
 from ecqa.lexicon import load_lexicon
 
-_WORD = re.compile(r"[a-z0-9][a-z0-9'-]*")  # a pattern word (ecqa.pattern's WORD_FIRST / WORD_REST)
+WORD = re.compile(r"[a-z0-9][a-z0-9'-]*")  # a pattern word (ecqa.pattern's WORD_FIRST / WORD_REST)
 _PHRASE = re.compile(r"[a-z0-9][a-z0-9'-]*( [a-z0-9][a-z0-9'-]*)*")  # words of a name
 _TOKEN = re.compile(r"[a-z0-9'-]+")  # a word of a lowercase text, for the speller
 _LETTERS = re.compile(r"[a-z]+")
@@ -164,7 +164,7 @@ def question_words(question: str, vocabulary: Vocabulary | None = None,
     when the question has no word a pattern can hold. ``is_known(word)``: true for real words
     beyond the lexicon (see the module docstring). ``unsaid`` checks a pattern against it."""
     vocab = vocabulary or default_vocabulary()
-    tokens = _WORD.findall(question.lower())
+    tokens = WORD.findall(question.lower())
     out: set[str] = set()
     covered = [False] * len(tokens)
     values = _occurrences(tokens, vocab.multiword_values)
@@ -217,7 +217,7 @@ def said_relations(question: str, vocabulary: Vocabulary | None = None) -> froze
     than the target's relation; what it rules out is a relation the question gives no word for
     ("near" when it says "beside")."""
     vocab = vocabulary or default_vocabulary()
-    tokens = _WORD.findall(question.lower())
+    tokens = WORD.findall(question.lower())
 
     def same(said: str, word: str) -> bool:
         return said == word or (len(word) >= MIN_CORRECTED and one_edit(said, word))
@@ -320,7 +320,7 @@ def whole_words(tokens: Iterable[str]) -> frozenset[str]:
     with GPT-2's byte-level space ("Ġ") or SentencePiece's ("▁")."""
     out = set()
     for piece in tokens:
-        if piece[:1] in ("\u0120", "\u2581") and _WORD.fullmatch(piece[1:]):
+        if piece[:1] in ("\u0120", "\u2581") and WORD.fullmatch(piece[1:]):
             out.add(piece[1:])
     return frozenset(out)
 

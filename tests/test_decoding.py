@@ -404,12 +404,12 @@ def test_asked_attribute_makes_the_target_the_attribute_asked_by_name():
     assert attribute_asked("what does it say on the fridge magnet", spellings)[0] == "writing"
     assert attribute_asked("what time is it on the oven clock", spellings)[0] == "time shown"
     assert "time shown" in attribute_asked("what does the clock say", spellings)[1]  # what a display shows answers it
-    kind_of = load_lexicon().kind_of
-    assert attribute_asked("what are the kids doing upstairs, its gone awfully quiet", spellings, kind_of)[0] == "activity"
-    assert attribute_asked("what is the girl on the sofa doing", spellings, kind_of)[0] == "activity"
+    is_being = load_lexicon().is_being
+    assert attribute_asked("what are the kids doing upstairs, its gone awfully quiet", spellings, is_being)[0] == "activity"
+    assert attribute_asked("what is the girl on the sofa doing", spellings, is_being)[0] == "activity"
     for question in ("what is the washing machine doing", "what are my keys doing in the fridge",
                      "what's on the tv the kids are watching, what are they doing"):
-        assert attribute_asked(question, spellings, kind_of) is None, question
+        assert attribute_asked(question, spellings, is_being) is None, question
     for question in ("what does the label of the jar say", "how may i help", "how are the kids", "what does the sign mean",
                      "what time did the kids go to bed", "how many degrees is the oven set to", "can you check how mary is doing",
                      "what did grandma say about the vase", "what do the kids do, the nanny says they are painting"):
@@ -458,7 +458,7 @@ def test_anchor_node_puts_in_the_thing_the_question_places_another_by():
 
     def fix(text, question):
         return anchor_node(text, question, lexicon.relation_words, lexicon.singular_of, lexicon.level_of,
-                           lexicon.kind_of, lexicon.attribute_values("state"), lexicon.tested_values)
+                           lexicon.is_being, lexicon.attribute_values("state"), lexicon.tested_values)
 
     # before the thing it places, at its level, with the words said before its name as qualifiers
     assert fix("V4 controller > A count", "how many controllers next to the xbox") \

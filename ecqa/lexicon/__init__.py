@@ -149,6 +149,11 @@ class Lexicon:
         """(section, key) of the kind a surface noun (singular or plural) names."""
         return self._noun_index.get(noun)
 
+    def is_being(self, noun: str) -> bool:
+        """Whether a surface noun names a person or a pet (a kind of ``beings``)."""
+        kind = self._noun_index.get(noun)
+        return kind is not None and kind[0] == "beings"
+
     def worn(self, clothing: str) -> tuple[str, str] | None:
         """What a person's clothing value says they wear: its colour and the item kind of the
         garment, the longest known tail of its words ("black leather jacket" -> ("black",
