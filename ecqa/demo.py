@@ -368,10 +368,10 @@ def summary(cfg: DemoConfig, p: Paths, record: dict) -> dict:
 
 def format_summary(record: dict) -> str:
     s = record["summary"]
-    # Human-written questions first: they say how the model parses speech; the generated test
-    # split says how well it learned the generator.
-    lines = ["", "| model | human dev | human test | generated test | all scored | questions | valid | target "
-             "| perception | size (MiB) | eval (s) |", "|---|---|---|---|---|---|---|---|---|---|---|"]
+    # People's questions first: the real ones (public datasets, split by source) and those written
+    # here say how the model parses speech; the generated test split how well it learned the generator.
+    lines = ["", "| model | real dev | real test | human dev | human test | generated test | all scored | questions "
+             "| valid | target | perception | size (MiB) | eval (s) |", "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
 
     def pct(x):
         return f"{x:.1%}" if x is not None else "-"
@@ -379,7 +379,8 @@ def format_summary(record: dict) -> str:
     for name, r in s["accuracy"].items():
         size = s["size_mib"].get(name, "")
         split = r.get("by_split", {})
-        lines.append(f"| {name} | {pct(split.get('human_dev'))} | {pct(split.get('human_test'))} | "
+        lines.append(f"| {name} | {pct(split.get('real_dev'))} | {pct(split.get('real_test'))} | "
+                     f"{pct(split.get('human_dev'))} | {pct(split.get('human_test'))} | "
                      f"{pct(split.get('test'))} | {pct(r['exact_match'])} | {r['questions']} | {pct(r['valid'])} | "
                      f"{pct(r['target_accuracy'])} | {pct(r['perception'])} | {size} | {r['seconds']} |")
     if s.get("answer_accuracy") is not None:

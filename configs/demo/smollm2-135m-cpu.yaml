@@ -7,10 +7,11 @@ base_model: smollm2-135m
 data_config: configs/data/ecqa.yaml
 data_dir: data/ecqa
 train_config: configs/train/smollm2-135m-lora-cpu.yaml
-regression: [data/eval/regression.jsonl, data/eval/human.jsonl]   # the served file: generated + human-written questions
+# the served file: generated, written here, and asked by people in public datasets
+regression: [data/eval/regression.jsonl, data/eval/human.jsonl, data/eval/real.jsonl]
 # its questions people wrote and the generated test split; the unseen phrasing and vocabulary
 # splits (336 more, about 80 s here) are left to `ecqa eval`
-eval_splits: [human_dev, human_test, test]
+eval_splits: [real_dev, real_test, human_dev, human_test, test]
 quant_data: [data/eval/human.jsonl]   # the other files: what fewer bits cost on the questions people wrote
 outtype: f16              # the quantizer's input; also what the fidelity gate compares against
 quants: [Q8_0, Q4_K_M]    # the Jetson Orin profile (configs/export/orin.yaml)

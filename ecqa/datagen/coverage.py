@@ -87,6 +87,8 @@ def _constructions() -> list[tuple[str, str, Callable[[Row], bool]]]:
         ("telegraphic (\"kettle colour?\")", "6", lambda r: r.style in ("terse", "tyn")),
         ("how many: `A count`", "6", _attr("count")),
         ("is there: `A existence`", "6", _attr("existence")),
+        ("a yes/no that tests only where a thing is: `A existence` (\"are my keys on the hall table?\")", "6",
+         lambda r: _attr("existence")(r) and r.style.startswith("where")),
         ("where is a small thing: `V3 ?`", "6", _query(3, None)),
         ("which room: `V2 ?`", "6", _query(2, None)),
         ("where is a big thing: `V2 ?` (\"where's the crib\")", "6",

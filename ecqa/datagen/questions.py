@@ -790,6 +790,13 @@ EXIST_FRAMES = (["Is there {ind} {ctx}?", "Are there any {pl} {ctx}?", "Do we ha
                  "Can you see {ind} {ctx}?", "Is there any {sg} {ctx}?", "Does {ctxnp} have {ind}?"],
                 ["I wonder if there is {ind} {ctx}.", "Check whether there's {ind} {ctx}.",
                  "Any {pl} {ctx}?"])
+# A yes/no question that tests only where a known thing is asks its existence there (PATTERNS.md
+# rule 6): "Are my keys on the hall table?" -> ``V2 hall > V3 table > V4 key > A existence``. The
+# thing is definite ({def}: "the mug", "my keys"), so a place must be said: never the whole home.
+WHERE_TEST_FRAMES = (["{Be} {def} {ctx}?", "Did I leave {def} {ctx}?", "{Be} {def} still {ctx}?",
+                      "Can you check if {def} {be} {ctx}?", "{Def} {ctx}?"],
+                     ["I think {def} {be} {ctx}. {Be} {it} there?", "Is it true that {def} {be} {ctx}?"])
+WHERE_TEST_RATE = 0.3  # of the existence questions over a place
 
 
 # The whole home, as people say it when no room is meant; "" says nothing: "How many chairs do we have?"
@@ -871,7 +878,12 @@ def count_family(name: str, group: str, level: int, anchor_levels: tuple[int, ..
                          or (said == "in" and n.parent != anchor.id and w.holds_things(w.home.nodes[n.parent])))]
         held = split_kind == "heldout_phrasing"
         frames = (EXIST_FRAMES if existence else COUNT_FRAMES)[1 if held else 0]
+        definite = existence and anchor is not None and w.rng.random() < WHERE_TEST_RATE
+        if definite:
+            frames = WHERE_TEST_FRAMES[1 if held else 0]
         i = w.rng.randrange(len(frames))
+        if definite and "leave" in frames[i] and (level != 4 or beings):
+            i = 0  # one leaves the keys somewhere, not the sofa or the cat
         if "{ctxnp}" in frames[i] and (anchor is None or anchor.level != 2 and (existence or anchor.level != 3)):
             return None  # "Does the kitchen have a kettle?", "How many drawers does the desk have?"
         if anchor is None:
@@ -885,16 +897,26 @@ def count_family(name: str, group: str, level: int, anchor_levels: tuple[int, ..
         pre = " ".join(v for _, v in main.quals)
         pl = (pre + " " if pre else "") + main.noun.plural
         sg = (pre + " " if pre else "") + main.noun.singular
-        q = _fill(frames[i], pl=pl, sg=sg, ind=_indefinite(sg) if not main.noun.plural_only else f"any {pl}",
-                  ctx=ctx, ctxnp=w.np(chain) if chain else "")
+        if definite:
+            plural = main.noun.plural_only or (not main.quals and w.rng.random() < 0.3)  # "my keys"
+            carried = level == 4 and not w.lex.beings.get(probe.kind)  # "my keys", not "my sofa" or "my cat"
+            owner = w.rng.choice(OWNERS) if carried and w.rng.random() < 0.5 else "the"
+            the = f"{owner} {pl if plural else sg}"
+            be = "are" if plural else "is"
+            q = _fill(frames[i], Be=be.capitalize(), be=be, it="they" if plural else "it", ctx=ctx,
+                      **{"def": the, "Def": the[0].upper() + the[1:]})
+        else:
+            q = _fill(frames[i], pl=pl, sg=sg, ind=_indefinite(sg) if not main.noun.plural_only else f"any {pl}",
+                      ctx=ctx, ctxnp=w.np(chain) if chain else "")
         q = re.sub(r" +([?.])", r"\1", re.sub(r"  +", " ", q))  # the whole home said by no word: "How many chairs do we have?"
         target = Attribute("existence" if existence else "count", w.lex.perception["existence" if existence else "count"])
         answer = ("yes" if matching else "no") if existence else str(len(matching))
         return Written(q, Pattern(tuple([*(m.step() for m in chain), main.step()]), target), answer,
-                       f"{fam.name}/{'h' if held else 't'}{i}")
+                       f"{fam.name}/{'where' if definite else ''}{'h' if held else 't'}{i}")
 
     frames = EXIST_FRAMES if existence else COUNT_FRAMES
-    return Family(name, group, write, (len(frames[0]), len(frames[1])))
+    extra = WHERE_TEST_FRAMES if existence else ((), ())
+    return Family(name, group, write, (len(frames[0]) + len(extra[0]), len(frames[1]) + len(extra[1])))
 
 
 RELATION_FRAMES = (["What is {relw} {np}?", "What's {relw} {np}?", "What can you see {relw} {np}?",

@@ -1,5 +1,9 @@
 """Evaluation of a tuned model: scores (:mod:`ecqa.eval.score`, pure Python) and reports (:mod:`ecqa.eval.report`)."""
 
-# What `ecqa eval` and `make demo` score by default: the generated regression set, and the
-# questions people wrote (data/eval/human.jsonl: splits human_dev and human_test).
-DEFAULT_DATA = ("data/eval/regression.jsonl", "data/eval/human.jsonl")
+# What `ecqa eval` and `make demo` score by default: the generated regression set, the questions
+# written here (data/eval/human.jsonl: human_dev, human_test) and the questions people asked in
+# public datasets (data/eval/real.jsonl: real_dev, real_test; split by source, docs/dataset.md).
+DEFAULT_DATA = ("data/eval/regression.jsonl", "data/eval/human.jsonl", "data/eval/real.jsonl")
+# Splits scored only to report: their rows are never listed in a report (counts, not rows), so
+# that nobody tunes to them by reading their misses.
+HELD_OUT_SPLITS = ("human_test", "real_test")

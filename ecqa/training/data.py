@@ -9,7 +9,7 @@ from __future__ import annotations
 import random
 from pathlib import Path
 
-from ecqa.io import read_jsonl
+from ecqa.io import DataError, read_jsonl
 from ecqa.prompts import parse_messages, perceive_messages, perception_pairs_from_patterns
 
 
@@ -40,8 +40,31 @@ def split_file(data_dir: str | Path, split: str) -> Path:
     return path
 
 
+# The only split of a questions file that training takes: the held-out ones (real_dev, real_test,
+# human_*) measure how the parser reads people it never saw, and a row of them trained on
+# measures nothing. A file that holds any other split is refused, not filtered.
+TRAIN_SPLIT = "real_train"
+
+
+def load_real_examples(path: str | Path, n: int | None, repeat: int, seed: int) -> list[dict]:
+    """Parse examples from questions people wrote (``data.real``): ``n`` of them (None: all), in a
+    seeded order that does not depend on ``n`` (a quarter is a prefix of a half), each ``repeat``
+    times. Every row must be of split ``real_train``: a held-out row is an error, never skipped."""
+    from ecqa.eval.data import read_questions  # checks each row's gold pattern against the spec
+
+    rows, _ = read_questions(path)
+    held = sorted({r["split"] for r in rows} - {TRAIN_SPLIT})
+    if held:
+        raise DataError(f"{path}: data.real holds rows of split {', '.join(held)}; training takes only "
+                        f"{TRAIN_SPLIT} (the other real and human-written splits are held out)")
+    if n is not None and n > len(rows):
+        raise DataError(f"{path}: data.real_examples is {n}, but the file has {len(rows)} questions")
+    rows = _take(rows, n, random.Random(f"{seed}:real"))
+    return [parse_example(r) for r in rows for _ in range(repeat)]
+
+
 def load_examples(data_dir: str | Path, split: str, parse_n: int | None, perceive_n: int | None, seed: int,
-                  perceive_from_questions: int | None = 0) -> list[dict]:
+                  perceive_from_questions: int | None = 0, real: list[dict] = ()) -> list[dict]:
     """Parse and perceive examples of one split, mixed in a seeded order. ``None``: all rows.
 
     Perception pairs come from two places: the perception table (every attribute about equally
@@ -66,5 +89,6 @@ def load_examples(data_dir: str | Path, split: str, parse_n: int | None, perceiv
         own = random.Random(f"{seed}:{split}:perceive-from-questions")
         pairs = perception_pairs_from_patterns(_take(questions, None, own))
         examples += [perceive_example(r) for r in pairs[:perceive_from_questions]]
+    examples += list(real)  # shuffled in with the rest; the samples above are as they were without them
     rng.shuffle(examples)
     return examples

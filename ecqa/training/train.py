@@ -27,7 +27,7 @@ import yaml
 
 from ecqa.config import ConfigError, load_config, to_dict
 from ecqa.io import atomic_savefig, atomic_write_text
-from ecqa.training.data import load_examples, split_file
+from ecqa.training.data import load_examples, load_real_examples, split_file
 
 
 @dataclass
@@ -50,6 +50,17 @@ class DataSection:
     perceive_from_questions: int | None = 0  # more pairs, from the questions' attribute targets (null: all)
     val_parse_examples: int | None = 200     # for the validation loss
     val_perceive_examples: int | None = 50
+    # Questions people wrote, with gold patterns (data/train/real.jsonl: split real_train only),
+    # mixed into the generated ones: how many (null: all) and how often each is seen.
+    real: Path | None = None
+    real_examples: int | None = None
+    real_repeat: int = 1
+
+    def validate(self):
+        if self.real_repeat < 1:
+            raise ValueError("real_repeat: at least 1 (set real: null to train without real questions)")
+        if self.real_examples is not None and self.real_examples < 0:
+            raise ValueError("real_examples: 0 or more (null: all)")
 
 
 @dataclass
@@ -459,8 +470,9 @@ def _datasets(cfg: TrainConfig):
 
     d = cfg.data
     keep = ("prompt", "completion")
+    real = load_real_examples(d.real, d.real_examples, d.real_repeat, cfg.train.seed) if d.real else []
     train = load_examples(d.dir, "train", d.parse_examples, d.perceive_examples, cfg.train.seed,
-                          d.perceive_from_questions)
+                          d.perceive_from_questions, real)
     train_ds = Dataset.from_list([{k: e[k] for k in keep} for e in train])
     val_ds = None
     if cfg.train.eval_steps > 0:
@@ -481,6 +493,8 @@ def _check_inputs(cfg: TrainConfig) -> None:
         raise ConfigError(f"{run} is a file, not a run directory; pick another train.output_dir")
     check_base(cfg.model.base)  # what load_model and load_examples check, before the run directory is claimed
     split_file(cfg.data.dir, "train")
+    if cfg.data.real:
+        load_real_examples(cfg.data.real, cfg.data.real_examples, cfg.data.real_repeat, cfg.train.seed)
 
 
 def train(cfg: TrainConfig, force: bool = False, progress: bool = True) -> Path:
