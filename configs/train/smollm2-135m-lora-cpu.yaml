@@ -13,7 +13,12 @@ data:
   # 0 / 1: human_dev 88.9 / 88.1%, human_test 87.5 / 84.6%, generated test 96.4 / 96.4%. On an
   # older generator 8,000 gave +1.5 on human_dev for +54% training time (docs/dataset.md).
   # A parse example is about 50 tokens, a perception pair about 37.
-  parse_examples: 5400    # of 24,000
+  parse_examples: 4200    # of 24,000; with the real questions twice, as many examples as 5,400 were
+  # Questions people asked in public datasets (real_train of docs/dataset.md), each seen twice:
+  # 1,218 of the 6,518 examples. real_examples: 0 / 152 / 304 / null draws the curve of docs/training.md.
+  real: data/train/real.jsonl
+  real_examples: null
+  real_repeat: 2
   perceive_examples: 500  # perception table pairs: every attribute (80 of them) about equally often
   perceive_from_questions: 600  # pairs from the questions' attribute targets: as often as people ask
   val_parse_examples: 200
