@@ -25,6 +25,7 @@ from ecqa.config import ConfigError, load_config
 from ecqa.eval import DEFAULT_DATA
 from ecqa.eval.data import load_rows
 from ecqa.io import atomic_write_text, read_jsonl
+from ecqa.training.data import load_real_examples
 
 
 @dataclass
@@ -288,7 +289,9 @@ def _check_inputs(cfg: DemoConfig, p: Paths) -> None:
     if cfg.base_model not in REGISTRY:
         raise PrepareError(f"base_model {cfg.base_model!r}: not a base model; known: {', '.join(REGISTRY)}")
     load_data_config(cfg.data_config, cfg.data_overrides)
-    _train_config(cfg, p)
+    data = _train_config(cfg, p).data
+    if data.real:  # the real questions it trains on, before the data stage's minute
+        load_real_examples(data.real, data.real_examples, data.real_repeat, 0)
     load_settings(cfg.serve_config, [f"n_threads={cfg.threads}"], model=str(p.gguf(cfg.serve_quant)))
     load_rows(cfg.regression, splits=cfg.eval_splits or None)  # every line, as the eval stages read them
     load_rows(cfg.quant_data)

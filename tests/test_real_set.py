@@ -38,7 +38,7 @@ def test_sha256_is_the_recorded_one_and_prepare_rebuilds_it():
         assert sha256_file(path) == path.with_suffix(".sha256").read_text().strip(), path
     built = _prepare().build()
     for path in FILES.values():
-        assert [r["id"] for r in built[path]] == [r["id"] for r in read_jsonl(path)], path
+        assert built[path] == read_jsonl(path), path
 
 
 def test_size_sources_and_a_split_by_source():
@@ -55,8 +55,8 @@ def test_size_sources_and_a_split_by_source():
     assert {r["split"] for r in ROWS["eval"]} == {"real_dev", "real_test"}
 
 
-def test_no_held_out_question_is_trained_on():
-    held = {_norm(r["question"]) for r in ROWS["eval"]}
+def test_no_question_we_score_is_trained_on():
+    held = {_norm(r["question"]) for r in ROWS["eval"]} | {_norm(q) for q in _prepare().scored_questions()}
     assert not [r["id"] for r in ROWS["train"] if _norm(r["question"]) in held]
     assert len({r["id"] for r in ALL}) == len(ALL)
 

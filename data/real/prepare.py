@@ -56,11 +56,19 @@ def build() -> dict[Path, list[dict]]:
     extra = sorted(p.stem for p in (HERE / "sources").glob("*.jsonl") if p.stem not in SPLITS)
     if extra:
         raise SystemExit(f"error: sources without a split: {', '.join(extra)} (add them to SPLITS)")
-    # A training question that a held-out source also asks ("where is the backpack?") is not
-    # trained on: the held-out score would count it as read from a stranger.
+    # A training question that any question we score also asks (a held-out source's "where is the
+    # backpack?", a human-written "what is the countertop made of?") is not trained on: the score
+    # would count it as read from a stranger.
     held = {_norm(r["question"]) for path, rows in files.items() if path != OUT["real_train"] for r in rows}
+    held |= {_norm(q) for q in scored_questions()}
     files[OUT["real_train"]] = [r for r in files[OUT["real_train"]] if _norm(r["question"]) not in held]
     return files
+
+
+def scored_questions() -> list[str]:
+    """The questions of the other sets `ecqa eval` scores by default (generated and human-written)."""
+    return [json.loads(line)["question"] for name in ("regression.jsonl", "human.jsonl")
+            for line in (REPO / "data/eval" / name).read_text(encoding="utf-8").splitlines() if line.strip()]
 
 
 def _norm(question: str) -> str:

@@ -878,11 +878,16 @@ def count_family(name: str, group: str, level: int, anchor_levels: tuple[int, ..
                          or (said == "in" and n.parent != anchor.id and w.holds_things(w.home.nodes[n.parent])))]
         held = split_kind == "heldout_phrasing"
         frames = (EXIST_FRAMES if existence else COUNT_FRAMES)[1 if held else 0]
-        definite = existence and anchor is not None and w.rng.random() < WHERE_TEST_RATE
+        being = bool(w.lex.beings.get(probe.kind))
+        carried = level == 4 and not being  # "my keys", not "my sofa" or "my cat"
+        big = w.lex.big.get(probe.kind)
+        # "is the door in the den?" asks nothing a person would: no structure is where-tested
+        definite = (existence and anchor is not None and not (big and big.structural)
+                    and w.rng.random() < WHERE_TEST_RATE)
         if definite:
             frames = WHERE_TEST_FRAMES[1 if held else 0]
         i = w.rng.randrange(len(frames))
-        if definite and "leave" in frames[i] and (level != 4 or beings):
+        if definite and "leave" in frames[i] and not carried:
             i = 0  # one leaves the keys somewhere, not the sofa or the cat
         if "{ctxnp}" in frames[i] and (anchor is None or anchor.level != 2 and (existence or anchor.level != 3)):
             return None  # "Does the kitchen have a kettle?", "How many drawers does the desk have?"
@@ -899,8 +904,8 @@ def count_family(name: str, group: str, level: int, anchor_levels: tuple[int, ..
         sg = (pre + " " if pre else "") + main.noun.singular
         if definite:
             plural = main.noun.plural_only or (not main.quals and w.rng.random() < 0.3)  # "my keys"
-            carried = level == 4 and not w.lex.beings.get(probe.kind)  # "my keys", not "my sofa" or "my cat"
-            owner = w.rng.choice(OWNERS) if carried and w.rng.random() < 0.5 else "the"
+            owners = ("my", "our") if "leave" in frames[i] else OWNERS  # not "did I leave your keys"
+            owner = w.rng.choice(owners) if carried and w.rng.random() < 0.5 else "the"
             the = f"{owner} {pl if plural else sg}"
             be = "are" if plural else "is"
             q = _fill(frames[i], Be=be.capitalize(), be=be, it="they" if plural else "it", ctx=ctx,

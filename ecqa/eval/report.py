@@ -60,10 +60,11 @@ def _parse_section(parse: dict[str, Any]) -> list[str]:
     lines += ["", "### By family (worst exact match first)", ""]
     lines += _table(["family", "group", *(label for _, label in PARSE_COLUMNS)],
                     [[fam, m["group"], *(m[key] for key, _ in PARSE_COLUMNS)] for fam, m in families])
-    errors = [e for e in parse["errors"] if e["split"] not in HELD_OUT_SPLITS][:EXAMPLES_SHOWN]
+    errors = parse["errors"][:EXAMPLES_SHOWN]  # none of a held-out split (ecqa.eval.score)
     held = [s for s in parse["by_split"] if s in HELD_OUT_SPLITS]
     if errors:
-        failures = parse["n"] - round(parse["overall"]["exact_match"] * parse["n"])  # exact_match is k / n
+        failures = sum(m["n"] - round(m["exact_match"] * m["n"])  # exact_match is k / n
+                       for s, m in parse["by_split"].items() if s not in HELD_OUT_SPLITS)
         lines += ["", f"### Failures (first {len(errors)} of {failures}"
                   + (f"; none of {', '.join(held)}: held out, scored only to report" if held else "") + ")", ""]
         lines += _table(["id", "family", "split", "question", "gold", "predicted", "reason"],
@@ -81,9 +82,9 @@ def _perception_section(perc: dict[str, Any]) -> list[str]:
     conf = perc["confusion"]
     lines += _table(["gold \\ predicted", *PERCEPTION_PRED],
                     [[g, *(conf.get(g, {}).get(p, 0) for p in PERCEPTION_PRED)] for g in PERCEPTION_GOLD])
-    errors = [e for e in perc["errors"] if e["split"] not in HELD_OUT_SPLITS][:EXAMPLES_SHOWN]
+    errors = perc["errors"][:EXAMPLES_SHOWN]  # none of a held-out split (ecqa.eval.score)
     if errors:
-        lines += ["", f"### Failures (first {len(errors)}; none of a held-out split)", ""]
+        lines += ["", f"### Failures (first {len(errors)})", ""]
         lines += _table(["id", "split", "attribute", "object", "gold", "predicted"],
                         [[e["id"], e["split"], e["attribute"], e["object"], e["gold"], e["predicted"]]
                          for e in errors])

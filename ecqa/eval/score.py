@@ -15,12 +15,14 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
+from ecqa.eval import HELD_OUT_SPLITS
 from ecqa.pattern import PERCEPTIONS, Attribute, Pattern, PatternError, parse
 
 PARSE_KEYS = ("id", "question", "pattern", "family", "group", "split")
 PERCEPTION_KEYS = ("id", "attribute", "object", "perception", "split")
 PERCEPTION_LABELS = (*PERCEPTIONS, "other")  # the columns of the confusion table
 MAX_ERRORS = 50  # failure examples kept: enough to read, small enough for eval.json
+# (none of a held-out split: HELD_OUT_SPLITS are scored only to report, and nobody reads their misses)
 
 StepKey = tuple[int, str, tuple[str, ...]]
 
@@ -140,7 +142,7 @@ def _family_groups(rows: Sequence[dict]) -> dict[str, str]:
 def _parse_errors(rows: Sequence[dict], predictions: Sequence[str], verdicts: list[_Verdict]) -> list[dict]:
     errors = []
     for row, pred, v in zip(rows, predictions, verdicts):
-        if v.exact:
+        if v.exact or row["split"] in HELD_OUT_SPLITS:
             continue
         if v.error is not None:
             reason = f"invalid: column {v.error.position + 1}: {v.error.message}"
@@ -218,7 +220,8 @@ def score_perception(rows: list[dict], predictions: list[str]) -> dict[str, Any]
         confusion[gold][pred] += 1
     errors = [{"id": row["id"], "attribute": row["attribute"], "object": row["object"], "gold": gold,
                "predicted": raw, "split": row["split"]}
-              for row, raw, (gold, pred) in zip(rows, predictions, pairs) if gold != pred][:MAX_ERRORS]
+              for row, raw, (gold, pred) in zip(rows, predictions, pairs)
+              if gold != pred and row["split"] not in HELD_OUT_SPLITS][:MAX_ERRORS]
     return {
         **_accuracy(pairs),
         "by_split": _grouped(rows, pairs, "split", _accuracy),

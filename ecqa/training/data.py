@@ -9,6 +9,7 @@ from __future__ import annotations
 import random
 from pathlib import Path
 
+from ecqa.eval.data import read_questions
 from ecqa.io import DataError, read_jsonl
 from ecqa.prompts import parse_messages, perceive_messages, perception_pairs_from_patterns
 
@@ -50,9 +51,7 @@ def load_real_examples(path: str | Path, n: int | None, repeat: int, seed: int) 
     """Parse examples from questions people wrote (``data.real``): ``n`` of them (None: all), in a
     seeded order that does not depend on ``n`` (a quarter is a prefix of a half), each ``repeat``
     times. Every row must be of split ``real_train``: a held-out row is an error, never skipped."""
-    from ecqa.eval.data import read_questions  # checks each row's gold pattern against the spec
-
-    rows, _ = read_questions(path)
+    rows, _ = read_questions(path)  # each row's gold pattern checked against the spec
     held = sorted({r["split"] for r in rows} - {TRAIN_SPLIT})
     if held:
         raise DataError(f"{path}: data.real holds rows of split {', '.join(held)}; training takes only "

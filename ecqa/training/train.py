@@ -145,7 +145,8 @@ def _claim_run_dir(run: Path, cfg: TrainConfig, force: bool) -> str:
     if force and run.exists():
         shutil.rmtree(run)
     if saved.exists():
-        if _identity(yaml.safe_load(saved.read_text())) != _identity(yaml.safe_load(text)):
+        # the saved config read as a config, so that a key added since (with its default) is no difference
+        if _identity(to_dict(load_config(TrainConfig, saved))) != _identity(yaml.safe_load(text)):
             raise ConfigError(f"{run} holds a run with another config ({saved}); "
                               "pick another train.output_dir or pass --force to start over")
         if (run / "adapter" / "adapter_config.json").exists():

@@ -217,3 +217,16 @@ def test_perception_input_errors():
         score_perception([{k: v for k, v in prow("close").items() if k != "object"}], ["close"])
     with pytest.raises(ValueError, match="has gold None"):
         score_perception([prow(None)], ["close"])
+
+
+def test_a_held_out_split_is_scored_but_none_of_its_misses_is_listed():
+    rows = [row("V4 cup > A color", split="real_test", id="t1"), row("V4 cup > A color", split="real_dev", id="d1"),
+            row("V4 cup > A color", split="human_test", id="t2")]
+    result = score_parse(rows, ["V4 mug > A color"] * 3)
+    assert {s: m["exact_match"] for s, m in result["by_split"].items()} == {"real_test": 0.0, "real_dev": 0.0,
+                                                                              "human_test": 0.0}
+    assert [e["id"] for e in result["errors"]] == ["d1"]
+    assert len(result["rows"]) == 3  # every verdict is kept: `ecqa eval diff` and --junit count them
+    perception = score_perception([{"id": "p", "attribute": "color", "object": "cup", "perception": "remote",
+                                    "split": "real_test"}], ["close"])
+    assert perception["accuracy"] == 0.0 and perception["errors"] == []

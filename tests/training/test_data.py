@@ -40,7 +40,7 @@ def test_seeded_and_all_means_all(dataset_dir):
 
 
 def _real_file(tmp_path, splits):
-    rows = [{"question": f"is my mug {i} on the desk?", "pattern": "V3 desk > V4 mug > A existence",
+    rows = [{"question": f"is my mug {i} on the desk?", "pattern": f"V3 desk > V4 mug{i} > A existence",
              "perception": "remote", "split": s, "source": "x"} for i, s in enumerate(splits)]
     path = tmp_path / "real.jsonl"
     path.write_text("".join(json.dumps(r) + "\n" for r in rows))

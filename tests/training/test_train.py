@@ -11,6 +11,7 @@ import time
 from pathlib import Path
 
 import pytest
+import yaml
 from conftest import REPO
 
 from ecqa.config import ConfigError
@@ -98,6 +99,12 @@ def test_a_finished_run_is_skipped_and_a_changed_config_refused(tiny_run, datase
     runtime = {"train.threads": 1, "train.keep_freed_memory": "false", "train.report_to": "tensorboard"}
     train(load_train_config(REPO / "configs/train/tiny-qwen2-cpu.yaml",
                             tiny_overrides(dataset_dir, tiny_run, 40, **runtime)), progress=False)
+    assert (tiny_run / "train.json").stat().st_mtime_ns == before
+    # a run written before a key existed is the same run under that key's default
+    saved = yaml.safe_load((tiny_run / "config.yaml").read_text())
+    older = {**saved, "data": {k: v for k, v in saved["data"].items() if not k.startswith("real")}}
+    (tiny_run / "config.yaml").write_text(yaml.safe_dump(older, sort_keys=False))
+    train(cfg, progress=False)
     assert (tiny_run / "train.json").stat().st_mtime_ns == before
     other = load_train_config(REPO / "configs/train/tiny-qwen2-cpu.yaml", tiny_overrides(dataset_dir, tiny_run, 41))
     with pytest.raises(ConfigError, match="holds a run with another config"):
