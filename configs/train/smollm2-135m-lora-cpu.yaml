@@ -15,7 +15,7 @@ data:
   # A parse example is about 50 tokens, a perception pair about 37.
   parse_examples: 4200    # of 24,000; with the real questions twice, as many examples as 5,400 were
   # Questions people asked in public datasets (real_train of docs/dataset.md), each seen twice:
-  # 1,218 of the 6,518 examples. real_examples: 0 / 152 / 304 / null draws the curve of docs/training.md.
+  # 1,216 of the 6,516 examples (real_examples: 0 or N trains on none or the first N of them).
   real: data/train/real.jsonl
   real_examples: null
   real_repeat: 2

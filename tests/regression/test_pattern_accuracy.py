@@ -33,7 +33,7 @@ HUMAN = REPO / "data/eval/human.jsonl"  # human_dev and human_test: how the mode
 REAL = REPO / "data/eval/real.jsonl"  # real_dev and real_test: people's questions from public datasets
 CONFIG = REPO / "configs/train/smollm2-135m-lora-cpu.yaml"
 # The shipped config, short: 106 steps on 1,200 generated questions and 170 real ones (twice each, as
-# the shipped config has 4,200 and all 609). One thread: half the speed of two on an
+# the shipped config has 4,200 and all 608). One thread: half the speed of two on an
 # idle 2-core machine, but when anything else competes for the cores two OpenMP threads spin-wait
 # on each other (measured: 25 s a step instead of 2.3).
 OVERRIDES = ["train.max_steps=106", "data.parse_examples=1200", f"data.real={REPO / 'data/train/real.jsonl'}",
