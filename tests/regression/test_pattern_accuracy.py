@@ -37,7 +37,7 @@ CONFIG = REPO / "configs/train/smollm2-135m-lora-cpu.yaml"
 # idle 2-core machine, but when anything else competes for the cores two OpenMP threads spin-wait
 # on each other (measured: 25 s a step instead of 2.3).
 OVERRIDES = ["train.max_steps=106", "data.parse_examples=1200", f"data.real={REPO / 'data/train/real.jsonl'}",
-             "data.real_examples=170", "data.perceive_examples=100",
+             "data.real_examples=170", "data.real_repeat=2", "data.perceive_examples=100",
              "data.perceive_from_questions=400", "train.save_steps=1000", "train.threads=1"]
 
 
