@@ -92,7 +92,8 @@ def test_held_out_phrasings_never_in_train(small):
     train_templates = {r["template"] for r in rows(small, "train")}
     held = {r["template"] for r in rows(small, "test_unseen_phrasing")}
     assert held and not (held & train_templates)
-    assert all(re.search(r"/(yn)?hw?\d+$", t) for t in held)  # hw: a where frame asked of a big thing
+    # hw: a where frame asked of a big thing; whereh: a where-test (the existence of a thing at a place)
+    assert all(re.search(r"/(yn|where)?hw?\d+$", t) for t in held)
 
 
 def test_held_out_vocabulary_only_in_its_split(small):

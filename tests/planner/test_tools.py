@@ -34,6 +34,9 @@ EXPECTED = {
     "V1 upstairs > V3 table > A material": ("node", 1),
     "V3 treadmill > V1 ?": ("search", 0),
     "V2 study > V3 bookcase > V3 ? (left of)": ("node", 1),
+    "V3 wardrobe > V3 ? (next to)": ("node", 0),
+    "V2 hall > V3 table > V4 key > A existence": ("parent", 1),  # a where-test: seen from the table
+    "V3 door > V3 window > A existence": ("parent", 0),
     "V2 bathroom > V3 light > A state": ("node", 1),
     "V3 dresser (white) > V3 knob > A color": ("parent", 0),
     "V4 scissors > V3 ?": ("search", 0),
@@ -49,7 +52,7 @@ def _examples() -> list[tuple[str, str | None]]:
 
 def test_every_example_of_patterns_md_is_covered():
     examples = _examples()
-    assert len(examples) == 21
+    assert len(examples) == 24
     assert {p for p, _ in examples} == set(EXPECTED)
 
 
