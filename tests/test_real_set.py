@@ -27,10 +27,6 @@ def _prepare():
     return module
 
 
-def _norm(q: str) -> str:
-    return " ".join(re.findall(r"[a-z0-9']+", q.lower()))
-
-
 def test_sha256_is_the_recorded_one_and_prepare_rebuilds_it():
     # To change a label on purpose: edit data/real/sources/, run data/real/prepare.py (it rewrites
     # both files and their .sha256), and say why in the commit message.
@@ -56,8 +52,9 @@ def test_size_sources_and_a_split_by_source():
 
 
 def test_no_question_we_score_is_trained_on():
-    held = {_norm(r["question"]) for r in ROWS["eval"]} | {_norm(q) for q in _prepare().scored_questions()}
-    assert not [r["id"] for r in ROWS["train"] if _norm(r["question"]) in held]
+    prepare = _prepare()  # its own normalization: the one the build drops twins by
+    held = {prepare._norm(r["question"]) for r in ROWS["eval"]} | {prepare._norm(q) for q in prepare.scored_questions()}
+    assert not [r["id"] for r in ROWS["train"] if prepare._norm(r["question"]) in held]
     assert len({r["id"] for r in ALL}) == len(ALL)
 
 
