@@ -22,13 +22,18 @@ def test_a_gguf_file_is_evaluated_with_llama_cpp(tiny_qwen2_dir, tmp_path):
     export(tiny_qwen2_dir, tmp_path / "export", "f32", ["Q8_0"], progress=False)
     gguf = next((tmp_path / "export").glob("*-Q8_0.gguf"))
     assert main(["eval", "--model", str(gguf), "--limit", "6", "--threads", "1", "--quiet"]) == 0
-    report = gguf.with_suffix(".eval") / "regression+human" / "eval.json"  # the default data: both files
+    from ecqa.eval import DEFAULT_DATA
+    from ecqa.eval.data import data_name
+
+    name = data_name(DEFAULT_DATA)  # the default data: every file, one report
+    assert name == "regression+human+real"
+    report = gguf.with_suffix(".eval") / name / "eval.json"
     result = json.loads(report.read_text())
     assert result["meta"]["engine"] == "llama.cpp" and result["meta"]["questions"] == 6
     assert len(result["predictions"]["parse"]) == 6
     # under the served grammar: every answer valid, names from the question, a report beside the plain one
     assert main(["eval", "--model", str(gguf), "--limit", "6", "--threads", "1", "--quiet", "--grammar", "question"]) == 0
-    constrained = json.loads((gguf.with_suffix(".eval") / "regression+human.question" / "eval.json").read_text())
+    constrained = json.loads((gguf.with_suffix(".eval") / f"{name}.question" / "eval.json").read_text())
     assert constrained["meta"]["engine"] == "llama.cpp, grammar question"
     rows = {r["id"]: r for r in read_jsonl(REGRESSION)}
     for qid, text in constrained["predictions"]["parse"].items():
