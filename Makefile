@@ -34,7 +34,7 @@ STAMP := $(VENV)/.ecqa-setup
 
 # The base models the tests and the demo use, prepared here so that no test fetches anything.
 BASE := checkpoints/base
-BASE_MODELS := $(patsubst %,$(BASE)/%/prepare.json,qwen2-tokenizer tiny-qwen2 smollm2-135m)
+BASE_MODELS := $(patsubst %,$(BASE)/%/prepare.json,qwen2-tokenizer tiny-qwen2 smollm2-135m gemma3-270m tiny-gemma3)
 
 setup: $(STAMP) $(VENDOR)/ggml-vocab-qwen2.gguf $(REFCONV) $(BASE_MODELS)
 
@@ -74,6 +74,7 @@ $(REFCONV): $(SDIST) | $(STAMP)
 $(BASE)/%/prepare.json: | $(STAMP) $(VENDOR)/ggml-vocab-qwen2.gguf
 	$(PY) -m ecqa model prepare $*
 $(BASE)/tiny-qwen2/prepare.json: | $(BASE)/qwen2-tokenizer/prepare.json
+$(BASE)/tiny-gemma3/prepare.json: | $(BASE)/gemma3-270m/prepare.json
 
 # The main job on the embedded CPU default; stages already done are skipped. FORCE=1 redoes them.
 demo: setup

@@ -208,6 +208,7 @@ class ModelConverter:
 
     arch: ClassVar[str]
     qkv_bias: ClassVar[bool] = False
+    block_map: ClassVar[dict[str, str]] = tensor_map.BLOCK  # HF module -> GGUF name within a block
 
     def __init__(self, config: dict, where: str):
         self.config, self.where = config, where
@@ -286,7 +287,7 @@ class ModelConverter:
         mapped, unknown = {}, []
         for hf, shape in shapes.items():
             try:
-                name = tensor_map.gguf_name(hf)
+                name = tensor_map.gguf_name(hf, self.block_map)
             except KeyError:
                 unknown.append(hf)
                 continue
@@ -318,7 +319,7 @@ class ModelConverter:
                 if t == Q.Q8_0 and shape[-1] % GGML_QUANT_SIZES[Q.Q8_0][0]:
                     t = Q.F16  # a row that is not whole blocks of 32 cannot be Q8_0
             plans.append(TensorPlan(name, hf, tuple(shape), t))
-        return sorted(plans, key=lambda p: tensor_map.sort_key(p.name))
+        return sorted(plans, key=lambda p: tensor_map.sort_key(p.name, self.block_map))
 
 
 @register("Qwen2ForCausalLM")
@@ -358,6 +359,64 @@ class LlamaConverter(ModelConverter):
         if kind == "attn_k":
             return interleave_rope_halves(data, self.hp.n_head_kv)
         return data
+
+
+@register("Gemma3ForCausalLM")
+class Gemma3Converter(ModelConverter):
+    """Gemma 3 (text): a GELU-gated FFN, four norms a block and a norm on each q and k head,
+    local (sliding-window) layers between global ones. llama.cpp's gemma3 graph fixes what the
+    config could vary: the local layers' rope base (10000), one global layer in six, the query
+    scale 1/sqrt(head_dim), and the embedding's sqrt(n_embd) scale; a config that says otherwise
+    is refused. HF's RMSNorm multiplies by (1 + weight), llama.cpp's by weight: every norm is
+    written plus one. Rope is NeoX (rotate_half) in both, so q and k go as they are."""
+
+    arch = "gemma3"
+    block_map = tensor_map.GEMMA3_BLOCK
+    SWA_PATTERN = 6
+    SWA_ROPE_THETA = 10000.0
+
+    def read_hparams(self, c: dict) -> HParams:
+        act = c.get("hidden_activation") or c.get("hidden_act")
+        refuse = []
+        if act != "gelu_pytorch_tanh":
+            refuse.append(f"hidden_activation {act!r} (llama.cpp's gemma3 is GELU-tanh)")
+        if c.get("attn_logit_softcapping") or c.get("final_logit_softcapping"):
+            refuse.append("logit soft-capping (Gemma 3 has none)")
+        head_dim = c.get("head_dim") or c["hidden_size"] // c["num_attention_heads"]
+        if c.get("query_pre_attn_scalar", head_dim) != head_dim:
+            refuse.append(f"query_pre_attn_scalar {c['query_pre_attn_scalar']} != head_dim {head_dim}")
+        layers = c.get("layer_types") or []
+        want = ["full_attention" if (i + 1) % self.SWA_PATTERN == 0 else "sliding_attention"
+                for i in range(c.get("num_hidden_layers", 0))]
+        if layers != want:
+            refuse.append(f"layer_types other than one global layer in {self.SWA_PATTERN}")
+        rope = c.get("rope_parameters") or {}
+        local, full = rope.get("sliding_attention") or {}, rope.get("full_attention") or {}
+        if float(local.get("rope_theta", self.SWA_ROPE_THETA)) != self.SWA_ROPE_THETA:
+            refuse.append(f"a local rope base of {local['rope_theta']}")
+        if any(r.get("rope_type", "default") != "default" for r in (local, full)):
+            refuse.append("rope scaling (the 4B and larger models' linear factor is not handled here)")
+        if refuse:
+            raise ExportError(f"{self.where}: {'; '.join(refuse)}: not what llama.cpp's gemma3 graph computes")
+        flat = {k: v for k, v in c.items() if k != "rope_parameters"}
+        return super().read_hparams({**flat, "hidden_act": "silu", "rope_theta": full.get("rope_theta", 1e6)})
+
+    def write_hparams(self, w: GGUFWriter) -> None:
+        super().write_hparams(w)
+        w.add_rope_freq_base_swa(self.SWA_ROPE_THETA)
+        w.add_sliding_window(int(self.config["sliding_window"]))
+
+    def expected_shapes(self) -> dict[str, tuple[int, ...]]:
+        hp = self.hp
+        out = super().expected_shapes()
+        for i in range(hp.n_layer):
+            out.update({f"blk.{i}.attn_q_norm.weight": (hp.head_dim,), f"blk.{i}.attn_k_norm.weight": (hp.head_dim,),
+                        f"blk.{i}.post_attention_norm.weight": (hp.n_embd,),
+                        f"blk.{i}.post_ffw_norm.weight": (hp.n_embd,)})
+        return out
+
+    def transform(self, name: str, data: np.ndarray) -> np.ndarray:
+        return data + 1.0 if name.endswith("norm.weight") else data
 
 
 def interleave_rope_halves(w: np.ndarray, n_head: int) -> np.ndarray:
@@ -615,7 +674,7 @@ class Prepared:
             w.add_name(self.name)
             w.add_basename(self.name)
             n = sum(int(np.prod(s)) for hf, s in self.source.shapes.items()
-                    if tensor_map.gguf_name(hf) and not (self.conv.hp.tied and hf == "lm_head.weight"))
+                    if tensor_map.gguf_name(hf, self.conv.block_map) and not (self.conv.hp.tied and hf == "lm_head.weight"))
             from gguf.utility import size_label
 
             w.add_size_label(size_label(n, n, 0, 0))
@@ -684,7 +743,7 @@ def export(model_dir: str | Path, out_dir: str | Path, outtype: str = "f16", qua
         kv = {"tokenizer.ggml.pre": m.vocab.pre, "general.file_type": int(OUTTYPES[outtype][1]),
               f"{m.conv.arch}.block_count": m.conv.hp.n_layer, "general.name": m.name}
         info = read_back(base, m.conv.arch, expect, crcs, kv)
-        check_tokenizer_in_llama(base, m.tokenizer, _tokenizer_probe_texts())
+        check_tokenizer_in_llama(base, m.tokenizer, _tokenizer_probe_texts(m.tokenizer))
         files = {base_name: file_record(base, info, kind="model", type=outtype, source=source, tokenizer=tokenizer)}
 
         if quant_names:
@@ -717,10 +776,14 @@ def export(model_dir: str | Path, out_dir: str | Path, outtype: str = "f16", qua
     return manifest
 
 
-def _tokenizer_probe_texts() -> list[str]:
+def _tokenizer_probe_texts(tokenizer) -> list[str]:
     from ecqa.export.tokenizer import REFERENCE_TEXT
-    # the reference text, and a chat turn with its special tokens (parsed as specials)
-    return [REFERENCE_TEXT, "<|im_start|>system\n" + parse_messages("Where is the red mug?")[0]["content"] + "<|im_end|>\n"]
+
+    # the reference text, and a prompt in the model's own chat template (its special tokens parsed as specials)
+    messages = parse_messages("Where is the red mug?")
+    if tokenizer.chat_template:
+        return [REFERENCE_TEXT, tokenizer.apply_chat_template(messages, add_generation_prompt=True, tokenize=False)]
+    return [REFERENCE_TEXT, "<|im_start|>system\n" + messages[0]["content"] + "<|im_end|>\n"]
 
 
 # ---------------------------------------------------------------------------------------------

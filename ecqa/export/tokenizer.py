@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -73,12 +74,12 @@ PRE_TOKENIZERS: dict[str, PreTokenizer] = {
 }
 
 # llama.cpp's token types, as HF marks tokens (gguf.TokenType values).
-NORMAL, CONTROL, USER_DEFINED = TokenType.NORMAL, TokenType.CONTROL, TokenType.USER_DEFINED
+NORMAL, CONTROL, USER_DEFINED, BYTE = TokenType.NORMAL, TokenType.CONTROL, TokenType.USER_DEFINED, TokenType.BYTE
 
 # The end-of-turn tokens of the chat templates we export, in order of preference. llama.cpp
 # stops generating at eos and eot; an instruct model's eos is often the document end token, so
 # without eot a chat answer would run on past <|im_end|>.
-EOT_CANDIDATES = ("<|im_end|>", "<|eot_id|>", "<|end|>")
+EOT_CANDIDATES = ("<|im_end|>", "<|eot_id|>", "<|end|>", "<end_of_turn>")
 
 
 def reference_hash(tokenizer) -> str:
@@ -101,25 +102,33 @@ def pre_tokenizer_name(tokenizer, where: str = "tokenizer") -> tuple[str, str]:
 
 @dataclass
 class Vocab:
-    """Everything tokenizer.ggml.* holds, ready to write."""
+    """Everything tokenizer.ggml.* holds, ready to write: a byte-level BPE (``gpt2``: merges) or
+    a SentencePiece one (``llama``: scores, no merges)."""
 
     tokens: list[str]
     token_types: list[int]
     merges: list[str]
     pre: str
-    pre_hash: str
+    pre_hash: str | None
     special_ids: dict[str, int] = field(default_factory=dict)  # bos, eos, eot, pad, unk
     add_bos: bool = False
     add_eos: bool = False
     chat_template: str | None = None
     n_tokenizer: int = 0  # tokens the tokenizer knows; the rest up to the embedding size are padding
+    model: str = "gpt2"
+    scores: list[float] | None = None  # SentencePiece: a merge makes the highest-scored piece first
 
     def write(self, w) -> None:
-        w.add_tokenizer_model("gpt2")
+        w.add_tokenizer_model(self.model)
         w.add_tokenizer_pre(self.pre)
         w.add_token_list(self.tokens)
+        if self.scores is not None:
+            w.add_token_scores(self.scores)
         w.add_token_types(self.token_types)
-        w.add_token_merges(self.merges)
+        if self.model == "gpt2":
+            w.add_token_merges(self.merges)
+        else:
+            w.add_add_space_prefix(False)  # build_vocab refuses a SentencePiece tokenizer that adds one
         adders = {"bos": w.add_bos_token_id, "eos": w.add_eos_token_id, "eot": w.add_eot_token_id,
                   "pad": w.add_pad_token_id, "unk": w.add_unk_token_id}
         for role, token_id in self.special_ids.items():
@@ -159,6 +168,8 @@ def build_vocab(tokenizer, n_vocab: int, where: str = "tokenizer") -> Vocab:
         raise TokenizerError(f"{where}: only fast (tokenizers) BPE tokenizers can be exported")
     spec = json.loads(backend.to_str())
     model = spec["model"]
+    if model.get("type") == "BPE" and model.get("byte_fallback") and _is_sentencepiece(spec):
+        return build_spm_vocab(tokenizer, spec, n_vocab, where)
     if model.get("type") != "BPE" or not (_is_byte_level(spec.get("pre_tokenizer")) or _is_byte_level(spec.get("decoder"))):
         raise TokenizerError(f"{where}: a {model.get('type')} tokenizer; only byte-level BPE (gpt2) is supported")
     if model.get("byte_fallback"):
@@ -188,6 +199,14 @@ def build_vocab(tokenizer, n_vocab: int, where: str = "tokenizer") -> Vocab:
         raise TokenizerError(f"{where}: two ids share one token text; the vocabulary is not a bijection")
 
     pre, pre_hash = pre_tokenizer_name(tokenizer, where)
+    special = _special_ids(tokenizer, vocab, n_tokenizer, where)
+    add_bos, add_eos = _adds_special(tokenizer, special)
+    return Vocab(tokens=tokens, token_types=[int(t) for t in types], merges=_merges(model), pre=pre,
+                 pre_hash=pre_hash, special_ids=special, add_bos=add_bos, add_eos=add_eos,
+                 chat_template=_template(tokenizer), n_tokenizer=n_tokenizer)
+
+
+def _special_ids(tokenizer, vocab: dict[str, int], n_tokenizer: int, where: str) -> dict[str, int]:
     special = {}
     for role in ("bos", "eos", "pad", "unk"):
         token_id = getattr(tokenizer, f"{role}_token_id")
@@ -200,18 +219,70 @@ def build_vocab(tokenizer, n_vocab: int, where: str = "tokenizer") -> Vocab:
     for role, token_id in special.items():
         if not 0 <= token_id < n_tokenizer:
             raise TokenizerError(f"{where}: {role} token id {token_id} is outside the vocabulary")
+    return special
 
-    # llama.cpp adds BOS/EOS itself when these say so; mirror what HF's post-processor does.
+
+def _adds_special(tokenizer, special: dict[str, int]) -> tuple[bool, bool]:
+    """llama.cpp adds BOS/EOS itself when these say so; mirror what HF's post-processor does."""
     probe = tokenizer.encode("a", add_special_tokens=True)
     bare = tokenizer.encode("a", add_special_tokens=False)
     add_bos = "bos" in special and probe[:1] == [special["bos"]] and bare[:1] != [special["bos"]]
     add_eos = "eos" in special and probe[-1:] == [special["eos"]] and bare[-1:] != [special["eos"]]
+    return add_bos, add_eos
+
+
+def _template(tokenizer) -> str | None:
     template = tokenizer.chat_template
     if isinstance(template, dict):  # several named templates: llama.cpp's default is "default"
         template = template.get("default") or next(iter(template.values()))
-    return Vocab(tokens=tokens, token_types=[int(t) for t in types], merges=_merges(model), pre=pre,
-                 pre_hash=pre_hash, special_ids=special, add_bos=add_bos, add_eos=add_eos,
-                 chat_template=template, n_tokenizer=n_tokenizer)
+    return template
+
+
+def _is_sentencepiece(spec: dict) -> bool:
+    """SentencePiece's BPE as tokenizers writes it: spaces become "▁", and pieces decode back
+    through "▁" and byte fallback. Only one that adds no "▁" before the text (Gemma's; Llama 2's
+    prepends one, which llama.cpp's add_space_prefix would have to mirror) is taken."""
+    norm = spec.get("normalizer") or {}
+    return norm.get("type") == "Replace" and norm.get("content") == "\u2581" and "ByteFallback" in json.dumps(spec.get("decoder"))
+
+
+_BYTE_PIECE = re.compile(r"<0x[0-9A-F]{2}>")
+
+
+def build_spm_vocab(tokenizer, spec: dict, n_vocab: int, where: str) -> Vocab:
+    """llama.cpp's ``llama`` (SentencePiece) vocabulary of a byte-fallback BPE tokenizer (Gemma's).
+
+    llama.cpp's SentencePiece tokenizer merges the pair whose result scores highest, where HF's
+    BPE merges by rank; tokenizers keeps no scores, but a SentencePiece BPE model's pieces stand
+    in merge order (its scores fall as the id grows: Gemma 3's published GGUF has score 494 - id
+    for its 255,474 normal pieces, give or take one step), so -id orders every merge as the rank
+    does. Only that order is read. ``check_tokenizer_in_llama`` checks the ids on export."""
+    vocab = tokenizer.get_vocab()
+    n_tokenizer = max(vocab.values()) + 1
+    if n_tokenizer > n_vocab:
+        raise TokenizerError(f"{where}: the tokenizer has {n_tokenizer} tokens but the model's embedding only "
+                             f"{n_vocab} rows; this tokenizer does not belong to this model")
+    by_id = {i: t for t, i in vocab.items()}
+    added = tokenizer.added_tokens_decoder
+    tokens, types, scores = [], [], []
+    for i in range(n_vocab):
+        text = added[i].content if i in added else by_id.get(i, f"[PAD{i}]")
+        if i in added:
+            kind, score = (CONTROL if added[i].special else USER_DEFINED), 0.0
+        elif _BYTE_PIECE.fullmatch(text):
+            kind, score = BYTE, 0.0
+        elif i in by_id:
+            kind, score = NORMAL, -float(i)
+        else:
+            kind, score = USER_DEFINED, 0.0
+        tokens.append(text)
+        types.append(int(kind))
+        scores.append(score)
+    special = _special_ids(tokenizer, vocab, n_tokenizer, where)
+    add_bos, add_eos = _adds_special(tokenizer, special)
+    return Vocab(tokens=tokens, token_types=types, merges=[], pre="default", pre_hash=None, special_ids=special,
+                 add_bos=add_bos, add_eos=add_eos, chat_template=_template(tokenizer), n_tokenizer=n_tokenizer,
+                 model="llama", scores=scores)
 
 
 def main(argv: list[str] | None = None) -> int:
