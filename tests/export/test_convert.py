@@ -261,9 +261,9 @@ def test_an_unsupported_architecture_lists_the_supported(tmp_path, out_dir, tiny
     shutil.copytree(tiny_qwen2_dir, model)
     cfg = json.loads((model / "config.json").read_text())
     (model / "config.json").write_text(json.dumps({**cfg, "architectures": ["GPT2LMHeadModel"]}))
-    with pytest.raises(ExportError, match=r"'GPT2LMHeadModel'\] is not supported; supported: LlamaForCausalLM, Qwen2ForCausalLM"):
+    with pytest.raises(ExportError, match=r"'GPT2LMHeadModel'\] is not supported; supported: Gemma3ForCausalLM, LlamaForCausalLM, Qwen2ForCausalLM"):
         export(model, out_dir, progress=False)
-    assert sorted(REGISTRY) == ["LlamaForCausalLM", "Qwen2ForCausalLM"]
+    assert sorted(REGISTRY) == ["Gemma3ForCausalLM", "LlamaForCausalLM", "Qwen2ForCausalLM"]
     _assert_nothing_written(out_dir)
 
 
