@@ -352,3 +352,19 @@ def test_shared_prefix_gives_the_loss_and_gradients_of_the_full_batch(tiny_qwen2
     _assert_same(*results)
 
 
+
+
+@pytest.mark.slow
+def test_shared_prefix_on_gemma3_gives_the_loss_and_gradients_of_the_full_batch(tiny_gemma3_dir, dataset_dir, tmp_path):
+    """The same on Gemma 3, whose cache holds local (sliding-window) layers beside the global one
+    and whose prompt opens with <bos> and the user's turn."""
+    from ecqa.training.train import shared_prefix_length
+
+    trainer, batch = _trainer_and_batch(tiny_gemma3_dir, dataset_dir, tmp_path, "parse")
+    parts = (batch["input_ids"], batch["attention_mask"], batch["labels"], batch.get("position_ids"))
+    assert batch["input_ids"][0, 0] == 2 and shared_prefix_length(*parts) >= 12
+    results = []
+    for share in (False, True):
+        trainer.share_prefix = share
+        results.append(_loss_and_grads(trainer, batch))
+    _assert_same(*results)
