@@ -382,7 +382,7 @@ class Gemma3Converter(ModelConverter):
             refuse.append(f"hidden_activation {act!r} (llama.cpp's gemma3 is GELU-tanh)")
         if c.get("attn_logit_softcapping") or c.get("final_logit_softcapping"):
             refuse.append("logit soft-capping (Gemma 3 has none)")
-        head_dim = c.get("head_dim") or c["hidden_size"] // c["num_attention_heads"]
+        head_dim = c.get("head_dim") or c.get("hidden_size", 0) // max(c.get("num_attention_heads", 1), 1)
         if c.get("query_pre_attn_scalar", head_dim) != head_dim:
             refuse.append(f"query_pre_attn_scalar {c['query_pre_attn_scalar']} != head_dim {head_dim}")
         layers = c.get("layer_types") or []
@@ -398,6 +398,8 @@ class Gemma3Converter(ModelConverter):
             refuse.append("rope scaling (the 4B and larger models' linear factor is not handled here)")
         if refuse:
             raise ExportError(f"{self.where}: {'; '.join(refuse)}: not what llama.cpp's gemma3 graph computes")
+        # the rest as the base reads it: the global layers' rope base, and no SwiGLU check (the
+        # base's, for Llama and Qwen2; Gemma's GELU was checked above)
         flat = {k: v for k, v in c.items() if k != "rope_parameters"}
         return super().read_hparams({**flat, "hidden_act": "silu", "rope_theta": full.get("rope_theta", 1e6)})
 

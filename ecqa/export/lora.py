@@ -121,7 +121,7 @@ def export_lora(adapter_path: str | Path, out_dir: str | Path, outtype: str = "f
         ab = "a" if ".lora_A." in hf else "b"
         module = hf.replace(".lora_A", "").replace(".lora_B", "")
         try:
-            target = tensor_map.gguf_name(module)
+            target = tensor_map.gguf_name(module, conv.block_map)
         except KeyError:
             raise ExportError(f"{adapter}: LoRA on {module!r}, which the {conv.arch} map does not know") from None
         if target is None or target not in expected or not target.endswith(".weight") or len(expected[target]) != 2:
@@ -131,7 +131,7 @@ def export_lora(adapter_path: str | Path, out_dir: str | Path, outtype: str = "f
     plans, data = [], {}
     wtype = LORA_TYPES[outtype]
     ranks = set()
-    for target in sorted(pairs, key=tensor_map.sort_key):
+    for target in sorted(pairs, key=lambda t: tensor_map.sort_key(t, conv.block_map)):
         pair = pairs[target]
         if set(pair) != {"a", "b"}:
             raise ExportError(f"{adapter}: {target} has lora_{'a' if 'a' in pair else 'b'} without its partner")

@@ -169,7 +169,7 @@ def build_vocab(tokenizer, n_vocab: int, where: str = "tokenizer") -> Vocab:
     spec = json.loads(backend.to_str())
     model = spec["model"]
     if model.get("type") == "BPE" and model.get("byte_fallback") and _is_sentencepiece(spec):
-        return build_spm_vocab(tokenizer, spec, n_vocab, where)
+        return build_spm_vocab(tokenizer, n_vocab, where)
     if model.get("type") != "BPE" or not (_is_byte_level(spec.get("pre_tokenizer")) or _is_byte_level(spec.get("decoder"))):
         raise TokenizerError(f"{where}: a {model.get('type')} tokenizer; only byte-level BPE (gpt2) is supported")
     if model.get("byte_fallback"):
@@ -249,14 +249,15 @@ def _is_sentencepiece(spec: dict) -> bool:
 _BYTE_PIECE = re.compile(r"<0x[0-9A-F]{2}>")
 
 
-def build_spm_vocab(tokenizer, spec: dict, n_vocab: int, where: str) -> Vocab:
+def build_spm_vocab(tokenizer, n_vocab: int, where: str) -> Vocab:
     """llama.cpp's ``llama`` (SentencePiece) vocabulary of a byte-fallback BPE tokenizer (Gemma's).
 
     llama.cpp's SentencePiece tokenizer merges the pair whose result scores highest, where HF's
     BPE merges by rank; tokenizers keeps no scores, but a SentencePiece BPE model's pieces stand
-    in merge order (its scores fall as the id grows: Gemma 3's published GGUF has score 494 - id
-    for its 255,474 normal pieces, give or take one step), so -id orders every merge as the rank
-    does. Only that order is read. ``check_tokenizer_in_llama`` checks the ids on export."""
+    in merge order (its scores fall as the id grows: in Gemma 3's published GGUF each of the
+    255,474 normal pieces scores 494 - id or 463 - id, lower for every later one), so -id orders
+    every merge as the rank does. Only that order is read. ``check_tokenizer_in_llama`` checks the
+    ids on export."""
     vocab = tokenizer.get_vocab()
     n_tokenizer = max(vocab.values()) + 1
     if n_tokenizer > n_vocab:
