@@ -102,18 +102,10 @@ def _prepared(cfg: DemoConfig, p: Paths) -> bool:
     return is_prepared(BASE_DIR / cfg.base_model)
 
 
-def _data_current(cfg: DemoConfig) -> bool:
-    from ecqa.datagen.generate import is_current, load_data_config
-
-    return is_current(load_data_config(cfg.data_config, cfg.data_overrides), cfg.data_dir)
-
-
 def _data(cfg: DemoConfig, p: Paths, force: bool) -> dict:
     from ecqa.datagen.generate import generate, load_data_config
 
-    # a dataset of another generator version or config is the demo's own output, stale: replaced
-    stale = (cfg.data_dir / "manifest.json").exists()
-    manifest = generate(load_data_config(cfg.data_config, cfg.data_overrides), cfg.data_dir, force=force or stale)
+    manifest = generate(load_data_config(cfg.data_config, cfg.data_overrides), cfg.data_dir, force=force)
     return {"counts": manifest["counts"]}
 
 
@@ -315,7 +307,7 @@ def run_demo(cfg: DemoConfig, force: bool = False, log: Callable[[str], None] = 
     cfg.out.mkdir(parents=True, exist_ok=True)
     stages: list[tuple[str, Callable[[], bool], Callable[[bool], dict]]] = [
         ("prepare", lambda: _prepared(cfg, p), lambda f: _prepare(cfg, p)),
-        ("data", lambda: _data_current(cfg), lambda f: _data(cfg, p, f)),
+        ("data", lambda: (cfg.data_dir / "manifest.json").exists(), lambda f: _data(cfg, p, f)),
         ("train", lambda: (p.run / "adapter" / "adapter_config.json").exists(), lambda f: _train(cfg, p, f)),
         ("merge", lambda: (p.merged / "merge.json").exists(), lambda f: _merge(cfg, p, f)),
         ("export", lambda: _exported(cfg, p), lambda f: _export(cfg, p, f)),

@@ -30,8 +30,7 @@ questions:
              small_number: 1, small_color: 1, small_state: 1, small_location: 1, small_relation: 1,
              small_existence: 1,
              person_state: 1, person_location: 1, person_existence: 1, person_activity: 1,
-             person_clothing: 1, person_worn: 0.5, floor_location: 1, floor_attribute: 1, floor_count: 1,
-             open_attribute: 1, kind_of: 1}
+             person_clothing: 1, person_worn: 0.5, floor_location: 1, floor_attribute: 1, floor_count: 1}
   # Words no split but test_unseen_vocab may say: synonyms of known kinds, and whole kinds
   # (recliner, thermostat, yoga mat) that the homes hold but no training question names.
   heldout_vocab: [settee, sectional, credenza, armoire, drape, worktop, cooktop, washbasin, rocker,

@@ -31,7 +31,7 @@ class Row:
     template: str  # "family/template"
 
     @property
-    def style(self) -> str:  # the template's kind: t, h, ynt, ynv, alt, q, terse, tyn, pl, apl
+    def style(self) -> str:  # the template's kind: t, h, ynt, alt, q, terse, tyn, pl
         return re.sub(r"\d+$", "", self.template.split("/")[1])
 
 
@@ -79,15 +79,7 @@ def _constructions() -> list[tuple[str, str, Callable[[Row], bool]]]:
     return [
         ("an attribute asked (`A color`, `A material`, ...)", "6", lambda r: _attr(*lex.perception)(r)
          and r.p.target.name not in ("count", "existence")),
-        ("an attribute the home holds no value of, named as asked (\"the expiration date on the yogurt\")", "6",
-         lambda r: r.template.startswith("open_attribute/")),
-        ("an attribute said in the plural is one attribute (\"the model numbers of\" -> `A model number`)", "4, 6",
-         lambda r: r.style == "apl"),
-        ("what kind, type or sort a thing is: `A kind` (\"what type of lamp is on the desk?\")", "6",
-         _attr("kind", "type", "sort")),
-        ("a yes/no question asks the attribute it tests", "6", lambda r: r.style in ("ynt", "ynv", "tyn", "q", "alt")),
-        ("a state tested with the place after the value (\"is the light on in the bathroom?\"): `A state`", "6",
-         lambda r: r.style == "ynv"),
+        ("a yes/no question asks the attribute it tests", "6", lambda r: r.style in ("ynt", "tyn", "q", "alt")),
         ("an alternative (\"open or closed?\", \"in the kitchen or the hall?\")", "6",
          lambda r: r.style in ("alt", "altroom")),
         ("a quantified yes/no (\"are any of the windows open?\")", "4, 6", lambda r: r.style == "q"),

@@ -44,11 +44,8 @@ from ecqa.lexicon import load_lexicon
 from ecqa.pattern import parse
 
 PARSE_SPLITS = ("train", "val", "test", "test_unseen_phrasing", "test_unseen_vocab")
-TRAINING_SPLITS = ("train", "val")  # what training reads; the others are scored
 PERCEPTION_SPLITS = ("train", "val", "test", "test_unseen")
-# Bumped whenever the same config writes other questions: a dataset of another version is stale.
-# 2: open attributes and kinds (train and val only), states tested with the place after the value
-GENERATOR_VERSION = "2"
+GENERATOR_VERSION = "1"
 
 
 @dataclass
@@ -190,14 +187,11 @@ def write_questions(cfg: DataConfig, homes: dict[str, list[Home]], progress: boo
         phrasing = "heldout" if split == "test_unseen_phrasing" else "seen"
         vocab = "heldout" if split == "test_unseen_vocab" else "seen"
         rng = _rng(cfg.seed, "questions", split)
-        # the scored splits ask only what the simulated home can answer (Family.answered)
-        asked = [(n, wt) for n, wt in zip(names, weights) if split in TRAINING_SPLITS or FAMILIES[n].answered]
-        split_names, split_weights = [n for n, _ in asked], [wt for _, wt in asked]
         target, rows, attempts = getattr(q, split), [], 0
         while len(rows) < target and attempts < target * q.attempts_per_question:
             attempts += 1
             home = pool[rng.randrange(len(pool))]
-            fam = FAMILIES[rng.choices(split_names, weights=split_weights)[0]]
+            fam = FAMILIES[rng.choices(names, weights=weights)[0]]
             w = Writer(lex, home, rng, heldout, vocab)
             written = fam.write(fam, w, "heldout_phrasing" if phrasing == "heldout" else "seen")
             if written is None or (vocab == "heldout" and not w.used_heldout):
@@ -308,19 +302,6 @@ def generate(cfg: DataConfig, out: str | Path, force: bool = False, progress: bo
         (tmp / "manifest.json").write_text(json.dumps(manifest, indent=2) + "\n", encoding="utf-8")
     manifest["seconds"] = round(time.perf_counter() - t0, 2)
     return manifest
-
-
-def is_current(cfg: DataConfig, out: str | Path) -> bool:
-    """Whether ``out`` holds what ``generate(cfg, out)`` would write: this generator's version and
-    this config (so a dataset left by an older checkout, or made with overrides, is regenerated)."""
-    out = Path(out)
-    try:
-        manifest = json.loads((out / "manifest.json").read_text(encoding="utf-8"))
-        written = (out / "config.yaml").read_text(encoding="utf-8")
-    except (OSError, ValueError):
-        return False
-    return (isinstance(manifest, dict) and manifest.get("generator_version") == GENERATOR_VERSION
-            and written == yaml.safe_dump(to_dict(cfg), sort_keys=False))
 
 
 def _progress(total: int, unit: str):

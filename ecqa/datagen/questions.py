@@ -456,7 +456,6 @@ class Family:
     group: str  # eqa, template, multi_step, small_object, people, floor
     write: Callable[[Family, Writer, str], Written | None]
     frames: tuple[int, int]  # how many seen / held-out phrasings the family has
-    answered: bool = True  # False: the simulated home holds no answer; written in the training splits only
 
 
 def _room_modified(det: str, storey: Mention | None, room: Mention, thing: Mention) -> str:
@@ -527,14 +526,6 @@ YESNO = {  # yes/no frames test one value: "Is the mug red?" -> A color
     "pattern": ["{Be} {np} {val}?"],  # "Is the duvet stripy?"
 }
 YESNO_HELDOUT = {"color": ["Would you say {np} {be} {val}?"], "state": ["Check if {np} {be} {val}, please."]}
-# A state tested with the place said after the value: "Is the light on in the upstairs bathroom?"
-# -> ``V1 upstairs > V2 bathroom > V3 light > A state``, not a where-test (rule 6: it tests the
-# state; "on" is the value, not a relation). Without these the model read such questions of
-# human_dev as ``A existence``: the where-test frames put the place right after the thing.
-YESNO_VALUE_FIRST = ["{Be} {head} {val} {rest}?", "{Be} {head} still {val} {rest}?", "Did I leave {head} {val} {rest}?",
-                     "Can you check if {head} {be} {val} {rest}?", "{Be} {head} {val} {rest} right now?",
-                     "Do you know if {head} {be} {val} {rest}?"]
-VALUE_FIRST_RATE = 0.4  # of the state yes/no questions whose thing is said with a place
 # Yes/no the way people also ask it; each still tests the attribute (PATTERNS.md rule 6):
 # "Is the oven on or off?", "Are any of the windows open?" -> A state, never A existence.
 YESNO_ALTERNATIVE = ["{Be} {np} {val} or {val2}?", "{Np}: {val} or {val2}?", "Is it {val} or {val2}, {np}?"]
@@ -632,18 +623,10 @@ def attribute_family(name: str, group: str, attrs: tuple[str, ...], levels: tupl
             q = _fill(PLURAL_ATTR[attr][i], np=w.np(chain), attrs=attr + "s")
         elif asked_yesno:
             val = value if w.rng.random() < 0.5 else w.rng.choice(values)
+            i = w.rng.randrange(len(pool))
+            tpl, tid = pool[i], f"{fam.name}/yn{'h' if held else 't'}{i}"
             answer = "yes" if val == value else "no"
-            np = w.np(chain, det=det)
-            split = _head_and_place(np, main) if attr == "state" and not held and len(chain) > 1 else None
-            if split is not None and w.rng.random() < VALUE_FIRST_RATE:
-                i = w.rng.randrange(len(YESNO_VALUE_FIRST))
-                tid = f"{fam.name}/ynv{i}"
-                q = _fill(YESNO_VALUE_FIRST[i], head=split[0], rest=split[1], be=_be(main), Be=_be(main).capitalize(),
-                          val=val)
-            else:
-                i = w.rng.randrange(len(pool))
-                tid = f"{fam.name}/yn{'h' if held else 't'}{i}"
-                q = _fill(pool[i], np=np, be=_be(main), Be=_be(main).capitalize(), val=val)
+            q = _fill(tpl, np=w.np(chain, det=det), be=_be(main), Be=_be(main).capitalize(), val=val)
         else:
             frames = HELDOUT_ATTR if held else ATTR_PHRASES.get(attr, []) + GENERIC_ATTR
             i = w.rng.randrange(len(frames))
@@ -1014,109 +997,6 @@ def relation_family(name: str, group: str, anchor_levels: tuple[int, ...], min_c
     return Family(name, group, write, (len(RELATION_FRAMES[0]), len(RELATION_FRAMES[1])))
 
 
-# An attribute the home holds no value of, named by the question's own noun (PATTERNS.md rule 6:
-# the attribute is the noun the question asks for): "What's the expiration date on the yogurt?"
-# -> ``V4 yogurt > A expiration date``. People ask about a thing's every property, not only the
-# few a home file stores: in the real questions of real_train, 608 questions name 61 attributes.
-# The nouns are the perception table's (each with its class); the simulated home cannot answer
-# them, so these families write the training splits only (``Family.answered``).
-OPEN_ATTR = ["What is the {attr} of {np}?", "What's the {attr} on {np}?", "Can you tell me the {attr} of {np}?",
-             "I need the {attr} of {np}.", "Could you read me the {attr} on {np}?", "{tnp}, what's the {attr}?",
-             "Do you know the {attr} of {np}?"]
-OPEN_ATTR_BARE = ["What {attr} {be} {np}?", "Which {attr} {be} {np}?"]  # "What temperature is the oven?"
-# the nouns of the table said that way ("what signature is the card?" is no English)
-SAID_BARE = ("style", "mode", "channel", "language", "font", "setting", "temperature", "fabric", "denomination",
-             "angle", "direction", "brightness", "layout", "length", "width", "height", "depth", "thickness",
-             "diameter", "weight", "volume level", "battery level", "ink color", "scent", "smell", "color scheme")
-OPEN_ATTR_PLURAL = ["What are the {attrs} of {np}?", "What are the {attrs} on {np}?",  # -> one attribute
-                    "Can you tell me the {attrs} of {np}?", "Tell me the {attrs} on {np}.", "I need the {attrs} of {np}."]
-# What only a person, or only a home file, can say (asked by the people and count families)
-NOT_OPEN = frozenset({"count", "existence", "location", "position", "number of people", "activity", "clothing",
-                      "expression", "hair color", "occupancy", "breed", "silhouette", "outline", "kind", "type",
-                      "sort"})
-# "What kind of lamp is on the desk?" -> ``V3 desk > V3 lamp > A kind``: the word people ask by is
-# the attribute, the thing its node.
-KIND_WORDS = ("kind", "type", "sort")
-KIND_FRAMES = ["What {k} of {head} {be}{rest}?", "Which {k} of {head} {be}{rest}?",
-               "What {k} of {head} do we have{rest}?", "Can you tell me what {k} of {head} {be}{rest}?",
-               "What {k} {be} {np}?", "{Tnp}: what {k} of {noun} is it?"]
-_PLACE_STARTS = ("on", "in", "under", "next", "by", "beside", "behind", "near", "above", "below", "inside", "at",
-                "upstairs", "downstairs", "out", "down", "up", "over")
-
-
-def _head_and_place(np: str, main: Mention) -> tuple[str, str] | None:
-    """``np`` cut after the thing's own words, where what follows says its place: "the red lamp
-    on the desk in the study" -> ("the red lamp", "on the desk in the study"); None where the
-    thing's words are not found or what follows is no place (a clause, "with the ...")."""
-    words, n = np.split(" "), len(main.word.split())
-    at = next((j for j in range(len(words) - n + 1) if " ".join(words[j:j + n]) == main.word), None)
-    if at is None or at + n == len(words) or words[at + n] not in _PLACE_STARTS:
-        return None
-    return " ".join(words[:at + n]), " ".join(words[at + n:])
-
-
-def _open_node(w: Writer, levels: tuple[int, ...], room: float, host: float):
-    """A node of ``levels`` (not a person or a pet) singled out in its context, or None."""
-    nodes = [n for n in w.home.nodes.values() if n.level in levels and not w.lex.beings.get(n.kind)]
-    if not nodes:
-        return None
-    node = w.rng.choice(nodes)
-    ctx = w.context(node, room=room, floor=0.0, host=host)
-    if ctx is None:
-        return None
-    chain, main = w.mentions(ctx), w.mention(node, main=True)
-    if chain is None or main is None or not w.single_out(chain, main):
-        return None
-    return node, [*chain, main], main
-
-
-def open_attribute_family(name: str, group: str, levels: tuple[int, ...], room: float, host: float) -> Family:
-    """An attribute the home does not hold, named as asked: ``context > node > A noun``."""
-
-    def write(fam: Family, w: Writer, split_kind: str) -> Written | None:
-        picked = _open_node(w, levels, room, host)
-        if picked is None:
-            return None
-        node, chain, main = picked
-        attrs = sorted(a for a in w.lex.perception if a not in NOT_OPEN and a not in node.attributes
-                       and a not in w.lex.spellings.values())
-        attr = w.rng.choice(attrs)
-        frames = [("t", i, f) for i, f in enumerate(OPEN_ATTR)]
-        if attr in SAID_BARE:
-            frames += [("w", i, f) for i, f in enumerate(OPEN_ATTR_BARE)]
-        if (" " not in attr or attr.endswith(" number")) and not attr.endswith("s"):
-            frames += [("apl", i, f) for i, f in enumerate(OPEN_ATTR_PLURAL)]
-        style, i, tpl = w.rng.choice(frames)
-        np = w.np(chain)
-        q = _fill(tpl, np=np, tnp=np, be=_be(main), attr=attr, attrs=attr + "s")
-        return Written(q, Pattern(tuple(m.step() for m in chain), Attribute(attr, w.lex.perception[attr])), "",
-                       f"{fam.name}/{style}{i}")
-
-    return Family(name, group, write, (len(OPEN_ATTR), 0), answered=False)
-
-
-def kind_family(name: str, group: str, levels: tuple[int, ...], room: float, host: float) -> Family:
-    """What kind, type or sort of thing a node is: ``context > node > A kind``."""
-
-    def write(fam: Family, w: Writer, split_kind: str) -> Written | None:
-        picked = _open_node(w, levels, room, host)
-        if picked is None:
-            return None
-        node, chain, main = picked
-        k = w.rng.choices(KIND_WORDS, (0.45, 0.45, 0.1))[0]
-        np = w.np(chain)
-        split = _head_and_place(np, main)  # "the red lamp", "on the desk in the study"
-        head, rest = (split[0].split(" ", 1)[1], split[1]) if split else ("", "")
-        usable = [i for i, f in enumerate(KIND_FRAMES) if "{rest}" not in f or split]
-        i = w.rng.choice(usable)
-        q = _fill(KIND_FRAMES[i], k=k, head=head, noun=main.word, rest=" " + rest if rest else "", np=np,
-                  Tnp=np[0].upper() + np[1:], be=_be(main))
-        return Written(q, Pattern(tuple(m.step() for m in chain), Attribute(k, w.lex.perception[k])), "",
-                       f"{fam.name}/t{i}")
-
-    return Family(name, group, write, (len(KIND_FRAMES), 0), answered=False)
-
-
 def build_families() -> dict[str, Family]:
     """Every family by name. The groups follow the issue: EQA-v1, template-based, multi-step,
     small objects, people, floor level."""
@@ -1167,9 +1047,6 @@ def build_families() -> dict[str, Family]:
         worn_family("person_worn", "people"),
         attribute_family("person_clothing", "people", ("clothing", "expression"), (4,), room=0.5, floor=0.0,
                          host=0.8, beings=True),
-        # Attributes asked by the question's own noun: any property, and what kind of thing it is.
-        open_attribute_family("open_attribute", "template", (3, 4), room=0.4, host=0.6),
-        kind_family("kind_of", "template", (3, 4), room=0.4, host=0.7),
         # Floor level (V1).
         location_family("floor_location", "floor", (2, 3, 4), query_level=1),
         attribute_family("floor_attribute", "floor", ("color", "material", "state"), (3,), room=0.2, floor=1.0,

@@ -1404,10 +1404,7 @@ perception:
           handwriting, logo, screen content, channel, song playing, author, headline, subject,
           month shown, ripeness, ink color, denomination, firmness, stitching, engraving,
           inscription, signature, freshness, moisture, damage, setting, mode, fabric,
-          thread count, language,
-          # what kind of thing it is ("what type of lamp is on the desk?"): told by its details up
-          # close, as the labellers of real_train read 22 of its 31 such questions
-          kind, type, sort]
+          thread count, language]
 
 # --- perception_objects: extra object names (outside the homes) for the perception task -------
 perception_objects: [abacus, accordion, anvil, astrolabe, bagpipes, barometer, bellows, bongo,

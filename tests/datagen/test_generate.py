@@ -12,15 +12,7 @@ from pathlib import Path
 import pytest
 
 from ecqa.config import ConfigError
-from ecqa.datagen.generate import (
-    PARSE_SPLITS,
-    TRAINING_SPLITS,
-    generate,
-    heldout_household_nouns,
-    is_current,
-    load_data_config,
-    stats,
-)
+from ecqa.datagen.generate import PARSE_SPLITS, generate, heldout_household_nouns, load_data_config, stats
 from ecqa.datagen.questions import FAMILIES, NoiseRates, add_noise
 from ecqa.home import HOME_FORMAT
 from ecqa.io import OutputExistsError, read_jsonl
@@ -54,8 +46,7 @@ def rows(d: Path, split: str) -> list[dict]:
 def test_every_family_has_five_phrasings_and_held_out_ones():
     for fam in FAMILIES.values():
         seen, held = fam.frames
-        # a family the home cannot answer writes no scored split, test_unseen_phrasing among them
-        assert seen >= 5 and (held >= 1 or not fam.answered), fam.name
+        assert seen >= 5 and held >= 1, fam.name
 
 
 @pytest.mark.slow
@@ -70,10 +61,7 @@ def test_files_and_records(small):
             assert from_json(r["pattern_json"]) == p.with_perception(r["perception"])
             assert p.to_text() == r["pattern"]
             assert (small / "homes" / f"{r['scene_id']}.json").exists()
-            if FAMILIES[r["family"]].answered:
-                assert r["answer"]
-            else:  # what the simulated home cannot answer is taught, never scored
-                assert split in TRAINING_SPLITS and r["answer"] == ""
+            assert r["answer"]
     manifest = json.loads((small / "manifest.json").read_text())
     assert manifest["counts"]["train"] == 3000
 
@@ -96,11 +84,8 @@ def test_no_question_in_two_splits(small):
 
 
 def test_every_family_in_train_and_test(small):
-    assert {r["family"] for r in rows(small, "train")} == set(FAMILIES)
-    answered = {n for n, f in FAMILIES.items() if f.answered}
-    assert answered != set(FAMILIES)  # the open attributes and kinds (train and val only)
-    for split in ("test", "test_unseen_phrasing"):
-        assert {r["family"] for r in rows(small, split)} == answered, split
+    for split in ("train", "test", "test_unseen_phrasing"):
+        assert {r["family"] for r in rows(small, split)} == set(FAMILIES), split
 
 
 def test_held_out_phrasings_never_in_train(small):
@@ -162,22 +147,6 @@ def test_perception_task_splits(small):
                      "texture", "state", "text", "title", "brand", "label", "writing", "number shown", "time shown",
                      "activity", "expression", "contents", "pattern"}
     assert len({r["attribute"] for r in train} - outside_table) >= 20
-
-
-def test_a_dataset_is_current_only_for_its_own_config_and_generator(tmp_path, small):
-    """What the demo's data stage asks: a dataset another config or generator version wrote is
-    stale (a checkout that changes the generator regenerates data/ecqa, not trains on the old)."""
-    assert is_current(load_data_config(CONFIG, SMALL), small)
-    assert not is_current(load_data_config(CONFIG, [*SMALL, "questions.train=2999"]), small)
-    old = tmp_path / "old"
-    old.mkdir()
-    (old / "config.yaml").write_bytes((small / "config.yaml").read_bytes())
-    manifest = json.loads((small / "manifest.json").read_text())
-    (old / "manifest.json").write_text(json.dumps({**manifest, "generator_version": "1"}))
-    assert not is_current(load_data_config(CONFIG, SMALL), old)
-    (old / "manifest.json").write_text("{not json")
-    assert not is_current(load_data_config(CONFIG, SMALL), old)
-    assert not is_current(load_data_config(CONFIG, SMALL), tmp_path / "missing")
 
 
 @pytest.mark.slow
