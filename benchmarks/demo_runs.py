@@ -4,7 +4,7 @@ bake-off, the real-question curve: whatever the runs vary).
     ecqa demo --config configs/demo/smollm2-135m-cpu.yaml      # checkpoints/demo
     ecqa demo --config configs/demo/gemma3-270m-cpu.yaml       # checkpoints/demo-gemma3
     # without the answer checks (the model as it wrote, under the served grammar):
-    ecqa eval --model checkpoints/demo/export/ecqa-Q8_0.gguf --grammar question --levels model --out checkpoints/demo/eval/Q8_0-no-checks
+    ecqa eval --model checkpoints/demo/export/ecqa-Q8_0.gguf --grammar question --readings none --out checkpoints/demo/eval/Q8_0-no-checks
     python benchmarks/demo_runs.py --run smollm2-135m:0=checkpoints/demo --run gemma3-270m:0=checkpoints/demo-gemma3 \
         --out benchmarks/results/base_bakeoff.json
     # the real-question curve: real_train questions in the mix (data.real_examples), one seed

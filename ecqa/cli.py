@@ -114,7 +114,7 @@ def _eval(args) -> int:
     floors = load_floors(args.floors) if args.floors else None  # a bad floors file fails before anything loads
     result = run_eval(args.model, args.data, out=args.out, batch_size=args.batch_size, limit=args.limit,
                       progress=not args.quiet, dtype=args.dtype, threads=args.threads, lora=args.lora,
-                      grammar=args.grammar, levels=args.levels, server=args.server, openai=args.openai,
+                      grammar=args.grammar, readings=args.readings, server=args.server, openai=args.openai,
                       chat_template=args.chat_template, constraint=args.constraint, floors=floors,
                       junit=args.junit, splits=args.splits)
     print(headline(result))
@@ -247,11 +247,12 @@ def make_parser() -> argparse.ArgumentParser:
     p.add_argument("--grammar", choices=["none", "free", "question"],
                    help="GGUF and --openai: decode under the pattern grammar (free names, or the question's words "
                         "as served); default none for a GGUF (the model alone), question for --openai")
-    p.add_argument("--levels", choices=["model", "lexicon"], default="model",
-                   help="GGUF only: lexicon redoes an answer from where it breaks a reading the lexicon or the "
-                        "question settles (a name at another level, a place left out, a tested value as a "
-                        "qualifier, a where not asked...: ecqa.decoding.answer_checks, docs/pattern-readings.md), "
-                        "as the server does by default; default model, as the model wrote it")
+    p.add_argument("--readings", default="none", metavar="all|none|NAMES|-NAMES",
+                   help="GGUF only: redo an answer from where it breaks a reading the lexicon or the question "
+                        "settles (a name at another level, a place left out, a tested value as a qualifier, a "
+                        "where not asked...: ecqa.readings, docs/pattern-readings.md): all, as the server does "
+                        "by default, some by name ('place,level') or all but some ('-tested'); default none, "
+                        "the model's answer as it wrote it")
     p.add_argument("--chat-template", metavar="GGUF", help="--openai: render the prompt with this GGUF's template "
                    "and send it to /v1/completions (default: the messages to /v1/chat/completions)")
     p.add_argument("--constraint", choices=["grammar", "guided_regex"], default="grammar",

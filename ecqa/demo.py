@@ -134,7 +134,7 @@ def _eval(model: Path, out: Path, cfg: DemoConfig, data: list[Path], splits: lis
     from ecqa.eval.run import run_eval
 
     result = run_eval(model, data, out=out, limit=cfg.eval_limit, threads=cfg.threads, grammar="question",
-                      levels="lexicon", splits=splits or None)
+                      readings="all", splits=splits or None)
     return _scores(result)
 
 

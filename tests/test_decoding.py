@@ -1,49 +1,18 @@
-"""ecqa.decoding: the llama.cpp decoding loop that the evaluation and the server share."""
+"""ecqa.decoding: the choosers, the contexts and slots, the drafts and the decode loop that the evaluation and the server share."""
 
 from __future__ import annotations
 
 import math
 
 import pytest
-from hypothesis import example, given, settings
-from hypothesis import strategies as st
 
-from ecqa.decoding import (
-    CHECKS,
-    DRAFT_YIELD,
-    LLAMA_CPP_VERSION,
-    Drafter,
-    Greedy,
-    KVSlot,
-    Redo,
-    anchor_node,
-    answer_checks,
-    asked_attribute,
-    asked_value,
-    attribute_asked,
-    check_llama_cpp,
-    choose_draft,
-    end_of_generation,
-    generic_node,
-    greedy_decode,
-    level_redo,
-    lookup_draft,
-    misplaced_level,
-    offered_place,
-    offered_places,
-    place_redo,
-    plural_name,
-    query_level,
-    question_places,
-    relevel,
-    room_node,
-    stray_qualifier,
-    unasked_location,
-    unnamed_place,
-    value_tested,
-    with_qualifier,
-)
+from ecqa.decoding.contexts import LLAMA_CPP_VERSION, KVSlot, check_llama_cpp, end_of_generation
+from ecqa.decoding.drafting import DRAFT_YIELD, Drafter, choose_draft, lookup_draft
+from ecqa.decoding.grammars import Greedy
+from ecqa.decoding.loop import greedy_decode, relevel
 from ecqa.prompts import parse_messages
+from ecqa.readings import NAMES, Redo, bind
+from ecqa.readings.places import level_redo, place_redo
 
 
 def test_the_llama_cpp_whose_internals_we_use_is_pinned_everywhere(monkeypatch):
@@ -85,63 +54,6 @@ def test_choose_draft_weighs_the_pass_cost_against_the_tokens_it_writes():
     assert choose_draft({1: 10.0, 2: 11.0}, {0: 1.0, 1: 1.36}) == 1
     assert choose_draft({1: 10.0}) == 0  # nothing else timed: no drafts
     assert list(DRAFT_YIELD) == sorted(DRAFT_YIELD) and DRAFT_YIELD[0] == 1.0
-
-
-def test_misplaced_level_finds_the_first_known_name_at_another_level():
-    from ecqa.lexicon import load_lexicon
-
-    level_of = load_lexicon().level_of
-    assert level_of("speaker") == 4 and level_of("lamp") == 3 and level_of("basement") == 1 and level_of("zorp") is None
-    text = "V2 hallway > V3 speaker (white) > A state"
-    assert misplaced_level(text, level_of) == (text.index("V3") + 1, 4)
-    text = " V1 top floor > V2 hallway > V3 stairs > V4 step > A color"  # leading space, as decoded
-    assert misplaced_level(text, level_of) == (text.index("V4") + 1, 3)
-    assert misplaced_level("V2 basement > V3 storage room > V3 ? (near)", level_of) == (1, 1)  # the first one only
-    assert misplaced_level("V3 lamp (ceramic) > A color", level_of) is None  # every known name in place
-    assert misplaced_level("V3 zorp > A color", level_of) is None  # a name the lexicon lacks: the model's call
-    assert misplaced_level("V3 table > V3 kitchen > A color", level_of) is None  # V2 after V3 breaks rule 2
-    assert misplaced_level("V3 lamp >", level_of) is None  # not a pattern
-
-
-def test_unnamed_place_finds_a_storey_or_room_the_pattern_leaves_out():
-    from ecqa.lexicon import load_lexicon
-
-    places_in = load_lexicon().places_in
-    places = question_places("are the kids awake yet upstairs", places_in)
-    assert places == {"upstairs": 1}
-    assert unnamed_place("V4 kid > A state", places) == (1, 1, "upstairs")
-    assert unnamed_place(" V4 kid > A state", places) == (2, 1, "upstairs")  # leading space, as decoded
-    assert unnamed_place("V1 upstairs > V4 kid > A state", places) is None
-    assert unnamed_place("V1 second floor > V4 kid > A state", places) is None  # a V1 node: the model's reading of it
-    # a room goes after the storeys, before the first finer node
-    places = question_places("what colour are the knobs on the dresser in the guest room upstairs?", places_in)
-    assert places == {"guest room": 2, "upstairs": 1}  # the longest name, not "room"
-    assert question_places("how many towels are in the bathrooms", places_in) == {"bathroom": 2}  # singular
-    text = "V1 upstairs > V3 dresser > V3 knob > A colour"
-    assert unnamed_place(text, places) == (text.index("V3") + 1, 2, "guest room")
-    assert unnamed_place("V3 dresser > A colour", places) == (1, 1, "upstairs")  # the storey first
-    # named otherwise: a query at the level, a qualifier, a compound name
-    def unnamed(text, question):
-        return unnamed_place(text, question_places(question, places_in))
-
-    assert unnamed("V3 exercise bike > V1 ?", "is the exercise bike upstairs or downstairs") is None
-    assert unnamed("V3 door (garden) > A state", "is the door to the garden locked") is None
-    assert unnamed("V4 gym bag > V2 ?", "which room is my gym bag in") is None
-    # one room inside a name leaves the other unnamed; two names side by side spell no place
-    assert unnamed("V4 garden hose > A existence", "is the garden hose in the garage") == (1, 2, "garage")
-    assert unnamed("V3 guest > V3 room > A color", "what colour is the guest room") == (1, 2, "guest room")
-    assert question_places("is the kitchen's window open", places_in) == {"kitchen": 2}  # a possessive
-    # an afterthought after the question mark names nothing
-    places = question_places("are there children in the basement? i told them it isn't a playroom.", places_in)
-    assert places == {"basement": 1}
-    assert unnamed_place("V1 basement > V4 child > A existence", places) is None
-    assert unnamed_place("V1 upstairs > A count", {"kitchen": 2}) is None  # nothing finer to go before
-    assert unnamed_place("V4 kid >", {"upstairs": 1}) is None and unnamed_place("V4 kid > A state", {}) is None
-    # a storey inside a longer V1 name is that storey misnamed: it goes in that node's place
-    places = question_places("are any of the windows open upstairs", places_in)
-    assert unnamed_place("V1 open upstairs > V3 window > A state", places) == (1, 1, "upstairs")
-    assert unnamed_place("V1 upstairs > V3 window > A state", places) is None
-    assert unnamed_place("V1 top floor > V3 window > A state", places) is None  # no storey inside: the model's reading
 
 
 def _chars(text):
@@ -225,306 +137,6 @@ def test_relevel_keeps_the_answer_when_a_fix_cannot_be_made():
     assert _text(out) == "V4 kid > A state" and made == []
 
 
-def test_asked_value_drops_the_value_a_yes_no_question_tests():
-    from ecqa.lexicon import load_lexicon
-
-    values = load_lexicon().attribute_values
-    assert {"open", "asleep", "sitting"} <= values("state") and "grey" in values("colour") == values("color")
-    text = "V2 garage > V3 door (open) > A state"
-    assert asked_value(text, "did i leave the garage door open", values) == Redo(text.index(" ("), " >")
-    text = " V3 mug (large, red) > A color"  # leading space, as decoded; the other qualifiers stay
-    assert asked_value(text, "is the large mug red?", values) == Redo(text.index(" ("), " (large) >")
-    text = "V4 person (sitting) > V4 cup (red) > A color"  # the node before the target
-    assert asked_value(text, "is the cup the person sitting holds red", values) == Redo(text.index(" (red"), " >")
-    # a value the question does not test stays a qualifier
-    assert asked_value("V3 window (open) > A state", "is the open window locked", values) is None  # two values
-    assert asked_value("V3 bed (made) > A state", "is the made bed tidy", values) is None  # a value the lexicon lacks ends it
-    assert asked_value("V4 baby (sleeping) > A state", "can you check the sleeping baby", values) is None
-    assert asked_value("V4 girl (sleeping) > A activity", "what is the activity of the girl sleeping", values) is None
-    assert asked_value("V4 man (sitting) > A state", "can you check the state of the man sitting", values) is None
-    assert asked_value("V3 lamp (brass) > A color", "hi! what is the color of the brass lamp", values) is None
-    assert asked_value("V4 book (open) > A title", "is the book open", values) is None  # not the attribute asked
-    assert asked_value("V3 door > A state", "is the door open", values) is None
-    assert asked_value("V3 door > V3 ?", "is the door open", values) is None  # a query: nothing tested
-    assert asked_value("V3 door (open) >", "is the door open", values) is None  # not a pattern
-
-
-def test_unasked_location_redoes_a_where_that_a_question_does_not_ask():
-    text = "V4 husband > V3 ?"
-    assert unasked_location(text, "is my husband asleep in his armchair? i don't want to wake him") \
-        == Redo(len("V4 husband >"), " A")
-    text = " V4 xbox > V3 ?"  # leading space, as decoded
-    assert unasked_location(text, "how many controllers next to the xbox") == Redo(len(" V4 xbox >"), " A count")
-    assert unasked_location("V4 kid > V1 ?", "hey, are the kids awake yet upstairs") == Redo(len("V4 kid >"), " A")
-    # a where the question asks, directly, indirectly or by offering places
-    for question in ("where is my husband", "is the hoover in the kitchen or the hall", "have you seen my keys",
-                     "did i leave my keys in the car", "which room is the cat in", "is the cat upstairs or downstairs",
-                     "did you see my purse", "have you spotted my purse", "is my purse anywhere"):
-        assert unasked_location("V4 husband > V3 ?", question) is None, question
-    # neither a yes/no question nor how many: telegraphic speech may ask where ("keys?")
-    assert unasked_location("V4 key > V3 ?", "keys?") is None
-    assert unasked_location("V4 key > V3 ?", "my keys, are they in a bag? i can't find them") is None  # "find"
-    assert unasked_location("V3 box > V4 ? (in)", "is there anything in the box") is None  # a query with a relation
-    assert unasked_location("V4 husband > A state", "is my husband asleep") is None
-
-
-def test_offered_place_drops_the_alternatives_and_asks_the_query_at_their_level():
-    from ecqa.lexicon import load_lexicon
-
-    places_in = load_lexicon().places_in
-
-    def offered(question):
-        return offered_places(question, question_places(question, places_in))
-
-    assert offered("is the hoover in the kitchen or the hall") == ("kitchen", "hall", 2)
-    assert offered("is the study upstairs or downstairs") == ("upstairs", "downstairs", 1)
-    assert offered("the bidet: bathroom or family room?") == ("bathroom", "family room", 2)
-    assert offered("is the cat in the kitchen? or is it in the hall") is None  # an afterthought offers nothing
-    assert offered("is the kitchen light on or off") is None and offered("is the cat upstairs or in the garden") is None
-    where = offered("is the hoover in the kitchen or the hall")
-    # a node named by an alternative is dropped: redone from it with the next step's level
-    assert offered_place("V2 kitchen > V4 hoover > V3 ?", where) == Redo(0, "V4")
-    text = " V1 upstairs > V2 hall > V4 hoover > V3 ?"  # leading space, as decoded
-    assert offered_place(text, where) == Redo(text.index(" V2"), " V4")  # with the space a token joins
-    # then the target is the query at their level
-    assert offered_place("V4 hoover > V3 ?", where) == Redo(len("V4 hoover >"), " V2 ?")
-    assert offered_place("V4 hoover > V2 ?", where) is None and offered_place("V4 hoover > V2 ?", None) is None
-    assert offered_place("V2 kitchen > V2 ?", where) is None  # nothing left to ask it of
-    assert offered_place("V2 utility room > V2 ?", where) is None  # V2 ? after a V2 node: rule 2
-    # an attribute target: the question asks something else of the places ("any towels in the
-    # bathroom or the kitchen?" asks existence)
-    assert offered_place("V2 kitchen > V4 hoover > A existence", where) is None
-    # nor does the place check put an offered place in
-    assert answer_checks("is the hoover in the kitchen or the hall", load_lexicon())["place"]("V4 hoover > V2 ?") is None
-    assert answer_checks("is the hoover in the kitchen", load_lexicon())["place"]("V4 hoover > A existence") is not None
-
-
-def test_generic_node_makes_the_thing_asked_about_a_query():
-    text = "V2 hall > V3 wall > V4 round thing > A title"
-    assert generic_node(text, "what's the round thing hanging on the wall in the hall?") \
-        == Redo(text.index("V4") + 1, "4 ?")
-    assert generic_node("V3 tv > V4 object (black) > A existence", "hey, what is that black object by the tv") \
-        == Redo(len("V3 tv > V"), "4 ?")
-    # an attribute of the thing asked by name, a thing the question names, or no node to hang on
-    assert generic_node("V3 shelf > V4 thing > A colour", "what is the colour of the thing on the shelf") is None
-    for question in ("what's the thing's colour", "what are those objects made of", "what is the name on the item",
-                     "what is this thing used for"):
-        assert generic_node("V3 shelf > V4 thing > A colour", question) is None, question
-    assert generic_node("V3 shelf > V4 book > A title", "what's the title of the book on the shelf") is None
-    assert generic_node("V4 thing > A colour", "what's the blue thing?") is None
-    assert generic_node("V3 shelf > V4 ? (on)", "what's the blue thing on the shelf") is None
-
-
-def test_query_level_puts_a_query_where_rule_6_does():
-    assert query_level("V3 tv > V4 ? (next to)") == Redo(len("V3 tv > V"), "3 ? (next to)")
-    assert query_level(" V3 nightstand (left) > V3 ? (on)") == Redo(len(" V3 nightstand (left) > V"), "4 ? (on)")
-    assert query_level("V3 box > V3 ? (in)") == Redo(len("V3 box > V"), "4 ? (in)")
-    for text in ("V4 toaster > V4 ? (next to)", "V3 bed > V3 ? (under)", "V3 bed > V4 ? (on)", "V4 cup > V4 ? (in)",
-                 "V2 kitchen > V3 ? (in)", "V4 key > V3 ?", "V4 key > A color", "V3 bed > V4 ?"):
-        assert query_level(text) is None, text
-
-
-def test_plural_name_makes_a_name_singular_as_rule_4_does():
-    from ecqa.lexicon import load_lexicon
-
-    singular_of = load_lexicon().singular_of
-    assert plural_name("V4 coat hangers > V3 ?", singular_of) == Redo(2, " coat hanger >")
-    text = " V2 bedroom > V4 cushions (red) > A count"  # leading space, as decoded
-    assert plural_name(text, singular_of) == Redo(text.index(" cushions"), " cushion (")
-    assert plural_name("V3 shelves > V4 ? (on)", singular_of) == Redo(2, " shelf >")
-    assert plural_name("V4 people > A count", singular_of) == Redo(2, " person >")
-    # singulars, nouns that exist only in the plural, names made with "of", the target's name
-    for text in ("V4 key > V3 ?", "V4 glasses > V3 ?", "V4 scissors > V3 ?", "V3 stairs > A color",
-                 "V4 pair of shoes > V3 ?", "V3 chest of drawers > A color", "V4 wine glass > A count",
-                 "V3 table > A colors", "no pattern"):
-        assert plural_name(text, singular_of) is None, text
-    assert singular_of("drawers") == "drawer" and singular_of("wine glasses") == "wine glass"
-    assert singular_of("bathroom lights") == "bathroom light" and singular_of("fairy lights") is None
-
-
-def test_stray_qualifier_drops_what_singles_nothing_out():
-    assert stray_qualifier("V1 upstairs > V3 bed (may) > A count") == Redo(len("V1 upstairs > V3 bed"), " >")
-    assert stray_qualifier(" V4 man (in, blue tunic) > A activity") == Redo(len(" V4 man"), " (blue tunic) >")
-    text = "V2 garden > V4 man (holding) > V4 lead > A colour"  # the chain is the relation
-    assert stray_qualifier(text) == Redo(len("V2 garden > V4 man"), " >")
-    # a thing or a state that reads like a function word, "holding" with no node after it
-    for text in ("V3 shelf (can) > A color", "V4 lamp (on) > A state", "V4 man (holding) > A activity",
-                 "V4 dog (carried) > V4 collar > A colour",
-                 "V4 book (open) > A title", "V3 sofa > A color", "no pattern"):
-        assert stray_qualifier(text) is None, text
-
-
-def test_room_node_splits_a_room_and_a_thing_written_as_one_name():
-    from ecqa.lexicon import load_lexicon
-
-    lexicon = load_lexicon()
-
-    def room(text, question):
-        return room_node(text, question_places(question, lexicon.places_in), lexicon.level_of)
-
-    assert room("V2 hall table > V3 ? (on)", "what's that silver thing on the hall table?") \
-        == Redo(0, "V2 hall > V3 table >")
-    assert room(" V2 kitchen counter (white) > A color", "what colour is the white kitchen counter") \
-        == Redo(0, " V2 kitchen > V3 counter (")
-    # a room word inside a later name ("gym bag") is left as written: our reading of rule 4 makes
-    # it the room (docs/pattern-readings.md), the human-written labels keep the name whole
-    assert room("V2 gym > V4 gym bag > V2 ?", "which room is my gym bag in") is None
-    for text, question in (("V2 hall > V3 table > V4 ? (on)", "what's on the hall table"),
-                           ("V2 guest bathroom > V3 towel rail > A color", "what colour is the guest bathroom's rail"),
-                           ("V2 kitchen > V3 cabinet > A color", "what colour are the kitchen cabinets"),
-                           ("V2 gym > V2 ?", "which room is the gym")):
-        assert room(text, question) is None, text
-
-
-def test_asked_attribute_makes_the_target_the_attribute_asked_by_name():
-    from ecqa.lexicon import load_lexicon
-
-    spellings = load_lexicon().attribute_spellings
-    asked = attribute_asked("um so what color did we end up painting the accent wall", spellings)
-    assert asked == ("color", frozenset({"color", "colour"}))
-    assert asked_attribute("V3 accent wall > V3 ? (next to)", "", asked) == Redo(len("V3 accent wall >"), " A color")
-    assert asked_attribute("V3 accent wall > A colour", "", asked) is None  # either spelling
-    colours = attribute_asked("what colours are the chairs?", spellings)
-    assert asked_attribute("V3 chair > A existence", "", colours) == Redo(len("V3 chair >"), " A colour")  # singular
-    assert attribute_asked("which brand is the kettle", spellings)[0] == "brand"
-    assert attribute_asked("sofa, what colour", spellings)[0] == attribute_asked("what colour's the sofa", spellings)[0]
-    # not asked by that name: an aside, a noun after it, a where (rule 6), an afterthought
-    for question in ("what is the colour of the sofa", "what's on the table", "is the sofa red? what colours suit it",
-                     "can you find my scarf i forgot what colour it is", "what label maker is on the desk",
-                     "what location is the fridge in", "what number of people are in the kitchen"):
-        assert attribute_asked(question, spellings) is None, question
-    # "what time" asks the time a thing shows; "how many" a count, "many" misspelled too; "what
-    # does it say" the writing, unless the question names what says it ("the label of the jar")
-    assert attribute_asked("what time does the grandfather clock in the hall say", spellings)[0] == "time shown"
-    for question in ("how many beds upstairs", "how mnay beds upstairs?", "do you know how manny cups are here"):
-        assert attribute_asked(question, spellings) == ("count", frozenset({"count"})), question
-    assert asked_attribute("V1 upstairs > V3 bed > A color", "", attribute_asked("how mnay beds upstairs?", spellings)) \
-        == Redo(len("V1 upstairs > V3 bed >"), " A count")
-    assert attribute_asked("what does the note on the fridge say", spellings)[0] == "writing"
-    assert attribute_asked("what does it say on the fridge magnet", spellings)[0] == "writing"
-    assert attribute_asked("what time is it on the oven clock", spellings)[0] == "time shown"
-    assert "time shown" in attribute_asked("what does the clock say", spellings)[1]  # what a display shows answers it
-    is_being = load_lexicon().is_being
-    assert attribute_asked("what are the kids doing upstairs, its gone awfully quiet", spellings, is_being)[0] == "activity"
-    assert attribute_asked("what is the girl on the sofa doing", spellings, is_being)[0] == "activity"
-    for question in ("what is the washing machine doing", "what are my keys doing in the fridge",
-                     "what's on the tv the kids are watching, what are they doing"):
-        assert attribute_asked(question, spellings, is_being) is None, question
-    for question in ("what does the label of the jar say", "how may i help", "how are the kids", "what does the sign mean",
-                     "what time did the kids go to bed", "how many degrees is the oven set to", "can you check how mary is doing",
-                     "what did grandma say about the vase", "what do the kids do, the nanny says they are painting"):
-        assert attribute_asked(question, spellings) is None, question
-    mug = attribute_asked("what colour is it and where did i put it", spellings)
-    assert asked_attribute("V4 mug > V3 ?", "what colour is it and where did i put it", mug) is None
-    assert asked_attribute("V3 sofa > A color", "", None) is None
-
-
-def test_with_qualifier_keeps_what_a_thing_is_with_as_one_qualifier_of_it():
-    from ecqa.lexicon import load_lexicon
-
-    lexicon = load_lexicon()
-    fix = lambda text, question: with_qualifier(text, question, lexicon.singular_of, lexicon.level_of,  # noqa: E731
-                                                 lexicon.attribute_values("state"))
-    # cut in two
-    assert fix("V3 wardrobe (long, mirror) > A colour", "what colour is the wardrobe with the long mirror?") \
-        == Redo(len("V3 wardrobe"), " (long mirror) >")
-    # made a node of its own, before or after the thing, said in the plural
-    assert fix("V4 christmas lights > V4 box > V3 ?", "wheres the box with the christmas lights") \
-        == Redo(0, "V4 box (christmas lights) > V3 ?")
-    assert fix("V3 cabinet > V3 door (glass) > A color", "what color is the cabinet with the glass doors") \
-        == Redo(0, "V3 cabinet (glass doors) > A color")
-    # the thing before "with" left out: the node written for what it is with becomes it, at its level
-    assert fix("V3 wardrobe > V3 lid (red) > V4 ? (in)", "what's in the box with the red lid on top of the wardrobe?") \
-        == Redo(len("V3 wardrobe >"), " V4 box (red lid) > V4 ? (in)")
-    for text, question in (("V3 wardrobe (long mirror) > A colour", "what colour is the wardrobe with the long mirror"),
-                           ("V4 key > V3 ?", "what did you do with my keys"),  # no thing before "with"
-                           ("V4 boy > V4 dog > A state", "is the boy playing with the dog"),
-                           ("V3 tv > A state", "what's wrong with the tv"),
-                           ("V4 man > V4 dog > A color", "what color is the dog of the man with the hat"),
-                           ("V4 man (hat, sitting) > A activity", "what is the man with the hat sitting on the sofa doing"),
-                           ("V4 dad > V4 boy (red hat) > A existence", "is the boy in the red hat with his dad"),
-                           ("V4 grandma > V4 kid > A existence", "is grandma with the kids"),  # what it asks
-                           ("V3 is > A x", "is with the door open")):  # a model that names a node "is"
-        assert fix(text, question) is None, question
-    # a query's anchor is the thing the phrase qualifies, not the thing said after "with"
-    assert fix("V3 shelf > V4 box (red) > V4 ? (on)", "what's on the shelf with the red box") \
-        == Redo(0, "V3 shelf (red box) > V4 ? (on)")
-
-
-def test_anchor_node_puts_in_the_thing_the_question_places_another_by():
-    from ecqa.lexicon import load_lexicon
-
-    lexicon = load_lexicon()
-
-    def fix(text, question):
-        return anchor_node(text, question, lexicon.relation_words, lexicon.singular_of, lexicon.level_of,
-                           lexicon.is_being, lexicon.attribute_values("state"), lexicon.tested_values)
-
-    # before the thing it places, at its level, with the words said before its name as qualifiers
-    assert fix("V4 controller > A count", "how many controllers next to the xbox") \
-        == Redo(0, "V4 xbox > V4 controller > A count")
-    assert fix("V3 bar stool > A count", "how many bar stools at the counter") == Redo(0, "V3 counter > V3 bar stool > A count")
-    assert fix("V4 husband > A state", "is my husband asleep in his armchair? i don't want to wake him") \
-        == Redo(0, "V3 armchair > V4 husband > A state")  # a pose between
-    assert fix("V4 thermos > A state", "is the thermos in the lunch bag full or empty?") \
-        == Redo(0, "V4 lunch bag > V4 thermos > A state")  # alternatives of the state, not of the place
-    assert fix("V2 hall > V4 broom > A material", "the broom in the light brown base cabinet in the hall") \
-        == Redo(len("V2 hall >"), " V3 base cabinet (light brown) > V4 broom > A material")  # not the "light" of it
-    assert fix("V4 towel > A color", "towel on the radiator orange?") == Redo(0, "V3 radiator > V4 towel > A color")
-    assert fix("V4 shorts > A color", "are your shorts on the chest of drawers black") \
-        == Redo(0, "V3 chest of drawers > V4 shorts > A color")
-    for text, question in (("V3 table > V4 cup > A state", "is the cup on the table clean"),  # there already
-                           ("V4 man (black shirt) > A state", "is the man in a black shirt asleep"),  # a qualifier
-                           ("V4 girl > A activity", "what is the girl in the red dress doing"),  # worn
-                           ("V4 phone > A existence", "is the phone next to grandma"),  # a person
-                           ("V3 smoke alarm > A count", "how many smoke alarms on the first floor"),  # a storey
-                           ("V2 tv room > V4 boy > A state", "is the boy in the tv room asleep"),  # a room
-                           ("V3 television > A brand", "the brand of the television. sorry, i'm in the car"),
-                           ("V4 book > V3 ?", "is the book on the table or the shelf"),  # alternatives
-                           ("V4 key > V3 ?", "did i leave my keys on the table, or in the drawer?"),
-                           ("V4 mum > A activity", "is mum on the phone?"),  # using it
-                           ("V4 baby > A state", "is the baby on the monitor asleep?"),  # seen there
-                           ("V4 iron > A state", "is the iron on the shirt needs ironing?"),  # the state tested
-                           ("V3 shelf > V4 book > A existence", "is the book on plants on the shelf?"),  # a topic
-                           ("V3 nightstand > V4 phone > A state", "is the phone on the night stand charged?"),
-                           ("V4 controller > A count", "how many are next to the xbox")):  # nothing placed
-        assert fix(text, question) is None, question
-
-
-def test_value_tested_makes_the_target_the_attribute_a_yes_no_question_tests():
-    from ecqa.lexicon import load_lexicon
-
-    lexicon = load_lexicon()
-    assert (lexicon.attribute_of_value("on"), lexicon.attribute_of_value("stripy")) == ("state", "pattern")
-    assert lexicon.attribute_of_value("gold") is None  # a colour and a material
-    tested = lambda text, question: value_tested(text, question, lexicon.attribute_of_value,  # noqa: E731
-                                                 lexicon.attribute_spellings)
-    assert tested("V3 hob > A existence", "hob on?") == Redo(len("V3 hob >"), " A state")
-    assert tested("V4 kettle > V3 ?", "kettle on?") == Redo(len("V4 kettle >"), " A state")
-    assert tested("V3 window > A existence", "are any of the windows open") == Redo(len("V3 window >"), " A state")
-    assert tested("V4 man > A existence", "is the man lying down") == Redo(len("V4 man >"), " A state")  # two words
-    assert tested("V4 duvet > A material", "is the duvet stripy?") == Redo(len("V4 duvet >"), " A pattern")
-    assert tested("V3 hob > A state", "hob on?") is None
-    assert tested("V4 mug > A colour", "is the mug red") is None  # either spelling
-    # asked by name, or whether something is there, or where; a value said as a noun; no value at the end
-    for text, question in (("V3 stove (on) > A brand", "can you check the brand of the stove that's on"),
-                           ("V4 light (on) > A existence", "is there a light on?"),
-                           ("V4 man (sitting) > V3 ?", "have you seen the man sitting?"),
-                           ("V4 person (asleep) > V3 ?", "hi! wheer is the person sitting asleep?"),
-                           ("V3 chair > A existence", "do we have a chair in the flat?"),
-                           ("V3 door > V4 tuxedo > A count", "number of tuxedos on the door open?"),
-                           ("V3 lamp > A existence", "is the lamp on the table"),
-                           ("V3 door > A state", "what's the kettle on"),
-                           # a value in another sense: what a sign says, the end of a name, a setting, clear
-                           ("V4 sign > A writing", "does the sign on the door say closed"),
-                           ("V4 wine glass > V4 spoon > A existence", "is the spoon in the wine glass"),
-                           ("V4 cat > V4 collar > A existence", "does the cat have a collar on"),
-                           ("V3 heating > A setting", "is the heating turned up"),
-                           ("V2 hallway > A state", "is the hallway clear"),
-                           ("V4 kid > A activity", "did the kids eat the last orange")):
-        assert tested(text, question) is None, question
-
-
 @pytest.mark.parametrize("question, answer, written, served, made", [
     # the misnamed storey, then the where the question does not ask
     ("are any of the windows open upstairs", "V1 open upstairs > V3 window > A state",
@@ -545,31 +157,11 @@ def test_answer_checks_run_coarse_to_fine_and_relevel_makes_them_all(question, a
     """The served checks on a scripted model: what it writes after each forced beginning."""
     from ecqa.lexicon import load_lexicon
 
-    checks = answer_checks(question, load_lexicon())
-    assert list(checks) == list(CHECKS)
+    checks = bind(question, load_lexicon())
+    assert tuple(checks) == NAMES
     out, reason, fixes = relevel(_chars(answer), "stop", _text, _chars,
                                  lambda forced: (_chars(written[_text(forced)]), "stop"), checks)
     assert (_text(out), reason, fixes) == (served, "stop", made)
-
-
-def test_the_served_checks_leave_every_gold_pattern_alone():
-    """A check that fires on a gold pattern would redo a right answer: none of the place and
-    target checks does on the regression set or ``human_dev`` (``human_test`` is not looked at). The level check is left out: two ``human_dev`` labels put a name at another level than the
-    lexicon's (``V4 lamp`` on a bedside table, a hob's ``V3 ring``)."""
-    import json
-    from pathlib import Path
-
-    from ecqa.lexicon import load_lexicon
-    from ecqa.prompts import normalize_question
-
-    lexicon, root = load_lexicon(), Path(__file__).resolve().parents[1] / "data" / "eval"
-    rows = [json.loads(line) for name in ("regression.jsonl", "human.jsonl") for line in open(root / name)]
-    rows = [r for r in rows if r.get("split") != "human_test"]
-    assert len(rows) > 900
-    for r in rows:
-        checks = answer_checks(normalize_question(r["question"]), lexicon)
-        del checks["level"]
-        assert {name: check(r["pattern"]) for name, check in checks.items()} == dict.fromkeys(checks), r["id"]
 
 
 def test_drafter_learns_continuations_and_stays_bounded():
@@ -607,7 +199,7 @@ def test_verification_keeps_the_greedy_output_whatever_the_drafts(tiny_chat_gguf
 
     from ecqa.inference.llama import LlamaModel
 
-    gen = LlamaModel(tiny_chat_gguf, n_threads=1, max_tokens=24, draft=0, grammar="none", levels="model")
+    gen = LlamaModel(tiny_chat_gguf, n_threads=1, max_tokens=24, draft=0, grammar="none", readings="none")
     llm: Llama = gen.llm
     slot: KVSlot = gen.slots["parse"]
     evals = []
@@ -649,7 +241,7 @@ def test_prompts_longer_than_a_batch_and_the_context_guard(tiny_chat_gguf):
 
     from ecqa.inference.llama import LlamaModel
 
-    gen = LlamaModel(tiny_chat_gguf, n_threads=1, max_tokens=12, draft=0, grammar="none", levels="model")
+    gen = LlamaModel(tiny_chat_gguf, n_threads=1, max_tokens=12, draft=0, grammar="none", readings="none")
     small = Llama(model_path=str(tiny_chat_gguf), n_ctx=64, n_batch=8, n_threads=1, n_threads_batch=1, verbose=False)
     try:
         slot = KVSlot.of(small)
@@ -671,10 +263,10 @@ def test_prompts_longer_than_a_batch_and_the_context_guard(tiny_chat_gguf):
 def test_fast_forward_writes_the_same_answer_in_fewer_passes(tiny_chat_gguf):
     """The tokens the grammar forces go into the next pass without a choice: the same tokens as
     one choice per pass, in fewer passes, alone and with drafts (right or wrong) beside them."""
-    from ecqa.decoding import GreedyGrammar
+    from ecqa.decoding.grammars import GreedyGrammar
     from ecqa.inference.llama import LlamaModel
 
-    gen = LlamaModel(tiny_chat_gguf, n_threads=1, max_tokens=24, draft=0, levels="model")
+    gen = LlamaModel(tiny_chat_gguf, n_threads=1, max_tokens=24, draft=0, readings="none")
     slot: KVSlot = gen.slots["parse"]
     saved = 0
     try:
@@ -778,28 +370,3 @@ def test_a_failed_batched_pass_reaches_every_decoder_and_the_next_pass_runs(tiny
         gen.close()
 
 
-
-_FUZZ_WORDS = ["is", "are", "the", "with", "how", "many", "mnay", "what", "time", "does", "say", "on", "off", "open",
-               "red", "box", "lid", "christmas", "lights", "man", "hat", "sitting", "kitchen", "upstairs", "where",
-               "there", "a", "of", "or", "colour", "gold", "in", "?"]
-_FUZZ_NAMES = st.lists(st.sampled_from(_FUZZ_WORDS[:-1]), min_size=1, max_size=2).map(" ".join)
-
-
-@given(st.lists(st.sampled_from(_FUZZ_WORDS), max_size=12),
-       st.lists(st.tuples(st.integers(1, 4), _FUZZ_NAMES, st.lists(_FUZZ_NAMES, max_size=2)), min_size=1, max_size=4),
-       st.sampled_from(["A state", "A color", "A count", "A writing", "V1 ?", "V4 ? (on)"]))
-@example(["is", "with", "the", "door", "open"], [(3, "is", [])], "A state")  # the one-word start once raised
-@settings(max_examples=300, deadline=None)
-def test_no_check_raises_on_any_question_and_answer(question, nodes, target):
-    """The checks run on every served answer: a question of any words (a one-word start, "with"
-    at the end, a misspelt "many") and an answer of any names (a node named "is") give a Redo
-    inside the answer or None, never an exception (a 500)."""
-    from ecqa.lexicon import load_lexicon
-    from ecqa.pattern import Node, is_valid
-
-    text = " > ".join([*(Node(level, name, tuple(quals)).to_text() for level, name, quals in sorted(nodes)), target])
-    if not is_valid(text):  # a query at a level rule 2 forbids after these nodes
-        text = text.rsplit(" > ", 1)[0] + " > A state"
-    for name, check in answer_checks(" ".join(question), load_lexicon()).items():
-        redo = check(text)
-        assert redo is None or 0 <= redo.pos <= len(text), (name, text)

@@ -35,9 +35,9 @@ def test_demo_runs_every_stage_then_skips_them(tiny_qwen2_dir, tmp_path):
     assert set(acc) == {"Q8_0", "Q4_K_M"} and all(r["questions"] == 24 for r in acc.values())
     for q in ("Q8_0", "Q4_K_M"):  # each as served
         assert json.loads((out / f"eval/{q}/eval.json").read_text())["meta"]["engine"] == \
-            "llama.cpp, grammar question, levels lexicon"
+            "llama.cpp, grammar question, readings all"
     served = json.loads((out / "eval/Q4_K_M/eval.json").read_text())
-    assert served["meta"]["engine"] == "llama.cpp, grammar question, levels lexicon"
+    assert served["meta"]["engine"] == "llama.cpp, grammar question, readings all"
     assert set(served["predictions"]["perception"].values()) <= {"remote", "close"}  # the grammar held
     sizes = record["summary"]["size_mib"]
     # 64-wide rows are too narrow for K-quant blocks, so llama.cpp falls back to 8 bits there

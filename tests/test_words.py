@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from ecqa.decoding import parse_grammar
+from ecqa.decoding.grammars import parse_grammar
 from ecqa.io import read_jsonl
 from ecqa.pattern import gbnf, is_valid, parse, regex
 from ecqa.prompts import normalize_question

@@ -5,8 +5,8 @@
 
 Rows: "none" (the model alone, what ``ecqa eval`` reports by default), "free" (the pattern
 grammar, any words), "question" (the pattern grammar over each question's own words) and
-"question+levels" (that, with known names redone at their lexicon level: what the server runs,
-``ecqa.decoding.relevel``). Per row: exact match overall and per split, validity, perception accuracy,
+"question+readings" (that, with the answer redone where it breaks a reading: what the server
+runs, ``ecqa.readings``). Per row: exact match overall and per split, validity, perception accuracy,
 seconds, and against "none" how many questions it turned right and how many it turned wrong.
 Decoding is greedy, so each row is exact, not a sample. Writes
 benchmarks/results/grammar_accuracy.json and prints a table.
@@ -26,16 +26,16 @@ from ecqa.inference.llama import GRAMMARS, LlamaModel
 from ecqa.io import atomic_write_text
 
 DEFAULT_OUT = Path("benchmarks/results/grammar_accuracy.json")
-# row name -> (grammar, levels)
-DECODINGS = {**{g: (g, "model") for g in GRAMMARS}, "question+levels": ("question", "lexicon")}
+# row name -> (grammar, readings)
+DECODINGS = {**{g: (g, "none") for g in GRAMMARS}, "question+readings": ("question", "all")}
 
 
 def compare(model: str | Path, data: str | Path, lora: str | Path | None = None, threads: int | None = None,
             limit: int | None = None, progress: bool = True) -> dict:
     parse_rows, perc_rows, _ = load_rows(data, limit)
     rows, preds = {}, {}
-    for name, (grammar, levels) in DECODINGS.items():
-        gen = ChatSource(LlamaModel(model, n_threads=threads, lora=lora, grammar=grammar, levels=levels))
+    for name, (grammar, readings) in DECODINGS.items():
+        gen = ChatSource(LlamaModel(model, n_threads=threads, lora=lora, grammar=grammar, readings=readings))
         try:
             result = evaluate(gen, parse_rows, perc_rows, progress)
         finally:

@@ -17,6 +17,7 @@ from pathlib import Path
 from ecqa.config import ConfigError
 from ecqa.eval.data import data_name, load_rows
 from ecqa.eval.sources import ChatSource
+from ecqa.readings import label, select
 
 
 def evaluate(source, parse_rows: list[dict], perc_rows: list[dict], progress: bool = True) -> dict:
@@ -49,7 +50,7 @@ def evaluate(source, parse_rows: list[dict], perc_rows: list[dict], progress: bo
     }
 
 
-def _source(model, server, openai, chat_template, lora, grammar, levels, dtype, batch_size, threads, constraint):
+def _source(model, server, openai, chat_template, lora, grammar, readings, dtype, batch_size, threads, constraint):
     """(source, engine description, report name, default report directory) for the arguments
     of ``run_eval``; a combination that makes no sense is a ConfigError."""
     import os
@@ -58,12 +59,13 @@ def _source(model, server, openai, chat_template, lora, grammar, levels, dtype, 
     if len(remote) > 1:
         raise ConfigError("--server and --openai: one model source at a time")
     gguf = model is not None and not remote and Path(model).suffix == ".gguf"
+    readings = select(readings)  # a misspelt name is an error before anything loads
     if server:
         from ecqa.eval.sources import ServerSource
 
-        if model is not None or lora or grammar is not None or levels != "model" or chat_template:
+        if model is not None or lora or grammar is not None or readings or chat_template:
             raise ConfigError("--server judges the model as that server serves it: --model, --lora, --grammar, "
-                              "--levels and --chat-template are the server's settings, not eval's")
+                              "--readings and --chat-template are the server's settings, not eval's")
         source = ServerSource(server, api_key=os.environ.get("ECQA_API_KEY") or None)
         return source, f"ecqa serve at {server} ({source.engine})", "", Path("eval") / _dir_name(source.name)
     if openai:
@@ -71,8 +73,8 @@ def _source(model, server, openai, chat_template, lora, grammar, levels, dtype, 
 
         if model is None:
             raise ConfigError("--openai URL needs --model NAME: the model's name on that server")
-        if lora or levels != "model":
-            raise ConfigError("--openai: --lora and --levels apply to a GGUF evaluated here")
+        if lora or readings:
+            raise ConfigError("--openai: --lora and --readings apply to a GGUF evaluated here")
         grammar = grammar or "question"
         source = ChatSource(OpenAIModel(openai, str(model), chat_template=chat_template,
                                         names="free" if grammar == "free" else "question",
@@ -86,7 +88,7 @@ def _source(model, server, openai, chat_template, lora, grammar, levels, dtype, 
     if chat_template:
         raise ConfigError("--chat-template is for --openai (the GGUF whose template renders the prompt)")
     for flag, value, needs in (("--lora", lora, "applies a GGUF adapter to a GGUF model"),
-                               ("--levels", levels != "model", "redoes llama.cpp decoding"),
+                               ("--readings", bool(readings), "redo llama.cpp decoding"),
                                ("--grammar", grammar not in (None, "none"), "constrains llama.cpp decoding")):
         if value and not gguf:
             raise ConfigError(f"{flag} {needs}: evaluate a GGUF (ecqa export), not {model}")
@@ -94,10 +96,10 @@ def _source(model, server, openai, chat_template, lora, grammar, levels, dtype, 
         from ecqa.inference.llama import LlamaModel
 
         grammar = grammar or "none"
-        source = ChatSource(LlamaModel(model, n_threads=threads, lora=lora, grammar=grammar, levels=levels))
+        source = ChatSource(LlamaModel(model, n_threads=threads, lora=lora, grammar=grammar, readings=readings))
         engine = "llama.cpp" + ("" if grammar == "none" else f", grammar {grammar}") + \
-            ("" if levels == "model" else f", levels {levels}")
-        suffix = ("" if grammar == "none" else f".{grammar}") + ("" if levels == "model" else f".{levels}")
+            ("" if not readings else f", readings {label(readings)}")
+        suffix = ("" if grammar == "none" else f".{grammar}") + ("" if not readings else f".readings-{label(readings)}")
         return source, engine, suffix, model.with_name(model.stem + (f"+{Path(lora).stem}" if lora else "") + ".eval")
     from ecqa.inference.hf import HFGenerator  # it checks the directory (check_hf_model) before loading torch
 
@@ -112,7 +114,7 @@ def _dir_name(name: str) -> str:
 def run_eval(model: str | Path | None, data, out: str | Path | None = None, batch_size: int = 32,
              limit: int | None = None, progress: bool = True, dtype: str = "float32",
              threads: int | None = None, lora: str | Path | None = None, grammar: str | None = None,
-             levels: str = "model", server: str | None = None, openai: str | None = None,
+             readings: str = "none", server: str | None = None, openai: str | None = None,
              chat_template: str | None = None, constraint: str = "grammar",
              floors: dict[str, float] | None = None, junit: str | Path | None = None,
              splits: list[str] | None = None) -> dict:
@@ -122,7 +124,8 @@ def run_eval(model: str | Path | None, data, out: str | Path | None = None, batc
     - ``model``: a HF directory (run, adapter, merged or base) or a GGUF file. ``threads`` is
       llama.cpp's (default half the cores); ``lora`` a GGUF LoRA adapter on top of a GGUF;
       ``grammar`` (GGUF): "none" (default, the model alone), "free", or "question" (the served
-      decoding), its report at ``DATA.GRAMMAR``; ``levels`` "lexicon" as the server's default.
+      decoding), its report at ``DATA.GRAMMAR``; ``readings`` "all" as the server's default
+      (``ecqa.readings.select``: "none", the default here, names, or all but some).
     - ``server``: a running ``ecqa serve`` (``ECQA_API_KEY`` is sent when set).
     - ``openai`` with ``model`` the remote name: an OpenAI-compatible server asked as ``ecqa
       serve``'s openai engine asks it (``grammar`` default "question"; ``constraint`` grammar
@@ -145,7 +148,7 @@ def run_eval(model: str | Path | None, data, out: str | Path | None = None, batc
     parse_rows, perc_rows, source_of_perception = load_rows(data, limit, splits)
     if floors is not None:
         check_floors(floors, parse_rows, perc_rows, "--floors")
-    source, engine, suffix, default_out = _source(model, server, openai, chat_template, lora, grammar, levels, dtype,
+    source, engine, suffix, default_out = _source(model, server, openai, chat_template, lora, grammar, readings, dtype,
                                                   batch_size, threads, constraint)
     try:
         result = evaluate(source, parse_rows, perc_rows, progress)

@@ -51,7 +51,7 @@ def compare(model_dir: str | Path, ggufs: dict[str, Path | tuple[Path, Path]], r
     for label, path in ggufs.items():
         path, lora = path if isinstance(path, tuple) else (path, None)
         t0 = time.perf_counter()
-        gen = LlamaModel(path, n_threads=n_threads, lora=lora, grammar="none", levels="model")
+        gen = LlamaModel(path, n_threads=n_threads, lora=lora, grammar="none", readings="none")
         try:
             with tqdm(total=len(rows), desc=label, unit="q", disable=not progress) as bar:
                 pred = gen.generate(convs, bar)

@@ -12,11 +12,12 @@ ordinary questions the ids are exactly those of ``apply_chat_template``). Decodi
 task so each task's instruction stays cached, speculative lookup drafts where this host's passes
 make them pay (the output is the greedy output). ``grammar``: "question" (the pattern grammar of
 PATTERNS.md with names, qualifiers and relations from the question: served), "free" (the grammar
-alone) or "none" (the model alone); ``levels``: "lexicon" (the answer is redone from where it
+alone) or "none" (the model alone); ``readings``: "all" (the answer is redone from where it
 breaks a reading the lexicon or the question settles: a name at another level than the
 lexicon's, a storey or room left out, an offered place made a node, a tested value as a
-qualifier, a where not asked, a generic thing named, a query's level; ``ecqa.decoding.answer_checks``
-and ``relevel``; served) or "model".
+qualifier, a where not asked, a generic thing named, a query's level; ``ecqa.readings`` and
+``ecqa.decoding.relevel``; served), "none" (the model's answer as it wrote it) or the names of
+some (``ecqa.readings.select``).
 """
 
 from __future__ import annotations
@@ -27,35 +28,29 @@ import math
 import os
 import time
 from collections import Counter
+from collections.abc import Sequence
 from contextlib import nullcontext
 from pathlib import Path
 from typing import Literal
 
-from ecqa.decoding import (
-    DEFAULT_DRAFT,
-    BatchedContext,
-    Drafter,
+from ecqa.decoding.contexts import BatchedContext, KVSlot, SeqSlot, end_of_generation
+from ecqa.decoding.drafting import DEFAULT_DRAFT, Drafter, auto_draft
+from ecqa.decoding.grammars import (
     GrammarError,
     Greedy,
     GreedyGrammar,
-    KVSlot,
-    SeqSlot,
-    answer_checks,
-    auto_draft,
-    end_of_generation,
-    greedy_decode,
     guidance_tokenizer,
     parse_regex,
     perceive_gbnf,
     perceive_regex,
-    redecoder,
-    relevel,
     tokenizer_words,
 )
+from ecqa.decoding.loop import greedy_decode, redecoder, relevel
 from ecqa.inference import PERCEIVE_MAX_TOKENS, Generation, PromptTooLong, Task
 from ecqa.inference.chat import ChatTemplate
 from ecqa.lexicon import load_lexicon
 from ecqa.prompts import PERCEPTION_CLASSES, parse_messages
+from ecqa.readings import bind, select
 
 PERCEIVE_GBNF = perceive_gbnf()  # for an upstream server (ecqa.serving.engine.OpenAIEngine)
 PERCEIVE_REGEX = perceive_regex()
@@ -98,12 +93,11 @@ def check_gguf(path: str | Path, what: str = "model", fix: str = "`ecqa export` 
 
 
 GRAMMARS = ("none", "free", "question")  # the model alone; the pattern grammar; over the question's words
-LEVELS = ("model", "lexicon")
 
 
 class LlamaModel:
     """A GGUF and its decoding. The defaults are the served ones: ``grammar="question"``,
-    ``levels="lexicon"``, drafts where they pay (``draft="auto"``, at most ``draft_max``).
+    ``readings="all"``, drafts where they pay (``draft="auto"``, at most ``draft_max``).
     ``parallel``: how many decoders (this one and its forks, :meth:`fork`, one per thread) share
     one batched context, their passes run together (:class:`ecqa.decoding.BatchedContext`)."""
 
@@ -112,22 +106,21 @@ class LlamaModel:
     def __init__(self, path: str | Path, *, n_ctx: int = 512, n_threads: int | None = None,
                  n_threads_batch: int | None = None, n_gpu_layers: int = 0, lora: str | Path | None = None,
                  grammar: Literal["none", "free", "question"] = "question",
-                 levels: Literal["model", "lexicon"] = "lexicon", draft: int | Literal["auto"] = "auto",
+                 readings: str | Sequence[str] = "all", draft: int | Literal["auto"] = "auto",
                  draft_max: int = DEFAULT_DRAFT, max_tokens: int = 64, fast_forward: bool = True, parallel: int = 1,
                  flash_attn: bool = True):
         from llama_cpp import Llama
 
         if grammar not in GRAMMARS:
             raise ValueError(f"grammar: {grammar!r}; one of {', '.join(GRAMMARS)}")
-        if levels not in LEVELS:
-            raise ValueError(f"levels: {levels!r}; one of {', '.join(LEVELS)}")
         if parallel < 1:
             raise ValueError(f"parallel: {parallel}; at least 1")
         path = check_gguf(path)
         if lora is not None:
             check_gguf(lora, "LoRA adapter")
         self.name = str(path) if lora is None else f"{path}+{lora}"
-        self.path, self.n_ctx, self.max_tokens, self.grammar, self.levels = path, n_ctx, max_tokens, grammar, levels
+        self.path, self.n_ctx, self.max_tokens, self.grammar = path, n_ctx, max_tokens, grammar
+        self.readings = select(readings)  # before the model loads: a misspelt name fails at once
         self.fast_forward = fast_forward  # the tokens the grammar forces, written without a choice (greedy_decode)
         # Default half the cores, for the prompt too (llama-cpp-python would take all of them
         # there). More threads than free cores is far slower, not faster: llama.cpp's threads
@@ -148,7 +141,7 @@ class LlamaModel:
         self.shared = BatchedContext(self.llm, 2 * parallel, n_ctx) if parallel > 1 else None
         self.forks_left = parallel - 1
         self.slots = self._new_slots(0)
-        self.lexicon = load_lexicon()  # levels: lexicon; its levels, storeys, rooms and values
+        self.lexicon = load_lexicon()  # the readings': its levels, storeys, rooms and values
         self.guidance = guidance_tokenizer(self.llm) if grammar != "none" else None
         # the perception grammar is the same for every request: compiled once, copied per request
         self._perceive = GreedyGrammar(self.guidance, PERCEIVE_REGEX) if grammar != "none" else None
@@ -164,7 +157,7 @@ class LlamaModel:
         self.drafters = {task: Drafter(self.draft_tokens) if self.draft_tokens else None for task in self.slots}
         self.finish_reasons: list[str] = []  # generate(): "stop" or "length", one per conversation of the last call
         self.grammar_fallbacks = 0  # parses decoded under the free grammar after the question's failed
-        self.fixes: Counter[str] = Counter()  # levels: lexicon, the fixes made, by check (ecqa.decoding.CHECKS)
+        self.fixes: Counter[str] = Counter()  # the fixes the readings made, by name (ecqa.readings.NAMES)
 
     def _new_slots(self, index: int) -> dict[str, KVSlot | SeqSlot]:
         if self.shared is None:
@@ -263,11 +256,11 @@ class LlamaModel:
                                             self.drafters[task], done, self.fast_forward)
             finally:
                 chooser.close()
-            if task == "parse" and self.levels == "lexicon":
+            if task == "parse" and self.readings:
                 out, reason, made = relevel(out, reason, self._text, self._tokens,
                                          redecoder(self.slots[task], tokens, new_chooser, self.is_stop, limit,
                                                    deadline, self.drafters[task], self.fast_forward),
-                                         answer_checks(question, self.lexicon))
+                                         bind(question, self.lexicon, self.readings))
                 self.fixes.update(made)
         return out, reason
 

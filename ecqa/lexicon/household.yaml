@@ -6,7 +6,7 @@
 # lexicon.yaml kind it names in `like` (its rooms and holds for V3, its hosts for V4, and its
 # attributes), less often than the hand-written kinds (lexicon.HOUSEHOLD_WEIGHT). Its names are
 # lexicon nouns everywhere: the generator writes them, the served grammar holds each to its
-# level (`levels: lexicon`), the speller takes them for real words, and a share of the kinds is
+# level (`readings: all`), the speller takes them for real words, and a share of the kinds is
 # held out for test_unseen_vocab (questions.heldout_household).
 #
 # sources (category names matched against the published lists; 2026-12-18):

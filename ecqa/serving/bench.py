@@ -287,7 +287,8 @@ def fast_forward_stats(model: str, questions: list[str], threads: int, lora: str
     a pass over one does), so there the time after the prompt scales with the passes, and
     ``passes_ratio`` (with / without) predicts the time ratio. On a 2-core CPU a pass over k
     tokens costs more than one (``pass_ms``), which the server rows measure."""
-    from ecqa.decoding import GreedyGrammar, pass_costs
+    from ecqa.decoding.drafting import pass_costs
+    from ecqa.decoding.grammars import GreedyGrammar
 
     engine = engine_here(model, config, threads, lora, "prompt_lookup=false")
     slot = engine.slots["parse"]

@@ -123,7 +123,7 @@ def bench_vocab(path: Path, gold: list[tuple[str, str]]) -> dict:
 
 
 def _bench_vocab(llm, path: Path, gold: list[tuple[str, str]]) -> dict:
-    from ecqa.decoding import GreedyGrammar, guidance_tokenizer, parse_grammar, parse_regex, tokenizer_words
+    from ecqa.decoding.grammars import GreedyGrammar, guidance_tokenizer, parse_grammar, parse_regex, tokenizer_words
 
     n_vocab, vocab = llm.n_vocab(), llm._model.vocab
     t = time.perf_counter()

@@ -24,7 +24,7 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass, field
 
-from ecqa.decoding import parse_grammar, parse_relations, parse_words
+from ecqa.decoding.grammars import parse_grammar, parse_relations, parse_words
 from ecqa.inference import PERCEIVE_MAX_TOKENS, Generation, PromptTooLong, Task  # noqa: F401 - the engines' API
 from ecqa.inference.llama import PERCEIVE_GBNF, LlamaModel
 from ecqa.pattern import Attribute, Pattern, PatternError, parse, regex
@@ -51,7 +51,7 @@ class ModelOutputError(Exception):
 # ---------------------------------------------------------------------------------------------
 class LlamaCppEngine(LlamaModel):
     """``ecqa.inference.llama.LlamaModel`` built from the server's settings: the evaluation's
-    decoding (``ecqa eval --model FILE.gguf --grammar question --levels lexicon``), one KV slot
+    decoding (``ecqa eval --model FILE.gguf --grammar question --readings all``), one KV slot
     per task, plus the perception cache."""
 
     def __init__(self, settings: ServeSettings):
@@ -59,7 +59,7 @@ class LlamaCppEngine(LlamaModel):
         draft = "auto" if s.prompt_lookup == "auto" else (s.prompt_lookup_tokens if s.prompt_lookup else 0)
         super().__init__(s.model, n_ctx=s.n_ctx, n_threads=s.threads, n_threads_batch=s.threads_batch,
                          n_gpu_layers=s.n_gpu_layers, lora=s.lora, grammar=s.names if s.grammar else "none",
-                         levels=s.levels, draft=draft, draft_max=s.prompt_lookup_tokens, max_tokens=s.max_tokens,
+                         readings=s.readings, draft=draft, draft_max=s.prompt_lookup_tokens, max_tokens=s.max_tokens,
                          fast_forward=s.fast_forward, parallel=s.parallel, flash_attn=s.flash_attn)
         self.name = s.name
         self.settings = s

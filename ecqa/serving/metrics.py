@@ -6,7 +6,7 @@ from __future__ import annotations
 from prometheus_client import CollectorRegistry, Counter, Gauge, Histogram, generate_latest
 from prometheus_client.exposition import CONTENT_TYPE_LATEST
 
-from ecqa.decoding import CHECKS
+from ecqa.readings import NAMES
 
 # Latency buckets in seconds: a cached small model answers in tens of ms, a 7B one in seconds.
 BUCKETS = (0.005, 0.01, 0.025, 0.05, 0.1, 0.25, 0.5, 1.0, 2.5, 5.0, 10.0, 30.0)
@@ -30,8 +30,8 @@ class Metrics:
         self.ready = Gauge("ecqa_ready", "1 when the model is loaded and the server takes requests.", registry=r)
         self.grammar_fallbacks = Gauge("ecqa_grammar_fallbacks", "Parses decoded under the pattern grammar alone "
                                        "after the question's grammar failed (llguidance's work bound).", registry=r)
-        self.fixes = Gauge("ecqa_answer_fixes", "Parses redone by a check of levels: lexicon, by check "
-                           "(ecqa.decoding.CHECKS; docs/pattern-readings.md).", ["check"], registry=r)
+        self.fixes = Gauge("ecqa_answer_fixes", "Parses redone by a reading, by its name "
+                           "(ecqa.readings.NAMES; docs/pattern-readings.md).", ["reading"], registry=r)
         for kind in ("prompt", "generated"):
             self.tokens.labels(kind)  # present at 0 from the start
 
@@ -54,6 +54,6 @@ class Metrics:
         self.instances.set(len(pool.engines) if pool else 0)
         self.ready.set(int(ready))
         self.grammar_fallbacks.set(sum(getattr(e, "grammar_fallbacks", 0) for e in pool.engines) if pool else 0)
-        for check in CHECKS:  # engines without the checks (transformers, openai) count none
-            self.fixes.labels(check).set(sum(getattr(e, "fixes", {}).get(check, 0) for e in pool.engines) if pool else 0)
+        for name in NAMES:  # engines without the readings (transformers, openai) count none
+            self.fixes.labels(name).set(sum(getattr(e, "fixes", {}).get(name, 0) for e in pool.engines) if pool else 0)
         return generate_latest(self.registry)

@@ -17,7 +17,8 @@ from pathlib import Path
 from typing import Literal
 
 from ecqa.config import ConfigError, load_config
-from ecqa.decoding import DEFAULT_DRAFT
+from ecqa.decoding.drafting import DEFAULT_DRAFT
+from ecqa.readings import select
 
 ENV_PREFIX = "ECQA_"
 # Environment variables that start with the prefix but are not settings (other ecqa tools).
@@ -42,12 +43,12 @@ class ServeSettings:
     grammar: bool = True             # constrain decoding to PATTERNS.md's grammar (ecqa.pattern.regex); off only to measure it
     fast_forward: bool = True        # write the tokens the grammar forces without a choice, in one pass; off only to measure it
     names: Literal["question", "free"] = "question"  # under the grammar, names, qualifiers and relations are the question's (docs/pattern-readings.md)
-    # llama-cpp: with "lexicon" an answer that breaks a reading the lexicon or the question settles
+    # llama-cpp: with "all" an answer that breaks a reading the lexicon or the question settles
     # (a name the lexicon knows at another level, a storey or room left out, a tested value as a
-    # qualifier, a where not asked...; ecqa.decoding.answer_checks, docs/pattern-readings.md) is
-    # redone from there (ecqa.decoding.relevel).
-    # "model": as the model wrote it (what the transformers and openai engines always return)
-    levels: Literal["lexicon", "model"] = "lexicon"
+    # qualifier, a where not asked...; ecqa.readings, docs/pattern-readings.md) is redone from
+    # there (ecqa.decoding.relevel). "none": as the model wrote it (what the transformers and
+    # openai engines always return); or some by name, "place,level", or all but some, "-tested"
+    readings: str = "all"
     # speculative decoding with lookup drafts (ecqa.decoding.Drafter). It paid on the AVX-512 hosts
     # and lost on an AVX2 one (docs/serving.md), so "auto" times passes at load and decides
     prompt_lookup: bool | Literal["auto"] = "auto"
@@ -101,6 +102,9 @@ class ServeSettings:
         if self.lora is not None and self.engine != "llama-cpp":
             raise ValueError(f"lora: a GGUF adapter for the llama-cpp engine, not {self.engine} "
                              "(serve the merged model, or the adapter through the remote server)")
+        select(self.readings)  # a misspelt reading's name is an error that lists them
+        if self.readings not in ("all", "none") and self.engine != "llama-cpp":
+            raise ValueError(f"readings: the llama-cpp engine's, not {self.engine}'s")
         if self.api_key is not None and not self.api_key:
             raise ValueError("api_key: empty; leave it unset for no authentication")
 

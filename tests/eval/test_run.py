@@ -56,7 +56,7 @@ def test_the_grammar_benchmark_compares_four_decodings(tiny_chat_gguf, tmp_path)
     out = tmp_path / "grammar.json"
     assert main(["--model", str(tiny_chat_gguf), "--limit", "4", "--threads", "1", "--out", str(out)]) == 0
     result = json.loads(out.read_text())
-    assert list(result["rows"]) == ["none", "free", "question", "question+levels"] and result["questions"] == 4
+    assert list(result["rows"]) == ["none", "free", "question", "question+readings"] and result["questions"] == 4
     none = result["rows"]["none"]
     assert none["fixed"] == none["broken"] == 0  # the baseline against itself
     assert all(set(r["by_split"]) == {"test"} for r in result["rows"].values())
@@ -89,7 +89,7 @@ def test_a_repeated_perception_pair_is_asked_once_and_scored_each_time(tiny_chat
             asked.extend(pairs)
             return super().perceive(pairs, progress)
 
-    model = LlamaModel(tiny_chat_gguf, n_threads=1, grammar="free", levels="model")
+    model = LlamaModel(tiny_chat_gguf, n_threads=1, grammar="free", readings="none")
     try:
         result = evaluate(Counting(model), [], perc_rows, progress=False)
         pairs = [(r["attribute"], r.get("object")) for r in perc_rows]

@@ -48,7 +48,7 @@ def test_a_running_server_is_judged_as_served(tiny_chat_gguf, questions, tmp_pat
     assert served["model"] == tiny_chat_gguf.stem and served["meta"]["engine"].startswith("ecqa serve at")
     # the served answer and the evaluated answer are one function: the GGUF here, decoded as the server does
     assert main(["eval", "--model", str(tiny_chat_gguf), "--data", str(questions), "--grammar", "question",
-                 "--levels", "lexicon", "--threads", "1", "--quiet", "--out", str(tmp_path / "here")]) == 0
+                 "--readings", "all", "--threads", "1", "--quiet", "--out", str(tmp_path / "here")]) == 0
     here = _report(tmp_path / "here")
     assert served["predictions"] == here["predictions"]
     assert served["parse"]["n"] == len(read_jsonl(questions)) and served["parse"]["overall"]["valid"] == 1.0

@@ -87,7 +87,7 @@ def test_prompts_render_and_tokenize_exactly_as_hf(tiny, smollm2, tiny_qwen2_dir
     rows = regression_rows()
     for (out, manifest), outtype, model_dir in ((tiny, "f32", tiny_qwen2_dir), (smollm2, "f16", smollm2_dir)):
         tok = AutoTokenizer.from_pretrained(model_dir)
-        gen = LlamaModel(gguf_of(out, manifest, outtype), n_threads=1, grammar="none", levels="model")
+        gen = LlamaModel(gguf_of(out, manifest, outtype), n_threads=1, grammar="none", readings="none")
         try:
             convs = [parse_messages(r["question"]) for r in rows] + [perceive_messages("color", "mug"),
                                                                      [{"role": "user", "content": "no system turn"}]]
@@ -110,7 +110,7 @@ def test_greedy_generation_stops_where_hf_stops(smollm2, smollm2_dir):
         "Reply with one word: yes or no. Is the sky blue?", "What is 2+2? Answer with the number only.")]
     want = HFGenerator(smollm2_dir, batch_size=1).generate(convs)
     out, manifest = smollm2
-    gen = LlamaModel(gguf_of(out, manifest, "f16"), n_threads=1, grammar="none", levels="model")
+    gen = LlamaModel(gguf_of(out, manifest, "f16"), n_threads=1, grammar="none", readings="none")
     try:
         got = gen.generate(convs)
         assert gen.finish_reasons == ["stop"] * 2

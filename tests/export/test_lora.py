@@ -94,7 +94,7 @@ def test_ecqa_eval_applies_an_adapter_to_a_gguf(tmp_path_factory, tmp_path, tiny
 
     logits = []
     for lora in (None, tmp_path / "lora" / name):
-        gen = LlamaModel(base, n_threads=1, lora=lora, grammar="none", levels="model")
+        gen = LlamaModel(base, n_threads=1, lora=lora, grammar="none", readings="none")
         try:
             logits.append(gen.slots["parse"].eval(gen.prompt_tokens(parse_messages("What color is the cup?")))[0])
         finally:

@@ -94,7 +94,7 @@ def _gguf_parse(path: Path, rows: list[dict], lora: Path | None = None) -> tuple
     from ecqa.inference.llama import LlamaModel
     from ecqa.prompts import parse_messages
 
-    gen = LlamaModel(path, n_threads=1, lora=lora, grammar="none", levels="model")
+    gen = LlamaModel(path, n_threads=1, lora=lora, grammar="none", readings="none")
     try:
         return gen.generate([parse_messages(r["question"]) for r in rows]), gen.finish_reasons
     finally:

@@ -91,7 +91,7 @@ def test_greedy_grammar_chooses_what_llamas_grammar_sampler_chooses(tiny_chat_gg
     allows, except where the grammar forces the next bytes: there llguidance allows only their
     canonical tokens (" cabinet" after "filing", not " " then "cabinet"), the way the model was
     trained to write them. With the question's grammar (the default) and the free one."""
-    from ecqa.decoding import GreedyGrammar, parse_grammar
+    from ecqa.decoding.grammars import GreedyGrammar, parse_grammar
     from ecqa.serving.bench_grammar import LlamaCppGrammar
 
     steps = 0
@@ -224,7 +224,7 @@ def test_the_prefix_stays_in_the_kv_cache(engine):
         del parse_slot.eval
     # the first pass: only what follows the cached prefix, the tokens the grammar forces first
     # (the pattern's "V"), and at most a draft
-    from ecqa.decoding import GreedyGrammar
+    from ecqa.decoding.grammars import GreedyGrammar
 
     forced = len(GreedyGrammar(engine.guidance, engine.parse_grammar("Where is the red table?")).forced())
     assert forced >= 1
@@ -238,7 +238,7 @@ def test_levels_lexicon_redoes_a_known_name_from_its_level(engine, tiny_chat_ggu
     redone from that level digit (the cache keeps the prompt and "V", one token is evaluated)
     and the model goes on after "V4". The evaluation does exactly the same."""
     question = "Where is the cup?"
-    plain = _engine(tiny_chat_gguf, "max_tokens=24", "levels=model")
+    plain = _engine(tiny_chat_gguf, "max_tokens=24", "readings=none")
     try:
         before = plain.complete("parse", parse_messages(question), time.monotonic() + 30).text
     finally:
@@ -252,11 +252,11 @@ def test_levels_lexicon_redoes_a_known_name_from_its_level(engine, tiny_chat_ggu
         after = engine.complete("parse", parse_messages(question), time.monotonic() + 30)
     finally:
         del slot.eval
-    assert engine.settings.levels == "lexicon" and after.text.startswith("V4 cup")
+    assert engine.settings.readings == "all" and after.text.startswith("V4 cup")
     assert engine.fixes["level"] >= 1  # counted, for the server's ecqa_answer_fixes
     assert parse(after.text).steps[0].level == 4 and after.finish_reason == "stop"
     assert after.completion_tokens == len(engine.llm.tokenize(after.text.encode(), add_bos=False))
-    gen = LlamaModel(tiny_chat_gguf, n_threads=1, max_tokens=24, grammar="question", levels="lexicon")
+    gen = LlamaModel(tiny_chat_gguf, n_threads=1, max_tokens=24, grammar="question", readings="all")
     try:
         for q in [question, *QUESTIONS]:
             assert gen.generate([parse_messages(q)]) == [engine.complete("parse", parse_messages(q),
@@ -319,7 +319,7 @@ def test_a_question_grammar_llguidance_gives_up_on_falls_back_to_the_pattern_gra
     """With llguidance's own work bound per token (200,000, a tenth of ours), a 512-character
     one-word question's grammar runs out of it: the parse is decoded again under the pattern
     grammar without the question's words, a valid pattern, counted; a usual question is not."""
-    from ecqa.decoding import GreedyGrammar
+    from ecqa.decoding.grammars import GreedyGrammar
 
     monkeypatch.setattr(GreedyGrammar, "STEP_LEXER_FUEL", 200_000)
     e = _engine(tiny_chat_gguf, "max_tokens=24")

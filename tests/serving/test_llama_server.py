@@ -15,13 +15,13 @@ QUESTIONS = ["What color is the sofa in the living room?", "Where are my scissor
 def test_openai_engine_through_llama_cpp_server(tiny_chat_gguf, tmp_path):
     from llama_cpp import LlamaGrammar
 
-    from ecqa.decoding import parse_grammar
+    from ecqa.decoding.grammars import parse_grammar
     from ecqa.inference.llama import PERCEIVE_GBNF, LlamaModel
     from ecqa.prompts import parse_messages, perceive_messages
 
     # the remote model's answer is what llama.cpp's grammar sampler writes: compare with
     # llama-cpp-python's own completion of the same prompt under the same GBNF, in this process
-    local = LlamaModel(tiny_chat_gguf, n_threads=1, levels="model")
+    local = LlamaModel(tiny_chat_gguf, n_threads=1, readings="none")
 
     def sampled(messages, grammar, max_tokens):
         return local.llm.create_completion(

@@ -68,9 +68,9 @@ def test_batch_perceive_models_health(server):
     assert samples[("ecqa_request_duration_seconds_bucket", (("le", "+Inf"), ("route", "/v1/parse")))] >= 1
     assert samples[("ecqa_queue_depth", ())] == 0 and samples[("ecqa_ready", ())] == 1
     assert samples[("ecqa_tokens_total", (("kind", "generated"),))] > 0
-    from ecqa.decoding import CHECKS  # the fixes of levels: lexicon, each check present from the start
+    from ecqa.readings import NAMES  # the fixes of the readings, each present from the start
 
-    assert {c: samples[("ecqa_answer_fixes", (("check", c),))] >= 0 for c in CHECKS} == dict.fromkeys(CHECKS, True)
+    assert {n: samples[("ecqa_answer_fixes", (("reading", n),))] >= 0 for n in NAMES} == dict.fromkeys(NAMES, True)
 
 
 @pytest.mark.parametrize("path, body, status, message", [

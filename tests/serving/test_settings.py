@@ -32,6 +32,8 @@ def test_precedence(tmp_path):
     ({}, ["parallel=0"], "parallel"),
     ({}, ["parallel=65"], "parallel"),
     ({}, ["engine=transformers", "parallel=4"], "parallel"),
+    ({}, ["readings=plce"], "readings: unknown 'plce'"),
+    ({}, ["engine=transformers", "readings=place"], "readings"),
 ])
 def test_errors_name_the_key(tmp_path, environ, overrides, message):
     with pytest.raises(ConfigError, match=message):
@@ -64,6 +66,13 @@ def test_serving_does_not_import_eval():
     datagen (which writes what eval reads)."""
     assert _loaded(SERVING, "ecqa.eval") == []
     assert _loaded(DATAGEN, "ecqa.eval") == []
+
+
+def test_the_settings_and_metrics_load_no_engine():
+    """The server's settings and metrics need names (a default, the readings'), not the engine."""
+    assert _loaded("ecqa.serving.settings, ecqa.serving.metrics", "ecqa.decoding") == ["ecqa.decoding",
+                                                                                      "ecqa.decoding.drafting"]
+    assert _loaded("ecqa.serving.settings, ecqa.serving.metrics", "numpy") == []
 
 
 def test_serving_does_not_import_training():

@@ -1,0 +1,106 @@
+"""The readings: what the served parser checks a finished pattern against, the contract's rules that
+the lexicon or the question settles without the model (``readings: all``, the server's default).
+
+A 135M parser chooses a node's level before its name and sometimes breaks a rule that its answer
+can be checked against: a name it knows at the wrong level, a storey the question names left out,
+the value a yes/no question tests kept as a qualifier. Each reading is a function
+``(answer text, what it needs) -> Redo | None``; :data:`READINGS` binds each to one question
+(:class:`~ecqa.readings.question.Question`, analysed once) and the lexicon, in the order
+``ecqa.decoding.relevel`` tries them: coarse to fine, the places and levels first, then the
+qualifiers and the nodes things are placed by, then the target. A reading's :class:`Redo` is
+where the answer is redone, the model writing on after it under the grammar.
+
+Pure: the readings need the pattern, the lexicon and the question's words, never the engine
+(no llama_cpp, numpy or ctypes), so the server's settings and metrics and the tests import them
+alone. Why each earns its place, on held-out questions: docs/pattern-readings.md.
+
+Add a reading in two places: its function (in the module of what it reads) and its line below.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from functools import partial
+
+from ecqa.readings.answer import Redo
+from ecqa.readings.places import level_redo, offered_place, place_redo, plural_name, room_node
+from ecqa.readings.qualifiers import anchor_node, asked_value, stray_qualifier, with_qualifier
+from ecqa.readings.question import Question
+from ecqa.readings.targets import asked_attribute, generic_node, query_level, unasked_location, value_tested
+
+Check = Callable[[str], "Redo | None"]
+
+
+@dataclass(frozen=True)
+class Reading:
+    """One reading: its name (in settings, ``ecqa eval --readings`` and the metrics), the rules of
+    PATTERNS.md it applies, and ``bind(question, lexicon) -> (answer text -> Redo | None)``."""
+
+    name: str
+    rules: str
+    bind: Callable[[Question, object], Check]
+
+
+READINGS: tuple[Reading, ...] = (
+    Reading("offered", "2, 6", lambda q, lx: partial(offered_place, offered=q.offered)),
+    Reading("place", "3, 4, 7", lambda q, lx: partial(place_redo, places=q.named)),
+    Reading("room", "4", lambda q, lx: partial(room_node, places=q.places, level_of=lx.level_of)),
+    Reading("plural", "4", lambda q, lx: partial(plural_name, singular_of=lx.singular_of)),
+    Reading("level", "7", lambda q, lx: partial(level_redo, level_of=lx.level_of)),
+    Reading("qualifier", "4, 5", lambda q, lx: stray_qualifier),
+    Reading("with", "5", lambda q, lx: partial(with_qualifier, question=q.text, singular_of=lx.singular_of,
+                                               level_of=lx.level_of, states=lx.attribute_values("state"))),
+    Reading("anchor", "2, 3", lambda q, lx: partial(
+        anchor_node, question=q.text, relation_words=lx.relation_words, singular_of=lx.singular_of,
+        level_of=lx.level_of, is_being=lx.is_being, states=lx.attribute_values("state"), values=lx.tested_values)),
+    Reading("attribute", "6", lambda q, lx: partial(asked_attribute, question=q.text, asked=q.attribute)),
+    Reading("value", "5, 6", lambda q, lx: partial(asked_value, question=q.text, values_of=lx.attribute_values)),
+    Reading("tested", "6", lambda q, lx: partial(value_tested, question=q.text, attribute_of_value=lx.attribute_of_value,
+                                                 attributes=lx.attribute_spellings)),
+    Reading("where", "6", lambda q, lx: partial(unasked_location, question=q.text)),
+    Reading("generic", "6", lambda q, lx: partial(generic_node, question=q.text)),
+    Reading("query level", "6", lambda q, lx: query_level),
+)
+NAMES: tuple[str, ...] = tuple(r.name for r in READINGS)
+
+
+def select(spec: str | Sequence[str]) -> tuple[str, ...]:
+    """The readings ``spec`` names, in the order they run (the registry's, whatever the order
+    given): "all", "none", names (a list, or one string of them separated by commas: ``"place,level"``),
+    or all but some, each after a "-" (``"-tested,-where"``: what the ablation of
+    docs/pattern-readings.md runs). An unknown name is an error that lists the known ones."""
+    if isinstance(spec, str):
+        if spec.strip() in ("all", "none"):
+            return NAMES if spec.strip() == "all" else ()
+        spec = spec.split(",")
+    given = [s.strip() for s in spec if s.strip()]
+    if not given:
+        raise ValueError("readings: empty; 'all', 'none', or names")
+    dropped = [s[1:].strip() for s in given if s.startswith("-")]
+    if dropped and len(dropped) != len(given):
+        raise ValueError(f"readings: {','.join(given)!r} both names readings and drops some; do one or the other")
+    if unknown := sorted(set(dropped or given) - set(NAMES)):
+        raise ValueError(f"readings: unknown {', '.join(map(repr, unknown))}; "
+                         f"'all', 'none', names, or names to drop after '-', of: {', '.join(NAMES)}")
+    return tuple(n for n in NAMES if (n not in dropped if dropped else n in given))
+
+
+def label(names: Sequence[str]) -> str:
+    """``names`` (:func:`select`'s) as one short word for a report's name: "all", "none", the
+    names joined by "+", or "no-" and those dropped from all."""
+    if tuple(names) == NAMES or not names:
+        return "all" if names else "none"
+    dropped = [n for n in NAMES if n not in names]
+    words = [*names] if len(names) <= len(dropped) else ["no", *dropped]
+    return "+".join(w.replace(" ", "-") for w in words).replace("no+", "no-", 1)
+
+
+def bind(question: str, lexicon, names: Sequence[str] = NAMES) -> dict[str, Check]:
+    """The readings ``names`` (:func:`select`) of one question, by name, in the order they run:
+    each ``answer text -> Redo | None``, for ``ecqa.decoding.relevel``."""
+    q = Question.read(question, lexicon)
+    return {r.name: r.bind(q, lexicon) for r in READINGS if r.name in names}
+
+
+__all__ = ["NAMES", "READINGS", "Reading", "Redo", "bind", "label", "select"]
