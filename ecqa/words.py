@@ -48,7 +48,7 @@ _PHRASE = re.compile(r"[a-z0-9][a-z0-9'-]*( [a-z0-9][a-z0-9'-]*)*")  # words of 
 _TOKEN = re.compile(r"[a-z0-9'-]+")  # a word of a lowercase text, for the speller
 _LETTERS = re.compile(r"[a-z]+")
 # the attributes whose values the generator writes as qualifiers ("the red book", "the girl in
-# denim shorts"; ecqa.datagen.questions): the others are answers (titles, brands, notes)
+# denim shorts"; ecqa.datagen.phrases): the others are answers (titles, brands, notes)
 QUALIFIER_ATTRIBUTES = ("color", "size", "material", "clothing")
 MIN_CORRECTED = 4  # shorter words have too many one-edit neighbours to call any of them obvious
 MAX_CORRECTED = 32  # longer than any real word: not worth the deletions of a 500-letter "word"

@@ -7,7 +7,7 @@ nothing trained on is derived from them (docs/dataset.md, "Human-written questio
 from collections import Counter
 from pathlib import Path
 
-from ecqa.datagen.questions import FAMILIES
+from ecqa.datagen.families import FAMILIES
 from ecqa.io import read_jsonl, sha256_file
 from ecqa.pattern import Attribute, from_json, parse
 

@@ -3,7 +3,7 @@
 from collections import Counter
 from pathlib import Path
 
-from ecqa.datagen.questions import FAMILIES
+from ecqa.datagen.families import FAMILIES
 from ecqa.io import read_jsonl, sha256_file
 from ecqa.pattern import from_json, parse
 

@@ -29,8 +29,10 @@ from pathlib import Path
 import yaml
 
 from ecqa.config import ConfigError, load_config, to_dict
+from ecqa.datagen.families import FAMILIES
 from ecqa.datagen.homes import Home, HomeBuilder
-from ecqa.datagen.questions import FAMILIES, NoiseRates, Writer, add_noise, respell
+from ecqa.datagen.noise import NoiseRates, add_noise, respell
+from ecqa.datagen.phrases import Writer
 from ecqa.io import (
     OutputExistsError,
     atomic_dir,

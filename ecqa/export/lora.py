@@ -24,15 +24,11 @@ from gguf import GGMLQuantizationType, GGUFWriter, Keys
 from ecqa.adapters import adapter_base, adapter_dir_of, read_adapter_config
 from ecqa.config import ConfigError
 from ecqa.export import tensor_map
+from ecqa.export.architectures import ExportError, SafetensorsSource, TensorPlan, converter_for, read_config
 from ecqa.export.convert import (
-    ExportError,
-    SafetensorsSource,
-    TensorPlan,
-    converter_for,
     default_name,
     file_record,
     read_back,
-    read_config,
     source_fingerprint,
     staged_outputs,
     write_gguf,

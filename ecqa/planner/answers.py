@@ -1,6 +1,6 @@
 """Answers in the dataset's format, and the normalisation the benchmark compares with.
 
-The dataset (``ecqa/datagen/questions.py``) writes: a count as digits (``3``), yes/no as
+The dataset (``ecqa/datagen/families.py``) writes: a count as digits (``3``), yes/no as
 ``yes``/``no``, a location as the canonical name of the node (``kitchen``, ``sofa``, ``ground
 floor``; ``floor`` for a thing standing on a room's floor), what is on X as the sorted distinct
 canonical names joined by ``", "`` (``cup, plate``) or ``nothing``, an attribute as its value.

@@ -12,8 +12,9 @@ from pathlib import Path
 import pytest
 
 from ecqa.config import ConfigError
+from ecqa.datagen.families import FAMILIES
 from ecqa.datagen.generate import PARSE_SPLITS, generate, heldout_household_nouns, load_data_config, stats
-from ecqa.datagen.questions import FAMILIES, NoiseRates, add_noise
+from ecqa.datagen.noise import NoiseRates, add_noise
 from ecqa.home import HOME_FORMAT
 from ecqa.io import OutputExistsError, read_jsonl
 from ecqa.lexicon import load_lexicon

@@ -21,7 +21,8 @@ from export_helpers import (
 )
 
 from ecqa.export import add_export_arguments, export_main
-from ecqa.export.convert import REGISTRY, ExportError, LlamaConverter, Reader, export, field, interleave_rope_halves
+from ecqa.export.architectures import REGISTRY, ExportError, LlamaConverter, interleave_rope_halves
+from ecqa.export.convert import Reader, export, field
 from ecqa.export.quantize import quantize
 from ecqa.io import OutputExistsError, sha256_file
 

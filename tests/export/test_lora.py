@@ -21,7 +21,8 @@ from export_helpers import (
     tiny_llama_dir,
 )
 
-from ecqa.export.convert import ExportError, Reader, field
+from ecqa.export.architectures import ExportError
+from ecqa.export.convert import Reader, field
 from ecqa.export.lora import export_lora
 
 

@@ -11,9 +11,10 @@ from planner_helpers import home, node, two_tables
 from ecqa.io import read_jsonl
 from ecqa.planner.answers import answers_match
 from ecqa.planner.parsers import FixedParser, GoldParser, ParserError
-from ecqa.planner.plan import OneStepPlanner, SequentialPlanner, Trace, run_question
+from ecqa.planner.plan import OneStepPlanner, SequentialPlanner, run_question
 from ecqa.planner.scene import SceneGraph, load_scene
 from ecqa.planner.sim import SimulatedHome
+from ecqa.planner.trace import Trace
 
 
 @pytest.fixture(scope="module")
@@ -273,8 +274,8 @@ def test_what_is_in_a_room_lists_things_not_furniture():
 
 
 def test_a_location_not_found_says_so():
-    from ecqa.planner.plan import Trace as T
     from ecqa.planner.plan import _Episode
+    from ecqa.planner.trace import Trace as T
 
     scene = SceneGraph.from_json(two_tables())
     ep = _Episode(scene.known(), SimulatedHome(scene), 40, T("?", "t-0", "sequential"))

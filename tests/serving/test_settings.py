@@ -51,7 +51,8 @@ def test_shipped_configs_load():
 
 SERVING = ("ecqa.serving, ecqa.serving.app, ecqa.serving.bench, ecqa.serving.engine, ecqa.serving.pool, "
            "ecqa.serving.metrics, ecqa.inference.hf, ecqa.inference.llama")
-DATAGEN = "ecqa.datagen.coverage, ecqa.datagen.generate, ecqa.datagen.homes, ecqa.datagen.questions"
+DATAGEN = ("ecqa.datagen.coverage, ecqa.datagen.generate, ecqa.datagen.homes, ecqa.datagen.families, "
+           "ecqa.datagen.noise, ecqa.datagen.phrases")
 
 
 def _loaded(modules: str, prefix: str) -> list[str]:
