@@ -8,7 +8,7 @@ The prompt is the chat template stored in the GGUF, rendered as transformers ren
 (``ecqa.inference.chat``); the template's own text is tokenized with special tokens parsed and
 the user's text without, so a question that contains "<|im_end|>" cannot close its own turn (for
 ordinary questions the ids are exactly those of ``apply_chat_template``). Decoding is
-``ecqa.decoding.greedy_decode``: greedy, stopping at an end-of-generation token, one KV slot per
+``ecqa.decoding.loop.greedy_decode``: greedy, stopping at an end-of-generation token, one KV slot per
 task so each task's instruction stays cached, speculative lookup drafts where this host's passes
 make them pay (the output is the greedy output). ``grammar``: "question" (the pattern grammar of
 PATTERNS.md with names, qualifiers and relations from the question: served), "free" (the grammar
@@ -16,7 +16,7 @@ alone) or "none" (the model alone); ``readings``: "all" (the answer is redone fr
 breaks a reading the lexicon or the question settles: a name at another level than the
 lexicon's, a storey or room left out, an offered place made a node, a tested value as a
 qualifier, a where not asked, a generic thing named, a query's level; ``ecqa.readings`` and
-``ecqa.decoding.relevel``; served), "none" (the model's answer as it wrote it) or the names of
+``ecqa.decoding.loop.relevel``; served), "none" (the model's answer as it wrote it) or the names of
 some (``ecqa.readings.select``).
 """
 
@@ -99,7 +99,7 @@ class LlamaModel:
     """A GGUF and its decoding. The defaults are the served ones: ``grammar="question"``,
     ``readings="all"``, drafts where they pay (``draft="auto"``, at most ``draft_max``).
     ``parallel``: how many decoders (this one and its forks, :meth:`fork`, one per thread) share
-    one batched context, their passes run together (:class:`ecqa.decoding.BatchedContext`)."""
+    one batched context, their passes run together (:class:`ecqa.decoding.contexts.BatchedContext`)."""
 
     is_fork = False
 

@@ -6,7 +6,7 @@ can be checked against: a name it knows at the wrong level, a storey the questio
 the value a yes/no question tests kept as a qualifier. Each reading is a function
 ``(answer text, what it needs) -> Redo | None``; :data:`READINGS` binds each to one question
 (:class:`~ecqa.readings.question.Question`, analysed once) and the lexicon, in the order
-``ecqa.decoding.relevel`` tries them: coarse to fine, the places and levels first, then the
+``ecqa.decoding.loop.relevel`` tries them: coarse to fine, the places and levels first, then the
 qualifiers and the nodes things are placed by, then the target. A reading's :class:`Redo` is
 where the answer is redone, the model writing on after it under the grammar.
 
@@ -98,7 +98,7 @@ def label(names: Sequence[str]) -> str:
 
 def bind(question: str, lexicon, names: Sequence[str] = NAMES) -> dict[str, Check]:
     """The readings ``names`` (:func:`select`) of one question, by name, in the order they run:
-    each ``answer text -> Redo | None``, for ``ecqa.decoding.relevel``."""
+    each ``answer text -> Redo | None``, for ``ecqa.decoding.loop.relevel``."""
     q = Question.read(question, lexicon)
     return {r.name: r.bind(q, lexicon) for r in READINGS if r.name in names}
 

@@ -1,5 +1,5 @@
 """The answer as the readings see it: a finished pattern's steps and where each starts in the
-decoded text, and the :class:`Redo` a reading returns (what to write where; ``ecqa.decoding.relevel``
+decoded text, and the :class:`Redo` a reading returns (what to write where; ``ecqa.decoding.loop.relevel``
 makes it)."""
 
 from __future__ import annotations

@@ -276,7 +276,7 @@ def floor_ms(model: str, questions: list[str], threads: int, lora: str | None = 
 
 def fast_forward_stats(model: str, questions: list[str], threads: int, lora: str | None = None,
                        config: str | None = None) -> dict:
-    """The grammar's forced tokens (``ecqa.decoding.GreedyGrammar.forced``) in the served answers:
+    """The grammar's forced tokens (``ecqa.decoding.grammars.GreedyGrammar.forced``) in the served answers:
     their share of the tokens written (the end of turn counted), and the passes per answer with
     them written in the next pass and without, on one engine in this process without drafts
     (so that each pass outside a forced run makes one choice). Whether the patterns are the same

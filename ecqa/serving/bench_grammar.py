@@ -10,7 +10,7 @@ ways to answer it, timed on the same logits over the gold patterns of the regres
 - ``llama.cpp best first``: the 16 best tokens through that sampler one at a time, the whole
   vocabulary only when none is legal (what ecqa did until 2026-12-18, as llama.cpp's own
   ``common_sampler`` does);
-- ``llguidance``: ``ecqa.decoding.GreedyGrammar``, the mask of the whole vocabulary from
+- ``llguidance``: ``ecqa.decoding.grammars.GreedyGrammar``, the mask of the whole vocabulary from
   llguidance, then the best legal token (what ecqa does now).
 Each in two cases: the best token legal (a tuned model, nearly always), and the 32 best
 illegal (an untuned model, or a question the model reads another way). The logits are random,

@@ -2,7 +2,7 @@
 and the two tasks built on it (:func:`parse_question`, :func:`perceive`).
 
 - ``llama-cpp``: llama-cpp-python over a GGUF, greedy, constrained by PATTERNS.md's grammar
-  over the question's own words (``names: question``, ``ecqa.decoding.parse_regex``, run by
+  over the question's own words (``names: question``, ``ecqa.decoding.grammars.parse_regex``, run by
   llguidance).
   One ``Llama`` per instance (model copy), with ``parallel`` engines on it that decode together;
   consecutive prompts of a task share the fixed instruction prefix, which stays in the KV cache

@@ -46,10 +46,10 @@ class ServeSettings:
     # llama-cpp: with "all" an answer that breaks a reading the lexicon or the question settles
     # (a name the lexicon knows at another level, a storey or room left out, a tested value as a
     # qualifier, a where not asked...; ecqa.readings, docs/pattern-readings.md) is redone from
-    # there (ecqa.decoding.relevel). "none": as the model wrote it (what the transformers and
+    # there (ecqa.decoding.loop.relevel). "none": as the model wrote it (what the transformers and
     # openai engines always return); or some by name, "place,level", or all but some, "-tested"
     readings: str = "all"
-    # speculative decoding with lookup drafts (ecqa.decoding.Drafter). It paid on the AVX-512 hosts
+    # speculative decoding with lookup drafts (ecqa.decoding.drafting.Drafter). It paid on the AVX-512 hosts
     # and lost on an AVX2 one (docs/serving.md), so "auto" times passes at load and decides
     prompt_lookup: bool | Literal["auto"] = "auto"
     prompt_lookup_tokens: int = DEFAULT_DRAFT  # draft tokens per pass (auto: at most, and at most 3)
