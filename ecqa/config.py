@@ -116,6 +116,9 @@ def from_dict(cls: type[T], data: Any, where: str = "") -> T:
     hints = get_type_hints(cls)
     fields = {f.name: f for f in dataclasses.fields(cls) if f.init}
     unknown = sorted(set(data) - set(fields))
+    renamed = getattr(cls, "RENAMED", {})  # old key -> what to write instead
+    if moved := [k for k in unknown if k in renamed]:
+        raise ConfigError(f"{where + '.' if where else ''}{moved[0]}: renamed; {renamed[moved[0]]}")
     if unknown:
         raise ConfigError(f"{where + ': ' if where else ''}unknown key(s) {unknown}; "
                           f"known keys: {sorted(fields)}")

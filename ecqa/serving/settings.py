@@ -14,7 +14,7 @@ import os
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Literal
+from typing import ClassVar, Literal
 
 from ecqa.config import ConfigError, load_config
 from ecqa.decoding.drafting import DEFAULT_DRAFT
@@ -27,6 +27,7 @@ _ENV_IGNORED = frozenset({"ECQA_HOME"})
 
 @dataclass
 class ServeSettings:
+    RENAMED: ClassVar[dict[str, str]] = {"levels": "write readings: all (was lexicon) or none (was model)"}
     # -- the model ----------------------------------------------------------------------------
     engine: Literal["llama-cpp", "transformers", "openai"] = "llama-cpp"
     model: str = ""                  # llama-cpp: a GGUF file; transformers: a HF model directory; openai: the remote model's name
@@ -133,6 +134,8 @@ def _env_overrides(environ: Mapping[str, str]) -> list[str]:
         if not key.startswith(ENV_PREFIX) or key in _ENV_IGNORED:
             continue
         name = key[len(ENV_PREFIX):].lower()
+        if name in ServeSettings.RENAMED:
+            raise ConfigError(f"environment variable {key}: renamed; {ServeSettings.RENAMED[name]}")
         if name not in fields:
             raise ConfigError(f"environment variable {key}: no such setting; known: "
                               f"{', '.join(ENV_PREFIX + n.upper() for n in sorted(fields))}")

@@ -33,6 +33,8 @@ def test_precedence(tmp_path):
     ({}, ["parallel=65"], "parallel"),
     ({}, ["engine=transformers", "parallel=4"], "parallel"),
     ({}, ["readings=plce"], "readings: unknown 'plce'"),
+    ({"ECQA_LEVELS": "lexicon"}, [], r"ECQA_LEVELS: renamed; write readings: all \(was lexicon\)"),
+    ({}, ["levels=model"], r"levels: renamed; write readings: .* none \(was model\)"),
     ({}, ["engine=transformers", "readings=place"], "readings"),
 ])
 def test_errors_name_the_key(tmp_path, environ, overrides, message):
