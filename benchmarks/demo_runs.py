@@ -25,6 +25,8 @@ import json
 import statistics
 from pathlib import Path
 
+from ecqa.io import atomic_write_text
+
 SPLITS = ("real_test", "real_dev", "human_test", "human_dev", "test")
 HELD_OUT = ("human_test", "real_test")
 
@@ -43,6 +45,11 @@ def _eval(path: Path) -> dict | None:
 
 def read_run(label: str, demo_dir: Path) -> dict:
     name, _, seed = label.partition(":")
+    missing = [p for p in ("demo.json", "run/train.json", "export/manifest.json", "eval/Q8_0/eval.json")
+               if not (demo_dir / p).exists()]
+    if missing:
+        raise SystemExit(f"{demo_dir}: not a finished demo run (no {', '.join(missing)}); "
+                         "run ecqa demo there first")
     demo = json.loads((demo_dir / "demo.json").read_text())
     train = json.loads((demo_dir / "run" / "train.json").read_text())
     manifest = json.loads((demo_dir / "export" / "manifest.json").read_text())
@@ -103,10 +110,8 @@ def main(argv: list[str] | None = None) -> int:
     means = decide(rows)
     print("\nheld-out (human_test + real_test) exact match, mean over seeds:", means)
     if args.out:
-        out = Path(args.out)
-        tmp = out.with_suffix(".tmp")
-        tmp.write_text(json.dumps({"note": args.note, "rows": rows, "held_out_means": means, "table": text}, indent=1) + "\n")
-        tmp.replace(out)
+        atomic_write_text(Path(args.out), json.dumps({"note": args.note, "rows": rows, "held_out_means": means,
+                                                      "table": text}, indent=1) + "\n")
     return 0
 
 

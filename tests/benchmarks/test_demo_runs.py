@@ -51,3 +51,11 @@ def test_a_run_without_its_directory_is_an_error(tmp_path):
     proc = subprocess.run([sys.executable, "benchmarks/demo_runs.py", "--run", "x:0"], cwd=REPO,
                           capture_output=True, text=True, timeout=60)
     assert proc.returncode == 2 and "expected LABEL:SEED=DEMO_DIR" in proc.stderr
+
+
+def test_an_unfinished_demo_run_is_a_clear_error(tmp_path):
+    d = _demo_dir(tmp_path, "half", {"human_test": (80, 100), "real_test": (10, 20)}, steps=10)
+    (d / "eval" / "Q8_0" / "eval.json").unlink()  # trained, not yet scored
+    proc = subprocess.run([sys.executable, "benchmarks/demo_runs.py", "--run", f"x:0={d}"], cwd=REPO,
+                          capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 1 and "not a finished demo run (no eval/Q8_0/eval.json)" in proc.stderr
