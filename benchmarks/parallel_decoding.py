@@ -1,6 +1,6 @@
 """Parallel decoding against one request at a time, in process: the same GGUF answers the
 regression and human questions with one decoder, then with ``parallel`` decoders of one batched
-context on as many threads (``ecqa.decoding.BatchedContext``). Prints the wall time each way,
+context on as many threads (``ecqa.decoding.contexts.BatchedContext``). Prints the wall time each way,
 the passes the decoders asked for against those that ran, the answers that differ and exact
 match per split both ways; writes JSON.
 

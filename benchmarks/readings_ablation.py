@@ -8,8 +8,9 @@ each one left off, per split (``ecqa.readings``; the table of docs/pattern-readi
 Exact, not a sample, and cheap. Decoding is greedy, and a reading changes an answer only by a fix
 it makes: a question that no reading fixes with all of them on gets the same answer under any
 choice of them (every reading that fired there failed to redo it, and fails the same way with
-fewer beside it). So the questions are decoded once with all the readings, and only those fixed
-are decoded again, once with none and once with each reading off.
+fewer beside it); and with one reading off, only the answers that reading fixed can change. So
+the questions are decoded once with all the readings, then again only where it can matter: those
+any reading fixed (with none), those each reading fixed (with it off).
 
 Prints counts only, never a question: the held-out splits (``human_test``, ``real_test``) are
 scored to report, not searched for misses. Writes benchmarks/results/readings_ablation.json.
@@ -48,7 +49,7 @@ def _right(rows: list[dict], predictions: list[str]) -> dict[str, int]:
 
 def answers(gen: LlamaModel, rows: list[dict], progress: bool = True) -> tuple[list[list[str]], dict[str, list[str]]]:
     """(the fixes made in each answer with all the readings, the answers by choice of readings:
-    "all", "none" and each "-NAME"), decoding again only the questions fixed with all of them."""
+    "all", "none" and each "-NAME"), decoding again only the questions the readings left off fixed."""
 
     def answer(i: int) -> str:
         return gen.complete("parse", parse_messages(rows[i]["question"])).text
@@ -59,11 +60,12 @@ def answers(gen: LlamaModel, rows: list[dict], progress: bool = True) -> tuple[l
         before = Counter(gen.fixes)
         preds.append(answer(i))
         made.append(sorted((gen.fixes - before).elements()))
-    fixed = [i for i, m in enumerate(made) if m]
     variants = {"all": preds}
     for spec in ("none", *(f"-{n}" for n in NAMES)):
         gen.readings = select(spec)  # the same model, its readings chosen anew
-        again = {i: answer(i) for i in tqdm(fixed, desc=spec, disable=not progress, leave=False)}
+        off = set(NAMES) - set(gen.readings)
+        redo = [i for i, m in enumerate(made) if off & set(m)]
+        again = {i: answer(i) for i in tqdm(redo, desc=spec, disable=not progress, leave=False)}
         variants[spec] = [again.get(i, p) for i, p in enumerate(preds)]
     gen.readings = NAMES
     return made, variants

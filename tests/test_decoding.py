@@ -153,7 +153,7 @@ def test_relevel_keeps_the_answer_when_a_fix_cannot_be_made():
     ("how many cushions are on the sofa", "V3 sofa > V4 cushions > A count",
      {"V3 sofa > V4 cushion >": " A count"}, "V3 sofa > V4 cushion > A count", ["plural"]),
 ])
-def test_answer_checks_run_coarse_to_fine_and_relevel_makes_them_all(question, answer, written, served, made):
+def test_the_readings_run_coarse_to_fine_and_relevel_makes_them_all(question, answer, written, served, made):
     """The served checks on a scripted model: what it writes after each forced beginning."""
     from ecqa.lexicon import load_lexicon
 

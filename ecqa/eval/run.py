@@ -88,7 +88,7 @@ def _source(model, server, openai, chat_template, lora, grammar, readings, dtype
     if chat_template:
         raise ConfigError("--chat-template is for --openai (the GGUF whose template renders the prompt)")
     for flag, value, needs in (("--lora", lora, "applies a GGUF adapter to a GGUF model"),
-                               ("--readings", bool(readings), "redo llama.cpp decoding"),
+                               ("--readings", bool(readings), "redoes llama.cpp decoding"),
                                ("--grammar", grammar not in (None, "none"), "constrains llama.cpp decoding")):
         if value and not gguf:
             raise ConfigError(f"{flag} {needs}: evaluate a GGUF (ecqa export), not {model}")

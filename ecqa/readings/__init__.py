@@ -69,7 +69,10 @@ def select(spec: str | Sequence[str]) -> tuple[str, ...]:
     """The readings ``spec`` names, in the order they run (the registry's, whatever the order
     given): "all", "none", names (a list, or one string of them separated by commas: ``"place,level"``),
     or all but some, each after a "-" (``"-tested,-where"``: what the ablation of
-    docs/pattern-readings.md runs). An unknown name is an error that lists the known ones."""
+    docs/pattern-readings.md runs). An unknown name is an error that lists the known ones. Its
+    own result selects the same (an empty tuple: none)."""
+    if not isinstance(spec, str) and len(spec) == 0:
+        return ()
     if isinstance(spec, str):
         if spec.strip() in ("all", "none"):
             return NAMES if spec.strip() == "all" else ()
@@ -88,7 +91,7 @@ def select(spec: str | Sequence[str]) -> tuple[str, ...]:
 
 def label(names: Sequence[str]) -> str:
     """``names`` (:func:`select`'s) as one short word for a report's name: "all", "none", the
-    names joined by "+", or "no-" and those dropped from all."""
+    names joined by "+", or "no-" and those dropped from all (a name, not a spec for :func:`select`)."""
     if tuple(names) == NAMES or not names:
         return "all" if names else "none"
     dropped = [n for n in NAMES if n not in names]

@@ -24,8 +24,6 @@ def read_answer(text: str):
 
 
 @dataclass(frozen=True)
-
-
 class Redo:
     """A fix of a finished answer (:func:`relevel`): its text before ``pos`` stays, ``text`` is
     written at ``pos``, and the model goes on from there under the grammar."""

@@ -21,11 +21,7 @@ from ecqa.readings.question import (
 from ecqa.words import WORD
 
 # A relation to the node after it in the chain ("the lead the man is holding" -> ``V4 man > V4
-
-
 # lead``): the chain says it, as it says "held by the person" (rule 5). Not "held" or "carried":
-
-
 # "the dog being carried" is singled out by it (``V4 dog (carried) > V4 collar``).
 _HOLDING = frozenset({"holding", "carrying"})
 

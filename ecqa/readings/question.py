@@ -19,24 +19,14 @@ def asked_text(question: str) -> str:
 
 
 # Where-words (PATTERNS.md rule 6: a query without a relation asks where): a question that says
-
-
 # none of them, and opens as a yes/no question or asks how many, asks for an attribute. "or"
-
-
 # offers places ("is the hoover in the kitchen or the hall"); "seen", "spotted", "find", "leave",
-
-
 # "put" make an indirect where. Checked against the gold of every set we have: no location target
-
-
 # lacks them. Wide on purpose ("room" in "living room", "left" as a side): a where-word only
-
-
 # keeps an answer as the model wrote it.
 WHERE_WORDS = re.compile(r"\b(?:where|wheres|where's|whered|which|room|floor|storey|level|see|saw|seen|spot|spotted|"
-                    r"notice|noticed|find|found|lost|located|go|gone|went|or|put|leave|left|keep|kept|anywhere|"
-                    r"somewhere)\b")
+                         r"notice|noticed|find|found|lost|located|go|gone|went|or|put|leave|left|keep|kept|anywhere|"
+                         r"somewhere)\b")
 
 YES_NO = re.compile(r"(?:^|[,:;.!] )(?:is|are|was|were|isn't|aren't|has|have|does|do|did)\b")
 
@@ -46,11 +36,7 @@ ASKS_BY_NAME = re.compile(r"\b(?:what|what's|whats|which|where|where's|who|who's
 
 
 # Words that single nothing out (rules 4 and 5 drop articles, prepositions, determiners and
-
-
 # quantifiers): a qualifier of only these ("V3 bed (may)" for "how mnay beds", "V4 man (in)") is
-
-
 # none. Not "can", "on", "off", "up": things and states ("the shelf with the can", "the lamp that's on").
 NO_QUALIFIER = frozenset(
     "a an the of in at by to from for with into onto and or is are was were be been may might could would "
@@ -81,18 +67,12 @@ def question_places(question: str, places_in) -> dict[str, int]:
 
 
 # Attributes a "what ..." question does not ask by that name: where something is is a query
-
-
 # (rule 6: "what location is the fridge in" asks ``V2 ?``), and "what number of people" a count
 _NOT_ASKED_BY_NAME = frozenset({"location", "position", "existence", "count", "number of people"})
 
 
 # what follows "what colour" when it asks for the colour: a verb ("what colour is the sofa", "what
-
-
 # colour did we paint the wall") or nothing, not a noun ("what label maker is on the desk") nor
-
-
 # the rest of an aside ("i forgot what colour it is")
 _ASKING_VERB = r"(?:is|are|was|were|'s|s|does|do|did|has|have|had|would|should|could|will|can)"
 

@@ -33,14 +33,8 @@ def asked_attribute(text: str, question: str, asked: tuple[str, frozenset[str]] 
 
 
 # a question whose last word is a value it does not test: whether something is there ("is
-
-
 # there a light on"), how many, what a sign says ("does the sign say closed"), a name ("is the
-
-
 # dog called honey"), what a thing has on ("does the cat have a collar on"), a setting ("is the
-
-
 # heating turned up"), what is done to it ("being worn")
 _NOT_A_TEST = re.compile(r"\b(?:there|theres|there's|anything|anyone|anybody|something|someone|somebody|count|"
                          r"number of|say|says|said|read|reads|written|name|named|called|have|has|had|got|wear|wears|"
@@ -48,8 +42,6 @@ _NOT_A_TEST = re.compile(r"\b(?:there|theres|there's|anything|anyone|anybody|som
 
 
 # values that end a yes/no question in another sense: "is the hallway clear", "is the picture
-
-
 # straight", "is the milk still fresh" (its freshness)
 _OTHER_SENSE = frozenset({"clear", "natural", "straight", "fresh", "stale"})
 
@@ -109,21 +101,13 @@ def unasked_location(text: str, question: str) -> Redo | None:
 
 
 # Heads that name no kind of thing ("the round thing", "that white object"): a question that asks
-
-
 # what such a thing is asks a query (rule 6: "What is the red object on the bed?" is `V3 bed > V4 ?
-
-
 # (on)`), unless it asks an attribute of it by name ("what is the colour of the thing on the shelf").
 GENERIC_HEADS = frozenset({"thing", "object", "item"})
 
 
 # "what's the round thing hanging on the wall": up to three words before the head, none a
-
-
 # preposition ("what is the name on the item" asks a name), and after it where it is, or nothing
-
-
 # ("what are those objects made of", "what's the thing's colour" ask an attribute)
 _WHAT_GENERIC = re.compile(r"\bwhat(?:'s| is| are|s)\s+(?:the|that|this|those|these)\s+"
                            r"(?:(?!(?:of|on|in|at|for|from|with|by|to)\b)[a-z'-]+\s+){0,3}?"

@@ -65,6 +65,8 @@ def test_select_names_readings_in_the_order_they_run_and_refuses_an_unknown_one(
     assert select("-tested,-where") == tuple(n for n in NAMES if n not in ("tested", "where"))
     assert [label(select(s)) for s in ("all", "none", "place,level", "-tested", "query level")] == \
         ["all", "none", "place+level", "no-tested", "query-level"]
+    for spec in ("all", "none", "place,level", "-tested"):  # its own result selects the same
+        assert select(select(spec)) == select(spec)
     for bad, message in (("plce", "unknown 'plce'"), ("place,-level", "both names"), (" , ", "empty")):
         with pytest.raises(ValueError, match=message):
             select(bad)
