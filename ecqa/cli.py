@@ -250,7 +250,7 @@ def make_parser() -> argparse.ArgumentParser:
     p.add_argument("--readings", default="none", metavar="all|none|NAMES|-NAMES",
                    help="GGUF only: redo an answer from where it breaks a reading the lexicon or the question "
                         "settles (a name at another level, a place left out, a tested value as a qualifier, a "
-                        "where not asked...: ecqa.readings, docs/pattern-readings.md): all, as the server does "
+                        "query's level...: ecqa.readings, docs/pattern-readings.md): all, as the server does "
                         "by default, some by name ('place,level') or all but some ('-tested'); default none, "
                         "the model's answer as it wrote it")
     p.add_argument("--chat-template", metavar="GGUF", help="--openai: render the prompt with this GGUF's template "

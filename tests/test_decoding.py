@@ -138,17 +138,15 @@ def test_relevel_keeps_the_answer_when_a_fix_cannot_be_made():
 
 
 @pytest.mark.parametrize("question, answer, written, served, made", [
-    # the misnamed storey, then the where the question does not ask
+    # the misnamed storey put in, the model writing on after it
     ("are any of the windows open upstairs", "V1 open upstairs > V3 window > A state",
-     {"V1 upstairs": " > V3 window > V2 ?", "V1 upstairs > V3 window > A": " state"},
-     "V1 upstairs > V3 window > A state", ["place", "where"]),
-    # the generic thing made a query, which the model puts beside the tv, then at the tv's level
-    ("what's the black object next to the tv", "V3 tv > V4 black object > A existence",
-     {"V3 tv > V4 ?": " (next to)", "V3 tv > V3 ? (next to)": ""}, "V3 tv > V3 ? (next to)",
-     ["generic", "query level"]),
-    # an offered room dropped, then the query at its level
-    ("is the hoover in the kitchen or the hall", "V2 kitchen > V4 hoover > V3 ?",
-     {"V4": " hoover > V3 ?", "V4 hoover > V2 ?": ""}, "V4 hoover > V2 ?", ["offered", "offered"]),
+     {"V1 upstairs": " > V3 window > A state"}, "V1 upstairs > V3 window > A state", ["place"]),
+    # the storey left out put in, then the query put at the tv's level
+    ("what is next to the tv upstairs", "V3 tv > V4 ? (next to)",
+     {"V1 upstairs": " > V3 tv > V4 ? (next to)", "V1 upstairs > V3 tv > V3 ? (next to)": ""},
+     "V1 upstairs > V3 tv > V3 ? (next to)", ["place", "query level"]),
+    # the attribute a yes/no question tests by its value
+    ("is the kettle on", "V4 kettle > A existence", {"V4 kettle > A state": ""}, "V4 kettle > A state", ["tested"]),
     # a name in the plural made singular, the model writing on after it
     ("how many cushions are on the sofa", "V3 sofa > V4 cushions > A count",
      {"V3 sofa > V4 cushion >": " A count"}, "V3 sofa > V4 cushion > A count", ["plural"]),

@@ -21,12 +21,9 @@ def relevel(tokens: list[int], reason: str, detokenize, tokenize, redecode, chec
     ("are the kids awake upstairs" -> ``V4 kid > A state``: rule 3 names what the question
     mentions, a storey is a V1 node by rule 7, a room word a V2 node by rule 4), keeps the value a
     yes/no question tests as a qualifier or asks another attribute ("hob on?" -> ``A existence``),
-    makes a node of a place offered as an alternative ("kitchen or hall?"), writes a room and a
-    thing as one name (``V2 hall table``) or a name in the plural, keeps a qualifier that singles
-    nothing out, cuts what a thing is "with" in two, leaves out the thing another is placed by
-    ("the controllers next to the xbox"), answers a yes/no question with a where or a "what colour", "how many" or "what
-    does it say" question with another target, names the generic thing a question asks about, or
-    puts a query at another level than rule 6. The first check that returns a :class:`~ecqa.readings.Redo` not
+    writes a name in the plural, leaves out the thing another is placed by ("the controllers next
+    to the xbox"), answers a "what colour", "how many" or "what does it say" question with
+    another target, or puts a query at another level than rule 6. The first check that returns a :class:`~ecqa.readings.Redo` not
     tried before is made: the answer's tokens up to its ``pos``, the tokens of its ``text``
     (``tokenize(text) -> ids``; its ``fallback`` where they do not detokenize as written), then
     ``redecode(forced)`` (greedy again, under the grammar, from the cache), so the model writes

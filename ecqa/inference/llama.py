@@ -14,8 +14,8 @@ make them pay (the output is the greedy output). ``grammar``: "question" (the pa
 PATTERNS.md with names, qualifiers and relations from the question: served), "free" (the grammar
 alone) or "none" (the model alone); ``readings``: "all" (the answer is redone from where it
 breaks a reading the lexicon or the question settles: a name at another level than the
-lexicon's, a storey or room left out, an offered place made a node, a tested value as a
-qualifier, a where not asked, a generic thing named, a query's level; ``ecqa.readings`` and
+lexicon's, a storey or room left out, a tested value as a qualifier, the attribute a
+question asks, a query's level; ``ecqa.readings`` and
 ``ecqa.decoding.loop.relevel``; served), "none" (the model's answer as it wrote it) or the names of
 some (``ecqa.readings.select``).
 """

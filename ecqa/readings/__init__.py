@@ -24,10 +24,10 @@ from dataclasses import dataclass
 from functools import partial
 
 from ecqa.readings.answer import Redo
-from ecqa.readings.places import level_redo, offered_place, place_redo, plural_name, room_node
-from ecqa.readings.qualifiers import anchor_node, asked_value, stray_qualifier, with_qualifier
+from ecqa.readings.places import level_redo, place_redo, plural_name
+from ecqa.readings.qualifiers import anchor_node, asked_value
 from ecqa.readings.question import Question
-from ecqa.readings.targets import asked_attribute, generic_node, query_level, unasked_location, value_tested
+from ecqa.readings.targets import asked_attribute, query_level, value_tested
 
 Check = Callable[[str], "Redo | None"]
 
@@ -43,14 +43,9 @@ class Reading:
 
 
 READINGS: tuple[Reading, ...] = (
-    Reading("offered", "2, 6", lambda q, lx: partial(offered_place, offered=q.offered)),
     Reading("place", "3, 4, 7", lambda q, lx: partial(place_redo, places=q.named)),
-    Reading("room", "4", lambda q, lx: partial(room_node, places=q.places, level_of=lx.level_of)),
     Reading("plural", "4", lambda q, lx: partial(plural_name, singular_of=lx.singular_of)),
     Reading("level", "7", lambda q, lx: partial(level_redo, level_of=lx.level_of)),
-    Reading("qualifier", "4, 5", lambda q, lx: stray_qualifier),
-    Reading("with", "5", lambda q, lx: partial(with_qualifier, question=q.text, singular_of=lx.singular_of,
-                                               level_of=lx.level_of, states=lx.attribute_values("state"))),
     Reading("anchor", "2, 3", lambda q, lx: partial(
         anchor_node, question=q.text, relation_words=lx.relation_words, singular_of=lx.singular_of,
         level_of=lx.level_of, is_being=lx.is_being, states=lx.attribute_values("state"), values=lx.tested_values)),
@@ -58,8 +53,6 @@ READINGS: tuple[Reading, ...] = (
     Reading("value", "5, 6", lambda q, lx: partial(asked_value, question=q.text, values_of=lx.attribute_values)),
     Reading("tested", "6", lambda q, lx: partial(value_tested, question=q.text, attribute_of_value=lx.attribute_of_value,
                                                  attributes=lx.attribute_spellings)),
-    Reading("where", "6", lambda q, lx: partial(unasked_location, question=q.text)),
-    Reading("generic", "6", lambda q, lx: partial(generic_node, question=q.text)),
     Reading("query level", "6", lambda q, lx: query_level),
 )
 NAMES: tuple[str, ...] = tuple(r.name for r in READINGS)

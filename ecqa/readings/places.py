@@ -1,11 +1,11 @@
-"""Readings of the places and levels a pattern names (PATTERNS.md rules 2, 4, 6 and 7): a storey or
+"""Readings of the places and levels a pattern names (PATTERNS.md rules 3, 4 and 7): a storey or
 room the question names and the answer leaves out, a name at another level than the lexicon's, a
-name in the plural, a room and a thing written as one name, places offered as alternatives."""
+name in the plural."""
 
 from __future__ import annotations
 
 from ecqa.pattern import Node, Query, rule_violation
-from ecqa.readings.answer import Redo, read_answer, redo_step
+from ecqa.readings.answer import Redo, read_answer
 
 
 def misplaced_level(text: str, level_of) -> tuple[int, int] | None:
@@ -98,48 +98,3 @@ def plural_name(text: str, singular_of) -> Redo | None:
     return None
 
 
-def room_node(text: str, places: dict[str, int], level_of) -> Redo | None:
-    """A room word and a thing's noun written as one V2 name (``V2 hall table > V3 ? (on)`` for
-    "the silver thing on the hall table"): rule 4 makes a room word used as a modifier the room's
-    own node, so the name is split into the room and the thing at its lexicon level (``V2 hall >
-    V3 table``), the model writing on after it. Checked against the gold of every set we have: no
-    V2 name of this kind. None when there is nothing to fix."""
-    if (parsed := read_answer(text)) is None:
-        return None
-    pattern, starts = parsed
-    for step, start in zip(pattern.steps, starts):
-        if step.level != 2:
-            continue
-        words = step.name.split()
-        for j in range(1, len(words)):
-            room, thing = " ".join(words[:j]), " ".join(words[j:])
-            if places.get(room) == 2 and (level := level_of(thing)) in (3, 4):
-                end = start + len(f"V2 {step.name}")
-                return redo_step(text, start, f"V2 {room} > V{level} {thing}{text[end:end + 2]}")
-    return None
-
-
-def offered_place(text: str, offered: tuple[str, str, int] | None) -> Redo | None:
-    """Places the question offers as alternatives (:func:`offered_places`) for a thing the
-    answer asks about with a query ("is the study upstairs or downstairs" -> ``V1 upstairs > V2
-    study > V3 ? (below)``) are what it asks: no node of the pattern, and its target the query
-    at their level (``V2 study > V1 ?``). Checked against the gold of every set we have: 360
-    such questions, every one so. An answer with an attribute target is left as the model wrote
-    it: "are there towels in the bathroom or the kitchen" asks existence. A node named by one of
-    the places is dropped (the answer redone from it with the next node's level), then a target
-    that is not that query is redone as it. None when there is nothing to fix, when the node is
-    followed by the target alone, or when the query would not be coarser than the node before it
-    (rule 2)."""
-    if offered is None or (parsed := read_answer(text)) is None or not isinstance(parsed[0].target, Query):
-        return None
-    (pattern, starts), (a, b, level) = parsed, offered
-    steps = [*pattern.steps, pattern.target]
-    for i, step in enumerate(pattern.steps):
-        if step.level == level and step.name in (a, b):
-            after = steps[i + 1]
-            if not isinstance(after, Node):
-                return None
-            return redo_step(text, starts[i], f"V{after.level}")
-    if pattern.target == Query(level) or rule_violation(pattern.steps[-1].level, Query(level)) is not None:
-        return None
-    return redo_step(text, starts[-1], f"V{level} ?")

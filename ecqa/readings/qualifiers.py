@@ -1,6 +1,5 @@
-"""Readings of the qualifiers and the nodes a question singles things out by (PATTERNS.md rules 2,
-5 and 6): a qualifier that singles nothing out, what a thing is "with", the thing another is placed
-by, the value a yes/no question tests written as a qualifier."""
+"""Readings of the nodes and qualifiers a question singles things out by (PATTERNS.md rules 2, 5
+and 6): the thing another is placed by, the value a yes/no question tests written as a qualifier."""
 
 from __future__ import annotations
 
@@ -10,101 +9,13 @@ from ecqa.pattern import SEPARATOR, Attribute, Node, Query, validate_steps
 from ecqa.readings.answer import Redo, read_answer, redo_step, requalified
 from ecqa.readings.question import (
     ASKS_BY_NAME,
-    BE,
     DETERMINERS,
     NO_QUALIFIER,
     asked_text,
     ends_with,
     phrases_said,
-    with_phrases,
 )
 from ecqa.words import WORD
-
-# A relation to the node after it in the chain ("the lead the man is holding" -> ``V4 man > V4
-# lead``): the chain says it, as it says "held by the person" (rule 5). Not "held" or "carried":
-# "the dog being carried" is singled out by it (``V4 dog (carried) > V4 collar``).
-_HOLDING = frozenset({"holding", "carrying"})
-
-
-def stray_qualifier(text: str) -> Redo | None:
-    """A qualifier that singles nothing out (rule 5): one of only articles, prepositions,
-    determiners, quantifiers, pronouns, question words, auxiliaries or modals (``NO_QUALIFIER``:
-    ``V3 bed (may)`` for "how mnay beds upstairs", the speller's "may"), or "holding" /
-    "carrying" on a node that another node follows (``V4 man (holding) > V4 lead``: the chain
-    is the relation). The first node with one is redone from its qualifiers without it, then
-    " >". Checked against the gold of every set we have: none holds one. None when there is
-    nothing to fix."""
-    if (parsed := read_answer(text)) is None:
-        return None
-    pattern, starts = parsed
-    for i, (step, start) in enumerate(zip(pattern.steps, starts)):
-        followed = i + 1 < len(pattern.steps)
-        kept = [q for q in step.qualifiers if not (set(q.split()) <= NO_QUALIFIER or (followed and q in _HOLDING))]
-        if kept != list(step.qualifiers):
-            return requalified(start, step, kept)
-    return None
-
-
-def with_qualifier(text: str, question: str, singular_of, level_of, states: frozenset[str]) -> Redo | None:
-    """What a thing is "with" is one qualifier of it, as said (rule 5: "the wall with the
-    whiteboard" -> ``V3 wall (whiteboard)``, "the cabinet with the glass doors" -> ``V3 cabinet
-    (glass doors)``). Redone where the answer cuts it in two (``V3 wardrobe (long, mirror)`` for
-    "the wardrobe with the long mirror": one qualifier, ``long mirror``; not a pose after it,
-    "the man with the hat sitting": ``(hat, sitting)``) or makes it a node of its own (``V4
-    christmas lights > V4 box`` for "the box with the christmas lights": ``V4 box (christmas
-    lights)``, the node dropped; where the answer lacks the thing named before "with", as in ``V3
-    lid (red)`` for "the box with the red lid", that node becomes the thing, at its lexicon
-    level, unless the answer has the thing's word in a qualifier: "the boy in the red hat with
-    his dad"). Not where "with" is what the question asks ("is grandma with the kids").
-    ``singular_of``, ``level_of``: the lexicon's (a name said in the plural, the level of a
-    name); ``states``: its values of ``state`` (poses too). Checked against the gold of every set
-    we have: 1,160 questions say "with" before a thing, and every one makes it a qualifier. None
-    when there is nothing to fix, or when the pattern redone would break rule 2."""
-    if (parsed := read_answer(text)) is None:
-        return None
-    (pattern, starts), steps = parsed, list(parsed[0].steps)
-
-    def said(name: str, words: list[str]) -> bool:
-        phrase = " ".join(words)
-        return name == phrase or singular_of(phrase) == name
-
-    qualifier_words = {w for step in steps for q in step.qualifiers for w in q.split()}
-    for before, after in with_phrases(question):
-        phrases = [after[:k] for k in range(len(after), 0, -1)]  # the longest first
-        owner, n = next(((i, n) for n in (3, 2, 1) for i, s in enumerate(steps) if len(before) >= n
-                         and said(s.name, before[-n:])), (None, 0))
-        # "is grandma with the kids": the question asks it, it singles grandma out of nothing
-        determiner = len(before) > 1 and before[1] in DETERMINERS
-        if owner is not None and before[0] in BE and len(before) == 1 + determiner + n:
-            continue
-        if owner is not None:
-            quals = steps[owner].qualifiers
-            for a in range(len(quals)):
-                for b in range(len(quals), a + 1, -1):
-                    if quals[b - 1] not in states and any(" ".join(quals[a:b]) == " ".join(p) for p in phrases):
-                        return requalified(starts[owner], steps[owner], [*quals[:a], " ".join(quals[a:b]), *quals[b:]])
-        thing = next(((i, p) for p in phrases for i, s in enumerate(steps) if i != owner
-                      and said(" ".join((*s.qualifiers, s.name)), p)), None)
-        if thing is None:
-            continue
-        i, phrase = thing
-        if owner is not None:
-            node = steps[owner]
-            steps[owner] = Node(node.level, node.name, (*node.qualifiers, " ".join(phrase)))
-            del steps[i]
-            first = min(i, owner)
-        else:  # the thing before "with" left out: the node written for what it is with is that thing
-            if before[-1] in qualifier_words:
-                continue
-            name = next((name for n in (3, 2, 1) if len(before) >= n
-                         and level_of(name := singular_of(" ".join(before[-n:])) or " ".join(before[-n:]))), None)
-            if name is None:
-                continue
-            steps[i], first = Node(level_of(name), name, (" ".join(phrase),)), i
-        if validate_steps(tuple(steps), pattern.target) is not None:
-            return None
-        return redo_step(text, starts[first], SEPARATOR.join([*(s.to_text() for s in steps[first:]), pattern.target.to_text()]))
-    return None
 
 _ENDS_A_NAME = NO_QUALIFIER - {"of"}  # "the chest of drawers" is one name
 

@@ -8,7 +8,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
-from ecqa.words import WORD, one_edit
+from ecqa.words import one_edit
 
 
 def asked_text(question: str) -> str:
@@ -28,8 +28,6 @@ WHERE_WORDS = re.compile(r"\b(?:where|wheres|where's|whered|which|room|floor|sto
                          r"notice|noticed|find|found|lost|located|go|gone|went|or|put|leave|left|keep|kept|anywhere|"
                          r"somewhere)\b")
 
-YES_NO = re.compile(r"(?:^|[,:;.!] )(?:is|are|was|were|isn't|aren't|has|have|does|do|did)\b")
-
 
 # the words of a question that asks for an attribute by name, not by testing one of its values
 ASKS_BY_NAME = re.compile(r"\b(?:what|what's|whats|which|where|where's|who|who's|whose|how|tell|describe|know)\b")
@@ -44,18 +42,6 @@ NO_QUALIFIER = frozenset(
     "these those it there here what which who where how i me we you they them him".split())
 
 DETERMINERS = frozenset({"the", "a", "an", "some", "my", "our", "your", "his", "her", "its", "their"})
-
-BE = frozenset({"is", "are", "was", "were"})
-
-
-def with_phrases(question: str):
-    """For each "with" of ``question`` (up to its first "?"): the words before it, and up to four
-    words after it less a determiner ("the box with the red lid on top" -> ``red lid on top``)."""
-    words = WORD.findall(asked_text(question))
-    for i, word in enumerate(words):
-        if word == "with" and 0 < i < len(words) - 1:
-            after = words[i + 1:]
-            yield words[:i], after[after[0] in DETERMINERS:][:4]
 
 
 def question_places(question: str, places_in) -> dict[str, int]:

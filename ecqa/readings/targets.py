@@ -1,6 +1,5 @@
 """Readings of the target (PATTERNS.md rule 6): the attribute a question asks by name, the attribute
-a yes/no question tests by its value, a where it does not ask, a generic thing it asks about, a
-query's level."""
+a yes/no question tests by its value, a query's level."""
 
 from __future__ import annotations
 
@@ -8,7 +7,7 @@ import re
 
 from ecqa.pattern import Attribute, Query
 from ecqa.readings.answer import Redo, read_answer, redo_step
-from ecqa.readings.question import ASKS_BY_NAME, NO_QUALIFIER, WHERE_WORDS, YES_NO, asked_text, phrases_said
+from ecqa.readings.question import ASKS_BY_NAME, NO_QUALIFIER, WHERE_WORDS, asked_text, phrases_said
 from ecqa.words import one_edit
 
 
@@ -79,56 +78,6 @@ def value_tested(text: str, question: str, attribute_of_value, attributes) -> Re
             or any(f" {step.name}".endswith(f" {value}") for step in pattern.steps)):
         return None
     return redo_step(text, starts[-1], f"A {tested}")
-
-
-def unasked_location(text: str, question: str) -> Redo | None:
-    """A location target (``V3 ?``) for a question that asks no where ("is my husband asleep in
-    his armchair" -> ``V4 husband > V3 ?``): a yes/no question, or one that asks how many, with
-    none of the where-words (``WHERE_WORDS``: where, which room, seen, find, or...; after its first
-    "?" too), asks for an attribute (rule 6: how many -> ``A count``; a yes/no question, the
-    attribute it tests or ``A existence``). Redone from the target as " A" (" A count" for how
-    many), the model choosing the rest. None when there is nothing to fix."""
-    if (parsed := read_answer(text)) is None:
-        return None
-    (pattern, starts), asked = parsed, asked_text(question)
-    # the where-words anywhere: an afterthought may ask it ("are they in a bag? i can't find them")
-    if not isinstance(pattern.target, Query) or pattern.target.relation is not None or WHERE_WORDS.search(question):
-        return None
-    how_many = "how many" in asked
-    if not how_many and not YES_NO.search(asked):
-        return None
-    return redo_step(text, starts[-1], "A count" if how_many else "A")
-
-
-# Heads that name no kind of thing ("the round thing", "that white object"): a question that asks
-# what such a thing is asks a query (rule 6: "What is the red object on the bed?" is `V3 bed > V4 ?
-# (on)`), unless it asks an attribute of it by name ("what is the colour of the thing on the shelf").
-GENERIC_HEADS = frozenset({"thing", "object", "item"})
-
-
-# "what's the round thing hanging on the wall": up to three words before the head, none a
-# preposition ("what is the name on the item" asks a name), and after it where it is, or nothing
-# ("what are those objects made of", "what's the thing's colour" ask an attribute)
-_WHAT_GENERIC = re.compile(r"\bwhat(?:'s| is| are|s)\s+(?:the|that|this|those|these)\s+"
-                           r"(?:(?!(?:of|on|in|at|for|from|with|by|to)\b)[a-z'-]+\s+){0,3}?"
-                           r"(?:" + "|".join(sorted(GENERIC_HEADS)) + r")s?"
-                           r"(?:$|\s+(?:on|in|under|next|by|beside|behind|near|above|below|inside|over|underneath|"
-                           r"beneath|around|against|at|to|left|right|hanging|sitting|lying|leaning|standing)\b)")
-
-
-def generic_node(text: str, question: str) -> Redo | None:
-    """A node named by a generic head (``V4 round thing > A title`` for "what's the round thing
-    hanging on the wall"), where the question asks what that thing is: rule 6 makes it a query
-    that says nothing of the thing, so the answer is redone from that node as ``V4 ?``, the model
-    writing the relation (:func:`query_level` then puts a query beside a V3 node at V3). None
-    when there is nothing to fix, or no node before it for a query to hang on (rule 1)."""
-    if not _WHAT_GENERIC.search(asked_text(question)) or (parsed := read_answer(text)) is None:
-        return None
-    pattern, starts = parsed
-    for i, step in enumerate(pattern.steps):
-        if i > 0 and step.name.split()[-1] in GENERIC_HEADS:
-            return Redo(starts[i] + 1, "4 ?")  # "V" then the digit
-    return None
 
 
 def query_level(text: str) -> Redo | None:

@@ -46,7 +46,7 @@ class ServeSettings:
     names: Literal["question", "free"] = "question"  # under the grammar, names, qualifiers and relations are the question's (docs/pattern-readings.md)
     # llama-cpp: with "all" an answer that breaks a reading the lexicon or the question settles
     # (a name the lexicon knows at another level, a storey or room left out, a tested value as a
-    # qualifier, a where not asked...; ecqa.readings, docs/pattern-readings.md) is redone from
+    # qualifier, a query's level...; ecqa.readings, docs/pattern-readings.md) is redone from
     # there (ecqa.decoding.loop.relevel). "none": as the model wrote it (what the transformers and
     # openai engines always return); or some by name, "place,level", or all but some, "-tested"
     readings: str = "all"

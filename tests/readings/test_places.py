@@ -5,9 +5,7 @@ from __future__ import annotations
 from ecqa.readings import Redo, bind
 from ecqa.readings.places import (
     misplaced_level,
-    offered_place,
     plural_name,
-    room_node,
     unnamed_place,
 )
 from ecqa.readings.question import offered_places, question_places
@@ -70,7 +68,7 @@ def test_unnamed_place_finds_a_storey_or_room_the_pattern_leaves_out():
     assert unnamed_place("V1 top floor > V3 window > A state", places) is None  # no storey inside: the model's reading
 
 
-def test_offered_place_drops_the_alternatives_and_asks_the_query_at_their_level():
+def test_places_offered_as_alternatives_are_no_node_to_put_in():
     from ecqa.lexicon import load_lexicon
 
     places_in = load_lexicon().places_in
@@ -83,20 +81,7 @@ def test_offered_place_drops_the_alternatives_and_asks_the_query_at_their_level(
     assert offered("the bidet: bathroom or family room?") == ("bathroom", "family room", 2)
     assert offered("is the cat in the kitchen? or is it in the hall") is None  # an afterthought offers nothing
     assert offered("is the kitchen light on or off") is None and offered("is the cat upstairs or in the garden") is None
-    where = offered("is the hoover in the kitchen or the hall")
-    # a node named by an alternative is dropped: redone from it with the next step's level
-    assert offered_place("V2 kitchen > V4 hoover > V3 ?", where) == Redo(0, "V4")
-    text = " V1 upstairs > V2 hall > V4 hoover > V3 ?"  # leading space, as decoded
-    assert offered_place(text, where) == Redo(text.index(" V2"), " V4")  # with the space a token joins
-    # then the target is the query at their level
-    assert offered_place("V4 hoover > V3 ?", where) == Redo(len("V4 hoover >"), " V2 ?")
-    assert offered_place("V4 hoover > V2 ?", where) is None and offered_place("V4 hoover > V2 ?", None) is None
-    assert offered_place("V2 kitchen > V2 ?", where) is None  # nothing left to ask it of
-    assert offered_place("V2 utility room > V2 ?", where) is None  # V2 ? after a V2 node: rule 2
-    # an attribute target: the question asks something else of the places ("any towels in the
-    # bathroom or the kitchen?" asks existence)
-    assert offered_place("V2 kitchen > V4 hoover > A existence", where) is None
-    # nor does the place check put an offered place in
+    # the place reading puts a place the question names in, never one it offers as an alternative
     assert bind("is the hoover in the kitchen or the hall", load_lexicon())["place"]("V4 hoover > V2 ?") is None
     assert bind("is the hoover in the kitchen", load_lexicon())["place"]("V4 hoover > A existence") is not None
 
@@ -119,23 +104,3 @@ def test_plural_name_makes_a_name_singular_as_rule_4_does():
     assert singular_of("bathroom lights") == "bathroom light" and singular_of("fairy lights") is None
 
 
-def test_room_node_splits_a_room_and_a_thing_written_as_one_name():
-    from ecqa.lexicon import load_lexicon
-
-    lexicon = load_lexicon()
-
-    def room(text, question):
-        return room_node(text, question_places(question, lexicon.places_in), lexicon.level_of)
-
-    assert room("V2 hall table > V3 ? (on)", "what's that silver thing on the hall table?") \
-        == Redo(0, "V2 hall > V3 table >")
-    assert room(" V2 kitchen counter (white) > A color", "what colour is the white kitchen counter") \
-        == Redo(0, " V2 kitchen > V3 counter (")
-    # a room word inside a later name ("gym bag") is left as written: our reading of rule 4 makes
-    # it the room (docs/pattern-readings.md), the human-written labels keep the name whole
-    assert room("V2 gym > V4 gym bag > V2 ?", "which room is my gym bag in") is None
-    for text, question in (("V2 hall > V3 table > V4 ? (on)", "what's on the hall table"),
-                           ("V2 guest bathroom > V3 towel rail > A color", "what colour is the guest bathroom's rail"),
-                           ("V2 kitchen > V3 cabinet > A color", "what colour are the kitchen cabinets"),
-                           ("V2 gym > V2 ?", "which room is the gym")):
-        assert room(text, question) is None, text

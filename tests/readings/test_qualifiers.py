@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from ecqa.readings import Redo
-from ecqa.readings.qualifiers import anchor_node, asked_value, stray_qualifier, with_qualifier
+from ecqa.readings.qualifiers import anchor_node, asked_value
 
 
 def test_asked_value_drops_the_value_a_yes_no_question_tests():
@@ -28,50 +28,6 @@ def test_asked_value_drops_the_value_a_yes_no_question_tests():
     assert asked_value("V3 door > A state", "is the door open", values) is None
     assert asked_value("V3 door > V3 ?", "is the door open", values) is None  # a query: nothing tested
     assert asked_value("V3 door (open) >", "is the door open", values) is None  # not a pattern
-
-
-def test_stray_qualifier_drops_what_singles_nothing_out():
-    assert stray_qualifier("V1 upstairs > V3 bed (may) > A count") == Redo(len("V1 upstairs > V3 bed"), " >")
-    assert stray_qualifier(" V4 man (in, blue tunic) > A activity") == Redo(len(" V4 man"), " (blue tunic) >")
-    text = "V2 garden > V4 man (holding) > V4 lead > A colour"  # the chain is the relation
-    assert stray_qualifier(text) == Redo(len("V2 garden > V4 man"), " >")
-    # a thing or a state that reads like a function word, "holding" with no node after it
-    for text in ("V3 shelf (can) > A color", "V4 lamp (on) > A state", "V4 man (holding) > A activity",
-                 "V4 dog (carried) > V4 collar > A colour",
-                 "V4 book (open) > A title", "V3 sofa > A color", "no pattern"):
-        assert stray_qualifier(text) is None, text
-
-
-def test_with_qualifier_keeps_what_a_thing_is_with_as_one_qualifier_of_it():
-    from ecqa.lexicon import load_lexicon
-
-    lexicon = load_lexicon()
-    fix = lambda text, question: with_qualifier(text, question, lexicon.singular_of, lexicon.level_of,  # noqa: E731
-                                                 lexicon.attribute_values("state"))
-    # cut in two
-    assert fix("V3 wardrobe (long, mirror) > A colour", "what colour is the wardrobe with the long mirror?") \
-        == Redo(len("V3 wardrobe"), " (long mirror) >")
-    # made a node of its own, before or after the thing, said in the plural
-    assert fix("V4 christmas lights > V4 box > V3 ?", "wheres the box with the christmas lights") \
-        == Redo(0, "V4 box (christmas lights) > V3 ?")
-    assert fix("V3 cabinet > V3 door (glass) > A color", "what color is the cabinet with the glass doors") \
-        == Redo(0, "V3 cabinet (glass doors) > A color")
-    # the thing before "with" left out: the node written for what it is with becomes it, at its level
-    assert fix("V3 wardrobe > V3 lid (red) > V4 ? (in)", "what's in the box with the red lid on top of the wardrobe?") \
-        == Redo(len("V3 wardrobe >"), " V4 box (red lid) > V4 ? (in)")
-    for text, question in (("V3 wardrobe (long mirror) > A colour", "what colour is the wardrobe with the long mirror"),
-                           ("V4 key > V3 ?", "what did you do with my keys"),  # no thing before "with"
-                           ("V4 boy > V4 dog > A state", "is the boy playing with the dog"),
-                           ("V3 tv > A state", "what's wrong with the tv"),
-                           ("V4 man > V4 dog > A color", "what color is the dog of the man with the hat"),
-                           ("V4 man (hat, sitting) > A activity", "what is the man with the hat sitting on the sofa doing"),
-                           ("V4 dad > V4 boy (red hat) > A existence", "is the boy in the red hat with his dad"),
-                           ("V4 grandma > V4 kid > A existence", "is grandma with the kids"),  # what it asks
-                           ("V3 is > A x", "is with the door open")):  # a model that names a node "is"
-        assert fix(text, question) is None, question
-    # a query's anchor is the thing the phrase qualifies, not the thing said after "with"
-    assert fix("V3 shelf > V4 box (red) > V4 ? (on)", "what's on the shelf with the red box") \
-        == Redo(0, "V3 shelf (red box) > V4 ? (on)")
 
 
 def test_anchor_node_puts_in_the_thing_the_question_places_another_by():

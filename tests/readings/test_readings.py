@@ -62,7 +62,7 @@ def test_select_names_readings_in_the_order_they_run_and_refuses_an_unknown_one(
 
     assert select("all") == NAMES and select("none") == ()
     assert select("level, place") == select(["place", "level"]) == ("place", "level")  # the registry's order
-    assert select("-tested,-where") == tuple(n for n in NAMES if n not in ("tested", "where"))
+    assert select("-tested,-anchor") == tuple(n for n in NAMES if n not in ("tested", "anchor"))
     assert [label(select(s)) for s in ("all", "none", "place,level", "-tested", "query level")] == \
         ["all", "none", "place+level", "no-tested", "query-level"]
     for spec in ("all", "none", "place,level", "-tested"):  # its own result selects the same
@@ -78,9 +78,9 @@ def test_bind_gives_the_readings_chosen_of_one_question():
 
     lexicon = load_lexicon()
     assert tuple(bind("is the door open upstairs", lexicon)) == NAMES
-    some = bind("is the door open upstairs", lexicon, ("place", "where"))
-    assert list(some) == ["place", "where"]
-    assert some["place"]("V3 door > A state") is not None and some["where"]("V3 door > A state") is None
+    some = bind("is the door open upstairs", lexicon, ("level", "place"))
+    assert list(some) == ["place", "level"]
+    assert some["place"]("V3 door > A state") is not None and some["level"]("V3 door > A state") is None
 
 
 def test_the_readings_import_nothing_of_the_engine():

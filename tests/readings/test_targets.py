@@ -4,42 +4,7 @@ from __future__ import annotations
 
 from ecqa.readings import Redo
 from ecqa.readings.question import attribute_asked
-from ecqa.readings.targets import asked_attribute, generic_node, query_level, unasked_location, value_tested
-
-
-def test_unasked_location_redoes_a_where_that_a_question_does_not_ask():
-    text = "V4 husband > V3 ?"
-    assert unasked_location(text, "is my husband asleep in his armchair? i don't want to wake him") \
-        == Redo(len("V4 husband >"), " A")
-    text = " V4 xbox > V3 ?"  # leading space, as decoded
-    assert unasked_location(text, "how many controllers next to the xbox") == Redo(len(" V4 xbox >"), " A count")
-    assert unasked_location("V4 kid > V1 ?", "hey, are the kids awake yet upstairs") == Redo(len("V4 kid >"), " A")
-    # a where the question asks, directly, indirectly or by offering places
-    for question in ("where is my husband", "is the hoover in the kitchen or the hall", "have you seen my keys",
-                     "did i leave my keys in the car", "which room is the cat in", "is the cat upstairs or downstairs",
-                     "did you see my purse", "have you spotted my purse", "is my purse anywhere"):
-        assert unasked_location("V4 husband > V3 ?", question) is None, question
-    # neither a yes/no question nor how many: telegraphic speech may ask where ("keys?")
-    assert unasked_location("V4 key > V3 ?", "keys?") is None
-    assert unasked_location("V4 key > V3 ?", "my keys, are they in a bag? i can't find them") is None  # "find"
-    assert unasked_location("V3 box > V4 ? (in)", "is there anything in the box") is None  # a query with a relation
-    assert unasked_location("V4 husband > A state", "is my husband asleep") is None
-
-
-def test_generic_node_makes_the_thing_asked_about_a_query():
-    text = "V2 hall > V3 wall > V4 round thing > A title"
-    assert generic_node(text, "what's the round thing hanging on the wall in the hall?") \
-        == Redo(text.index("V4") + 1, "4 ?")
-    assert generic_node("V3 tv > V4 object (black) > A existence", "hey, what is that black object by the tv") \
-        == Redo(len("V3 tv > V"), "4 ?")
-    # an attribute of the thing asked by name, a thing the question names, or no node to hang on
-    assert generic_node("V3 shelf > V4 thing > A colour", "what is the colour of the thing on the shelf") is None
-    for question in ("what's the thing's colour", "what are those objects made of", "what is the name on the item",
-                     "what is this thing used for"):
-        assert generic_node("V3 shelf > V4 thing > A colour", question) is None, question
-    assert generic_node("V3 shelf > V4 book > A title", "what's the title of the book on the shelf") is None
-    assert generic_node("V4 thing > A colour", "what's the blue thing?") is None
-    assert generic_node("V3 shelf > V4 ? (on)", "what's the blue thing on the shelf") is None
+from ecqa.readings.targets import asked_attribute, query_level, value_tested
 
 
 def test_query_level_puts_a_query_where_rule_6_does():
