@@ -35,25 +35,50 @@ Check = Callable[[str], "Redo | None"]
 @dataclass(frozen=True)
 class Reading:
     """One reading: its name (in settings, ``ecqa eval --readings`` and the metrics), the rules of
-    PATTERNS.md it applies, and ``bind(question, lexicon) -> (answer text -> Redo | None)``."""
+    PATTERNS.md it applies, ``bind(question, lexicon) -> (answer text -> Redo | None)``, and its
+    examples and non-examples."""
 
     name: str
     rules: str
     bind: Callable[[Question, object], Check]
+    # (question, answer, the answer as redone up to and with the fix; None: left as written),
+    # each run by tests/readings/test_readings.py
+    examples: tuple[tuple[str, str, str | None], ...] = ()
 
 
 READINGS: tuple[Reading, ...] = (
-    Reading("place", "3, 4, 7", lambda q, lx: partial(place_redo, places=q.named)),
-    Reading("plural", "4", lambda q, lx: partial(plural_name, singular_of=lx.singular_of)),
-    Reading("level", "7", lambda q, lx: partial(level_redo, level_of=lx.level_of)),
+    Reading("place", "3, 4, 7", lambda q, lx: partial(place_redo, places=q.named), (
+        ("are the kids awake upstairs", "V4 kid > A state", "V1 upstairs"),
+        ("are the kids awake upstairs", "V1 upstairs > V4 kid > A state", None),
+        ("is the hoover in the kitchen or the hall", "V4 hoover > V2 ?", None))),  # offered: no node
+    Reading("plural", "4", lambda q, lx: partial(plural_name, singular_of=lx.singular_of), (
+        ("where are the coat hangers", "V4 coat hangers > V3 ?", "V4 coat hanger >"),
+        ("where are my glasses", "V4 glasses > V3 ?", None))),  # only in the plural
+    Reading("level", "7", lambda q, lx: partial(level_redo, level_of=lx.level_of), (
+        ("where is the speaker", "V3 speaker > V2 ?", "V4"),
+        ("where is the sofa", "V3 sofa > V2 ?", None))),
     Reading("anchor", "2, 3", lambda q, lx: partial(
         anchor_node, question=q.text, relation_words=lx.relation_words, singular_of=lx.singular_of,
-        level_of=lx.level_of, is_being=lx.is_being, states=lx.attribute_values("state"), values=lx.tested_values)),
-    Reading("attribute", "6", lambda q, lx: partial(asked_attribute, question=q.text, asked=q.attribute)),
-    Reading("value", "5, 6", lambda q, lx: partial(asked_value, question=q.text, values_of=lx.attribute_values)),
+        level_of=lx.level_of, is_being=lx.is_being, states=lx.attribute_values("state"), values=lx.tested_values), (
+        ("how many controllers next to the xbox", "V4 controller > A count", "V4 xbox > V4 controller > A count"),
+        ("is the cup on the table clean", "V3 table > V4 cup > A state", None),
+        ("is the girl in the red dress asleep", "V4 girl > A state", None))),  # she wears it
+    Reading("attribute", "6", lambda q, lx: partial(asked_attribute, question=q.text, asked=q.attribute), (
+        ("what colour is the sofa", "V3 sofa > A material", "V3 sofa > A colour"),
+        ("how mnay beds upstairs", "V1 upstairs > V3 bed > A color", "V1 upstairs > V3 bed > A count"),
+        ("what colour is the sofa", "V3 sofa > A color", None))),  # either spelling
+    Reading("value", "5, 6", lambda q, lx: partial(asked_value, question=q.text, values_of=lx.attribute_values), (
+        ("did i leave the garage door open", "V2 garage > V3 door (open) > A state", "V2 garage > V3 door >"),
+        ("is the open window locked", "V3 window (open) > A state", None))),  # tests "locked"
     Reading("tested", "6", lambda q, lx: partial(value_tested, question=q.text, attribute_of_value=lx.attribute_of_value,
-                                                 attributes=lx.attribute_spellings)),
-    Reading("query level", "6", lambda q, lx: query_level),
+                                                 attributes=lx.attribute_spellings), (
+        ("hob on?", "V3 hob > A existence", "V3 hob > A state"),
+        ("is the mug red", "V4 mug > A colour", None),
+        ("is the hallway clear", "V3 hallway > A existence", None))),  # another sense
+    Reading("query level", "6", lambda q, lx: query_level, (
+        ("what is next to the tv", "V3 tv > V4 ? (next to)", "V3 tv > V3 ? (next to)"),
+        ("what is in the box", "V3 box > V3 ? (in)", "V3 box > V4 ? (in)"),
+        ("what is on the bed", "V3 bed > V4 ? (on)", None))),
 )
 NAMES: tuple[str, ...] = tuple(r.name for r in READINGS)
 

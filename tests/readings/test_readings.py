@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import pytest
 from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
@@ -92,3 +93,26 @@ def test_the_readings_import_nothing_of_the_engine():
             "print(sorted(m for m in ('llama_cpp', 'numpy', 'ctypes', 'ecqa.decoding') if m in sys.modules))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip() == "[]"
+
+
+def _examples():
+    from ecqa.readings import READINGS
+
+    return [(r.name, *example) for r in READINGS for example in r.examples]
+
+
+@pytest.mark.parametrize("name, question, answer, redone", _examples(),
+                         ids=[f"{e[0]}:{e[1]}" for e in _examples()])
+def test_each_reading_on_its_examples_and_non_examples(name, question, answer, redone):
+    """Each reading's own examples (READINGS): the answer up to and with its fix, or left alone."""
+    from ecqa.lexicon import load_lexicon
+
+    redo = bind(question, load_lexicon(), (name,))[name](answer)
+    assert (None if redo is None else answer[:redo.pos] + redo.text) == redone
+
+
+def test_every_reading_has_an_example_and_a_non_example():
+    from ecqa.readings import READINGS
+
+    for r in READINGS:
+        assert any(e[2] is not None for e in r.examples) and any(e[2] is None for e in r.examples), r.name
