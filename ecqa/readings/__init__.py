@@ -113,8 +113,8 @@ def label(names: Sequence[str]) -> str:
     if tuple(names) == NAMES or not names:
         return "all" if names else "none"
     dropped = [n for n in NAMES if n not in names]
-    words = [*names] if len(names) <= len(dropped) else ["no", *dropped]
-    return "+".join(w.replace(" ", "-") for w in words).replace("no+", "no-", 1)
+    joined = "+".join(n.replace(" ", "-") for n in (names if len(names) <= len(dropped) else dropped))
+    return joined if len(names) <= len(dropped) else f"no-{joined}"
 
 
 def bind(question: str, lexicon, names: Sequence[str] = NAMES) -> dict[str, Check]:

@@ -57,8 +57,6 @@ def test_no_check_raises_on_any_question_and_answer(question, nodes, target):
 
 
 def test_select_names_readings_in_the_order_they_run_and_refuses_an_unknown_one():
-    import pytest
-
     from ecqa.readings import NAMES, label, select
 
     assert select("all") == NAMES and select("none") == ()
