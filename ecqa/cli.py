@@ -141,6 +141,21 @@ def _eval_diff(args) -> int:
     return 0
 
 
+def _calibrate(args) -> int:
+    from ecqa.eval.calibrate import calibrate
+
+    out = calibrate(args.model, report=args.report, data=args.data, splits=tuple(args.splits), threads=args.threads,
+                    progress=not args.quiet)
+    print(f"temperature {out['temperature']} (fitted on {out['fitted_on']['n']} answers of "
+          f"{', '.join(out['fitted_on']['splits'])}): {out['path']}")
+    for name in ("fit", "held_out"):
+        if name in out:
+            c, r = out[name]["calibrated"], out[name]["raw"]
+            print(f"  {name}: n={c['n']} accuracy {c['accuracy']:.1%}, ROC area {c['roc_auc']}, ECE {c['ece']} "
+                  f"(raw {r['ece']}), accuracy of the 80% most confident {c['accuracy_at_80']:.1%}")
+    return 0
+
+
 def _demo(args) -> int:
     from ecqa.demo import load_demo_config, run_demo
 
@@ -271,6 +286,20 @@ def make_parser() -> argparse.ArgumentParser:
                    "that NEW lacks")
     d.set_defaults(func=_eval_diff)
 
+    from ecqa.eval.calibrate import FIT_SPLITS
+
+    p = sub.add_parser("calibrate", help="fit a GGUF's answer confidence on people's dev questions "
+                       "(MODEL.gguf.confidence.json, which serve and eval read)")
+    p.add_argument("--model", required=True, help="the GGUF file")
+    p.add_argument("--report", metavar="EVAL_JSON", help="an `ecqa eval --model FILE --grammar question --readings "
+                   "all` report of this file that holds the dev splits (free); default: decode them now")
+    p.add_argument("--data", nargs="+", default=list(DEFAULT_DATA), help="question files (without --report)")
+    p.add_argument("--splits", nargs="+", default=list(FIT_SPLITS), metavar="SPLIT",
+                   help=f"the dev splits to fit on (default {' '.join(FIT_SPLITS)}; never a held-out one)")
+    p.add_argument("--threads", type=int, help="llama.cpp threads (default: half the cores)")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(func=_calibrate)
+
     from ecqa.export import add_export_arguments, export_main
 
     p = sub.add_parser("export", help="GGUF export and llama.cpp quantization (a merged model or a LoRA adapter)")
@@ -322,6 +351,7 @@ def make_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
+    from ecqa.confidence import CalibrationError
     from ecqa.config import ConfigError
     from ecqa.eval.sources import SourceError
     from ecqa.io import DataError, OutputExistsError
@@ -336,7 +366,8 @@ def main(argv: list[str] | None = None) -> int:
         args.override = [*args.override, *extra]
     try:
         return args.func(args)
-    except (ConfigError, DataError, SourceError, OutputExistsError, FileNotFoundError, PrepareError) as e:
+    except (ConfigError, DataError, SourceError, OutputExistsError, FileNotFoundError, PrepareError,
+            CalibrationError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
 

@@ -21,6 +21,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from ecqa.confidence import CalibrationError, calibration_path
 from ecqa.config import ConfigError, load_config
 from ecqa.eval import DEFAULT_DATA
 from ecqa.eval.data import load_rows
@@ -152,6 +153,21 @@ def _scores(result: dict) -> dict:
             "by_split": {k: m["exact_match"] for k, m in result["parse"]["by_split"].items()},
             "perception": result["perception"]["accuracy"] if result.get("perception") else None,
             "questions": result["meta"]["questions"], "seconds": result["meta"]["seconds"]}
+
+
+def _calibrate(cfg: DemoConfig, p: Paths) -> dict:
+    from ecqa.eval.calibrate import FIT_SPLITS, calibrate
+
+    splits = tuple(s for s in FIT_SPLITS if s in (cfg.eval_splits or FIT_SPLITS))
+    if not splits:
+        raise ConfigError(f"eval_splits {cfg.eval_splits}: the calibration needs a dev split of "
+                          f"{', '.join(FIT_SPLITS)} scored")
+    try:
+        out = calibrate(p.gguf(cfg.serve_quant), report=p.eval(cfg.serve_quant) / "eval.json", splits=splits)
+    except CalibrationError as e:  # a model right (or wrong) on every dev question: its raw confidence is served
+        return {"not_fitted": str(e)}
+    return {"temperature": out["temperature"], "path": out["path"],
+            **{k: out[k]["calibrated"] for k in ("fit", "held_out") if k in out}}
 
 
 def _evaluated(out: Path, splits: list[str] | None) -> bool:
@@ -319,6 +335,8 @@ def run_demo(cfg: DemoConfig, force: bool = False, log: Callable[[str], None] = 
         *[(f"eval {q}", (lambda q=q: _evaluated(p.eval(q), cfg.eval_splits if q == cfg.serve_quant else None)),
            (lambda f, q=q: _eval_file(cfg, p, q)))
           for q in cfg.quants],
+        # the served file's confidence, fitted on its answers to the dev splits just scored
+        ("calibrate", lambda: calibration_path(p.gguf(cfg.serve_quant)).exists(), lambda f: _calibrate(cfg, p)),
     ]
     record_path = cfg.out / "demo.json"
     record = json.loads(record_path.read_text()) if record_path.exists() and not force else {"stages": {}}
@@ -363,7 +381,9 @@ def summary(cfg: DemoConfig, p: Paths, record: dict) -> dict:
         files = json.loads((p.export / "manifest.json").read_text())["files"]
         sizes = {r["type"]: round(r["bytes"] / 2**20, 1) for r in files.values() if r["kind"] == "model"}
     plan = record["stages"].get("serve + plan", {})
+    cal = record["stages"].get("calibrate", {})
     return {"accuracy": rows, "size_mib": sizes, "served": cfg.serve_quant,
+            "confidence": {k: cal[k] for k in ("temperature", "fit", "held_out") if k in cal},
             "answer_accuracy": plan.get("answer_accuracy"), "questions_answered": len(plan.get("answers", [])),
             "parse_ms_p50": plan.get("parse_ms_p50"),
             "stage_seconds": {k: v.get("seconds") for k, v in record["stages"].items()}}
@@ -386,6 +406,11 @@ def format_summary(record: dict) -> str:
                      f"{pct(split.get('human_dev'))} | {pct(split.get('human_test'))} | "
                      f"{pct(split.get('test'))} | {pct(r['exact_match'])} | {r['questions']} | {pct(r['valid'])} | "
                      f"{pct(r['target_accuracy'])} | {pct(r['perception'])} | {size} | {r['seconds']} |")
+    held = s.get("confidence", {}).get("held_out")
+    if held:
+        lines.append(f"\nconfidence of the {s['served']} answers (temperature {s['confidence']['temperature']}), held-out "
+                     f"questions: ROC area {held['roc_auc']}, ECE {held['ece']}, the 80% most confident "
+                     f"{held['accuracy_at_80']:.1%} right (all: {held['accuracy']:.1%})")
     if s.get("answer_accuracy") is not None:
         lines.append(f"\nplanner through the {s['served']} server: {s['answer_accuracy']:.0%} of "
                      f"{s['questions_answered']} answers right, parse latency p50 {s['parse_ms_p50']} ms")

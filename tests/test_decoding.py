@@ -71,10 +71,10 @@ def test_relevel_puts_the_dropped_storey_in_and_lets_the_model_go_on_from_it():
     written = {"V1 upstairs": " > V3 kid > A state", "V1 upstairs > V4": " kid > A state"}
 
     def redecode(forced):
-        return _chars(written[_text(forced)]), "stop"
+        return _chars(written[_text(forced)]), "stop", {}
 
     checks = {"place": lambda t: place_redo(t, {"upstairs": 1}), "level": lambda t: level_redo(t, {"kid": 4}.get)}
-    out, reason, made = relevel(_chars("V4 kid > A state"), "stop", _text, _chars, redecode, checks)
+    out, reason, made, _ = relevel(_chars("V4 kid > A state"), "stop", _text, _chars, redecode, checks)
     # the storey went in with its name, then the lexicon's level of "kid" was put back where the model strayed
     assert (_text(out), reason, made) == ("V1 upstairs > V4 kid > A state", "stop", ["place", "level"])
     # a fix is tried once: two checks that undo each other (a lexicon that calls the kitchen V3)
@@ -84,13 +84,31 @@ def test_relevel_puts_the_dropped_storey_in_and_lets_the_model_go_on_from_it():
 
     def model(forced):
         calls.append(_text(forced))
-        return _chars(after[_text(forced)]), "stop"
+        return _chars(after[_text(forced)]), "stop", {}
 
     checks = {"place": lambda t: place_redo(t, {"kitchen": 2}),
               "level": lambda t: level_redo(t, {"kitchen": 3, "cupboard": 3}.get)}
-    out, _, made = relevel(_chars("V3 cupboard > A colour"), "stop", _text, _chars, model, checks)
+    out, _, made, _ = relevel(_chars("V3 cupboard > A colour"), "stop", _text, _chars, model, checks)
     assert _text(out) == "V3 kitchen > V3 cupboard > A colour" and calls == ["V2 kitchen", "V3"]
     assert made == ["place", "level"]
+
+
+def test_relevel_keeps_the_choices_before_a_fix_and_takes_the_redone_pass_after_it():
+    """The fixed answer's choices: the model's before the fix, none for the text the reading
+    wrote, the redone pass's after it (by position in the answer)."""
+    answer = "V4 kid > A state"
+    before = {0: -0.1, 1: -0.5, 3: -0.2, 9: -0.7}  # position 1 is the "4" the level reading changes
+
+    def redecode(forced):
+        assert _text(forced) == "V3"
+        return _chars(" kid > A state"), "stop", {3: -0.05, 9: -0.3, len(answer): -0.01}
+
+    out, _, made, choices = relevel(_chars(answer), "stop", _text, _chars, redecode,
+                                    {"level": lambda t: level_redo(t, {"kid": 3}.get)}, choices=before)
+    assert (_text(out), made) == ("V3 kid > A state", ["level"])
+    assert choices == {0: -0.1, 3: -0.05, 9: -0.3, len(answer): -0.01}
+    # no fix: the choices as they were
+    assert relevel(_chars(answer), "stop", _text, _chars, redecode, {}, choices=before)[3] == before
 
 
 def test_relevel_keeps_the_answer_when_a_fix_cannot_be_made():
@@ -101,14 +119,14 @@ def test_relevel_keeps_the_answer_when_a_fix_cannot_be_made():
 
     def refuses_the_place(forced):
         calls.append(_text(forced))
-        return None if _text(forced).startswith("V1") else (_chars(" kid > A state"), "stop")
+        return None if _text(forced).startswith("V1") else (_chars(" kid > A state"), "stop", {})
 
-    out, reason, made = relevel(_chars("V3 kid > A state"), "stop", _text, _chars, refuses_the_place, checks)
+    out, reason, made, _ = relevel(_chars("V3 kid > A state"), "stop", _text, _chars, refuses_the_place, checks)
     assert (_text(out), reason, made) == ("V4 kid > A state", "stop", ["level"])
     assert calls == ["V1 upstairs", "V4"]
     # a redone answer cut off at the token limit: the answer before it stands
-    out, reason, made = relevel(_chars("V4 kid > A state"), "stop", _text, _chars,
-                                lambda forced: (_chars(" > V4 kid > V4 kid > V4"), "length"), place)
+    out, reason, made, _ = relevel(_chars("V4 kid > A state"), "stop", _text, _chars,
+                                lambda forced: (_chars(" > V4 kid > V4 kid > V4"), "length", {}), place)
     assert (_text(out), reason, made) == ("V4 kid > A state", "stop", [])
     # a tokenizer that writes its own space before a text: the fallback (the digit alone) is
     # forced, where it tokenizes as written
@@ -118,7 +136,7 @@ def test_relevel_keeps_the_answer_when_a_fix_cannot_be_made():
         return _chars(text if text.isdigit() else f" {text}")
 
     relevel(_chars("V4 kid > A state"), "stop", _text, spaced,
-            lambda forced: seen.append(_text(forced)) or (_chars(" upstairs > V4 kid > A state"), "stop"), place)
+            lambda forced: seen.append(_text(forced)) or (_chars(" upstairs > V4 kid > A state"), "stop", {}), place)
     assert seen == ["V1"]
     # tokens that do not split where the fix goes: nothing forced
     seen.clear()
@@ -127,12 +145,12 @@ def test_relevel_keeps_the_answer_when_a_fix_cannot_be_made():
     def joined(ids):
         return "".join("V4" if i == v4 else chr(i) for i in ids)
 
-    out, _, made = relevel([v4, *_chars(" kid > A state")], "stop", joined, _chars,
-                           lambda forced: seen.append(forced) or ([], "stop"), place)
+    out, _, made, _ = relevel([v4, *_chars(" kid > A state")], "stop", joined, _chars,
+                           lambda forced: seen.append(forced) or ([], "stop", {}), place)
     assert seen == [] and made == []
     # a fix whose redone answer is the answer again is not made (nor counted)
-    out, _, made = relevel(_chars("V4 kid > A state"), "stop", _text, _chars,
-                           lambda forced: (_chars(" kid > A state"), "stop"),
+    out, _, made, _ = relevel(_chars("V4 kid > A state"), "stop", _text, _chars,
+                           lambda forced: (_chars(" kid > A state"), "stop", {}),
                            {"level": lambda t: Redo(1, "4")})
     assert _text(out) == "V4 kid > A state" and made == []
 
@@ -157,8 +175,8 @@ def test_the_readings_run_coarse_to_fine_and_relevel_makes_them_all(question, an
 
     checks = bind(question, load_lexicon())
     assert tuple(checks) == NAMES
-    out, reason, fixes = relevel(_chars(answer), "stop", _text, _chars,
-                                 lambda forced: (_chars(written[_text(forced)]), "stop"), checks)
+    out, reason, fixes, _ = relevel(_chars(answer), "stop", _text, _chars,
+                                 lambda forced: (_chars(written[_text(forced)]), "stop", {}), checks)
     assert (_text(out), reason, fixes) == (served, "stop", made)
 
 

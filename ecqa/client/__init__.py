@@ -3,7 +3,7 @@
 Needs httpx and the core ecqa only (``pip install 'ecqa[client]'``); docs/serving.md has the API.
 """
 
-from ecqa.client.client import AsyncECQAClient, ECQAClient
+from ecqa.client.client import AsyncECQAClient, ECQAClient, Scored
 from ecqa.client.errors import (
     AuthError,
     ClientError,
@@ -14,5 +14,5 @@ from ecqa.client.errors import (
     Timeout,
 )
 
-__all__ = ["ECQAClient", "AsyncECQAClient", "ClientError", "ServerUnavailable", "AuthError", "InvalidRequest",
+__all__ = ["ECQAClient", "AsyncECQAClient", "Scored", "ClientError", "ServerUnavailable", "AuthError", "InvalidRequest",
            "ModelError", "Timeout", "ServerError"]

@@ -7,6 +7,7 @@ the perception class attached, rebuilt from the JSON form and checked by ``from_
     client = ECQAClient("http://127.0.0.1:8000", api_key="...")
     p = client.parse("What color is the sofa in the living room?")
     p.to_text(), p.perception        # 'V2 living room > V3 sofa > A color', 'remote'
+    client.parse_scored("Is the kettle on?").confidence   # 0.93: how likely the pattern is right
 
 Retries: a 503 (overloaded or not ready) and a failed connection are retried up to ``retries``
 times, waiting ``backoff * 2**attempt`` seconds (capped at ``max_backoff``), or the server's
@@ -17,6 +18,7 @@ from __future__ import annotations
 
 import asyncio
 import time
+from dataclasses import dataclass
 from typing import Any
 
 import httpx
@@ -31,6 +33,16 @@ from ecqa.client.errors import (
     Timeout,
 )
 from ecqa.pattern import Pattern, PatternError, from_json
+
+
+@dataclass(frozen=True)
+class Scored:
+    """A pattern and the server's confidence that it is the right one (``/v1/parse``'s
+    ``confidence``: calibrated where the served model has a calibration; None where the engine
+    gives none)."""
+
+    pattern: Pattern
+    confidence: float | None
 
 
 class _Core:
@@ -83,18 +95,21 @@ class _Core:
         raise (kind or ServerError)(message, status=status, code=code, detail=err.get("detail"))
 
     @staticmethod
-    def _pattern(item: dict) -> Pattern:
+    def _pattern(item: dict) -> Scored:
         try:
             pattern = from_json(item["parsed"])
         except (KeyError, TypeError, PatternError) as e:
             raise ServerError(f"the server sent an invalid pattern: {e}") from None
         if pattern.to_text() != item.get("pattern"):
             raise ServerError(f"the server's text {item.get('pattern')!r} and JSON form disagree")
-        return pattern
+        conf = item.get("confidence")
+        if conf is not None and not (isinstance(conf, (int, float)) and 0 <= conf <= 1):
+            raise ServerError(f"the server's confidence {conf!r} is not a number in [0, 1]")
+        return Scored(pattern, conf)
 
     @staticmethod
-    def _patterns(body: dict) -> list[Pattern | ClientError]:
-        out: list[Pattern | ClientError] = []
+    def _patterns(body: dict) -> list[Scored | ClientError]:
+        out: list[Scored | ClientError] = []
         for item in body["results"]:
             if item.get("error"):
                 e = item["error"]
@@ -103,6 +118,10 @@ class _Core:
             else:
                 out.append(_Core._pattern(item))
         return out
+
+    @staticmethod
+    def _plain(items: list[Scored | ClientError]) -> list[Pattern | ClientError]:
+        return [item.pattern if isinstance(item, Scored) else item for item in items]
 
 
 class ECQAClient(_Core):
@@ -126,10 +145,18 @@ class ECQAClient(_Core):
         raise AssertionError("not reached: the last attempt returns or raises")
 
     def parse(self, question: str) -> Pattern:
+        return self.parse_scored(question).pattern
+
+    def parse_scored(self, question: str) -> Scored:
+        """The pattern and the server's confidence in it."""
         return self._pattern(self._request("POST", "/v1/parse", {"question": question}))
 
     def parse_many(self, questions: list[str]) -> list[Pattern | ClientError]:
         """One batch request; an unparseable question gives a ModelError in its place, not an exception."""
+        return self._plain(self.parse_many_scored(questions))
+
+    def parse_many_scored(self, questions: list[str]) -> list[Scored | ClientError]:
+        """:meth:`parse_many` with each pattern's confidence."""
         return self._patterns(self._request("POST", "/v1/parse/batch", {"questions": list(questions)}))
 
     def perceive(self, attribute: str, object: str | None = None) -> str:  # noqa: A002 - the API's name
@@ -176,9 +203,15 @@ class AsyncECQAClient(_Core):
         raise AssertionError("not reached: the last attempt returns or raises")
 
     async def parse(self, question: str) -> Pattern:
+        return (await self.parse_scored(question)).pattern
+
+    async def parse_scored(self, question: str) -> Scored:
         return self._pattern(await self._request("POST", "/v1/parse", {"question": question}))
 
     async def parse_many(self, questions: list[str]) -> list[Pattern | ClientError]:
+        return self._plain(await self.parse_many_scored(questions))
+
+    async def parse_many_scored(self, questions: list[str]) -> list[Scored | ClientError]:
         return self._patterns(await self._request("POST", "/v1/parse/batch", {"questions": list(questions)}))
 
     async def perceive(self, attribute: str, object: str | None = None) -> str:  # noqa: A002

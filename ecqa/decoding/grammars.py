@@ -5,6 +5,7 @@ words (``names: question``), the free pattern grammar and the perception grammar
 from __future__ import annotations
 
 import ctypes
+import math
 
 import numpy as np
 
@@ -16,6 +17,30 @@ from ecqa.words import question_words, said_relations, whole_words
 class GrammarError(RuntimeError):
     """llguidance failed on a grammar: it rejected it, or ran out of its work bound ("fuel") on
     an odd question. The server then decodes under the question-free pattern grammar."""
+
+
+
+class Choices(dict):
+    """The model's choices in one answer, by the answer's token position: the log-probability of
+    the token chosen there among the tokens the grammar allowed (a softmax over those logits
+    alone), the sum of which is how sure the model was of the answer (``ecqa.confidence``). A
+    token the grammar allowed alone is no choice and is not noted (with ``fast_forward`` such
+    tokens are written without a pass); neither is one a reading forced (``relevel``). About
+    50 us a choice on SmolLM2's 49k-token vocabulary, against 6-12 ms for the pass before it."""
+
+    def note(self, pos: int, logits: np.ndarray, token: int, allowed: np.ndarray | None) -> None:
+        row = logits if allowed is None else logits[allowed]
+        if len(row) < 2:
+            return
+        top = float(row.max())
+        self[pos] = float(logits[token]) - top - math.log(float(np.exp(row - top).sum()))
+
+    def copy(self) -> Choices:
+        return Choices(self)
+
+    def logprob(self) -> float:
+        """The answer's log-probability over its choices (0.0 for an answer the grammar forced)."""
+        return sum(self.values())
 
 
 
@@ -46,6 +71,7 @@ class GreedyGrammar:
         limits = LLParserLimits(step_lexer_fuel=self.STEP_LEXER_FUEL, initial_lexer_fuel=5 * self.STEP_LEXER_FUEL)
         self.matcher = LLMatcher(tokenizer, LLMatcher.grammar_from_regex(grammar), log_level=0, limits=limits)
         self._check("llguidance rejected the grammar")
+        self.n, self.choices = 0, Choices()  # tokens accepted; the model's choices among them
 
     def _check(self, what: str) -> None:
         if self.matcher.is_error():  # its message ends with the whole grammar: the first line says why
@@ -56,6 +82,7 @@ class GreedyGrammar:
         takes milliseconds (3.4 ms for a question's grammar on SmolLM2's vocabulary)."""
         other = object.__new__(GreedyGrammar)
         other.matcher = self.matcher.deep_copy()
+        other.n, other.choices = self.n, self.choices.copy()
         return other
 
     def _bits(self) -> np.ndarray:
@@ -64,14 +91,14 @@ class GreedyGrammar:
         return bits
 
     def choose(self, logits: np.ndarray) -> int:
-        bits = self._bits()
+        allowed = np.unpackbits(self._bits().view(np.uint8), bitorder="little")[:len(logits)].view(bool)
         best = int(np.argmax(logits))  # a tuned model's best token is nearly always legal
-        if bits[best >> 5] >> (best & 31) & 1:
-            return best
-        allowed = np.unpackbits(bits.view(np.uint8), bitorder="little")[:len(logits)].astype(bool)
-        if not allowed.any():
-            raise GrammarError("the grammar allows no token here")
-        return int(np.argmax(np.where(allowed, logits, -np.inf)))
+        if not allowed[best]:
+            if not allowed.any():
+                raise GrammarError("the grammar allows no token here")
+            best = int(np.argmax(np.where(allowed, logits, -np.inf)))
+        self.choices.note(self.n, logits, best, allowed)
+        return best
 
     def allows(self, token: int) -> bool:
         """Whether the grammar accepts ``token`` next."""
@@ -81,6 +108,7 @@ class GreedyGrammar:
         if not self.matcher.consume_token(token):
             self._check(f"the grammar refused token {token}")
             raise GrammarError(f"the grammar refused token {token}")
+        self.n += 1
 
     def forced(self) -> list[int]:
         """The tokens the grammar allows alone from here, in order (none: a choice comes next)."""
@@ -177,18 +205,22 @@ def parse_regex(question: str, names: str, known: frozenset[str] = frozenset()) 
 
 
 class Greedy:
-    """Plain greedy choice (the grammar off): the same interface as GreedyGrammar."""
+    """Plain greedy choice (the grammar off): the same interface as GreedyGrammar, every token allowed."""
 
-    @staticmethod
-    def choose(logits: np.ndarray) -> int:
-        return int(np.argmax(logits))
+    def __init__(self):
+        self.n, self.choices = 0, Choices()
+
+    def choose(self, logits: np.ndarray) -> int:
+        best = int(np.argmax(logits))
+        self.choices.note(self.n, logits, best, None)
+        return best
 
     @staticmethod
     def allows(token: int) -> bool:
         return True
 
     def accept(self, token: int) -> None:
-        pass
+        self.n += 1
 
     @staticmethod
     def forced() -> list[int]:

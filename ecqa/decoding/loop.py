@@ -11,7 +11,8 @@ from ecqa.decoding.drafting import Drafter
 
 
 def relevel(tokens: list[int], reason: str, detokenize, tokenize, redecode, checks: dict,
-            max_fixes: int = 6) -> tuple[list[int], str, list[str]]:
+            max_fixes: int = 6, choices: dict[int, float] | None = None
+            ) -> tuple[list[int], str, list[str], dict[int, float]]:
     """The answer redone where ``checks`` (the readings of its question, by name:
     :func:`ecqa.readings.bind`) find it breaks a reading of the contract that the lexicon or the
     question settles (``readings: all``).
@@ -27,15 +28,19 @@ def relevel(tokens: list[int], reason: str, detokenize, tokenize, redecode, chec
     tried before is made: the answer's tokens up to its ``pos``, the tokens of its ``text``
     (``tokenize(text) -> ids``; its ``fallback`` where they do not detokenize as written), then
     ``redecode(forced)`` (greedy again, under the grammar, from the cache), so the model writes
-    the rest of the pattern after it rather than having its text patched. ``redecode(forced) -> (tokens after forced, reason)``, or None when the grammar
-    refuses the forced tokens. A fix that cannot be made (the tokens do not split at ``pos``, the
+    the rest of the pattern after it rather than having its text patched. ``redecode(forced) ->
+    (tokens after forced, reason, choices)``, or None when the grammar refuses the forced tokens;
+    ``choices`` (``ecqa.decoding.grammars.Choices``, by position in the answer) are the model's
+    in the answer, and the fixed answer's are those before the fix and those of the pass after it:
+    the text a reading wrote is no choice of the model's. A fix that cannot be made (the tokens do not split at ``pos``, the
     grammar refuses, the redone answer would not end with "stop" or is the answer again) leaves
     the answer as it was, and the other checks go on. ``max_fixes``: six, as one fix can undo
     another that the next pass makes again (a storey put in, the model wrote an offered room
-    back as a node). Returns the tokens, the finish reason and the names of the checks whose
-    fixes were made, in order.
+    back as a node). Returns the tokens, the finish reason, the names of the checks whose
+    fixes were made, in order, and the answer's choices.
     """
     made, tried = [], set()
+    choices = dict(choices or {})
     while len(made) < max_fixes and reason == "stop":
         text = detokenize(tokens)
         for name, check in checks.items():
@@ -58,19 +63,21 @@ def relevel(tokens: list[int], reason: str, detokenize, tokenize, redecode, chec
             if more is None or more[1] != "stop" or detokenize(forced + more[0]) == text:
                 continue
             tokens, reason = forced + more[0], more[1]
+            choices = {k: v for k, v in choices.items() if k < j} | more[2]
             made.append(name)
             break
         else:
             break
-    return tokens, reason, made
+    return tokens, reason, made, choices
 
 
 
 def redecoder(slot: KVSlot, prompt: list[int], new_chooser, is_stop, max_tokens: int, deadline: float,
               drafter: Drafter | None = None, fast_forward: bool = True):
     """``redecode(forced)`` for :func:`relevel`: greedy decoding of ``prompt`` + ``forced`` with a
-    fresh chooser that has accepted ``forced`` (None if its grammar refuses them); what follows
-    the common prefix is all that is evaluated, so redoing a node costs the passes after it."""
+    fresh chooser that has accepted ``forced`` (None if its grammar refuses them), and that
+    chooser's choices; what follows the common prefix is all that is evaluated, so redoing a node
+    costs the passes after it."""
 
     def redecode(forced: list[int]):
         if len(forced) >= max_tokens:
@@ -81,8 +88,9 @@ def redecoder(slot: KVSlot, prompt: list[int], new_chooser, is_stop, max_tokens:
                 if not chooser.allows(t):
                     return None
                 chooser.accept(t)
-            return greedy_decode(slot, prompt + forced, chooser, is_stop, max_tokens - len(forced), deadline, drafter,
-                                 fast_forward=fast_forward)
+            out, reason = greedy_decode(slot, prompt + forced, chooser, is_stop, max_tokens - len(forced), deadline,
+                                        drafter, fast_forward=fast_forward)
+            return out, reason, dict(chooser.choices)
         finally:
             chooser.close()
 

@@ -1,4 +1,4 @@
-"""Reports of an evaluation: eval.json (the numbers), eval.md (for people) and two PNG charts.
+"""Reports of an evaluation: eval.json (the numbers), eval.md (for people) and PNG charts.
 
 ``result`` is ``{"model": str, "parse": score_parse(...) or None, "perception": score_perception(...) or None,
 "meta": {...}}``. matplotlib is imported inside the plotting functions only: it comes with the ``train`` extra,
@@ -91,6 +91,16 @@ def _perception_section(perc: dict[str, Any]) -> list[str]:
     return lines
 
 
+def _confidence_section(conf: dict[str, Any]) -> list[str]:
+    lines = ["## Confidence", "",
+             "How well each answer's confidence (ecqa.confidence) tells the right answers from the wrong: the ROC "
+             "area, the expected calibration error (ECE), and the accuracy of the 80% most confident answers.", ""]
+    header = ["set", "n", "accuracy", "ROC area", "ECE", "accuracy of the 80% most confident", "mean confidence"]
+    rows = [[name, m["n"], m["accuracy"], m["roc_auc"], m["ece"], m["accuracy_at_80"], m["mean_confidence"]]
+            for name, m in [*((f"pooled: {k}", v) for k, v in conf["pooled"].items()), *conf["by_split"].items()]]
+    return lines + _table(header, rows)
+
+
 def format_markdown(result: dict[str, Any]) -> str:
     """eval.md: headline per split, per group, per family (worst first), perception, failure examples."""
     lines = [f"# Evaluation of {result.get('model', '(unnamed model)')}", ""]
@@ -106,6 +116,8 @@ def format_markdown(result: dict[str, Any]) -> str:
         sections.append(_parse_section(result["parse"]))
     if result.get("perception") is not None:
         sections.append(_perception_section(result["perception"]))
+    if result.get("confidence") and result["confidence"]["n"]:
+        sections.append(_confidence_section(result["confidence"]))
     if not sections:
         sections.append(["Nothing was scored."])
     for section in sections:
@@ -184,14 +196,34 @@ def plot_perception_confusion(result: dict[str, Any], path: str | Path) -> None:
     _save_png(fig, path)
 
 
+def plot_coverage_accuracy(result: dict[str, Any], path: str | Path) -> None:
+    """The accuracy of the answers kept against the share kept, most confident first: one line
+    per pool (held-out, tuned), the 80% mark drawn."""
+    conf = _section(result, "confidence")
+    fig = _new_figure(5.5, 3.5)
+    ax = fig.add_subplot()
+    for pool, curve in conf["curves"].items():
+        m = conf["pooled"][pool]
+        ax.plot([k for k, _ in curve], [a for _, a in curve],
+                label=f"{pool.replace('_', '-')} (n={m['n']}, ROC area {m['roc_auc']})")
+    ax.axvline(0.8, color="grey", linestyle=":", linewidth=1)
+    ax.set_xlim(0, 1)
+    ax.set_ylim(0, 1.02)
+    ax.set_xlabel("share of answers kept (most confident first)")
+    ax.set_ylabel("accuracy of those kept")
+    ax.set_title(f"coverage and accuracy: {result.get('model', '')}", fontsize=9)
+    ax.legend(fontsize=7, loc="lower left")
+    _save_png(fig, path)
+
+
 # ---------------------------------------------------------------------------------------
 # All of it.
 # ---------------------------------------------------------------------------------------
 def write_report(result: dict[str, Any], out_dir: str | Path) -> dict[str, Path]:
     """Write eval.json, eval.md and the charts of the sections present into ``out_dir``; each file atomically.
 
-    Returns the paths written under the keys ``json``, ``markdown``, ``family_accuracy`` and
-    ``perception_confusion`` (the last two only when their section is there).
+    Returns the paths written under the keys ``json``, ``markdown``, ``family_accuracy``,
+    ``perception_confusion`` and ``coverage_accuracy`` (the last three only when their section is there).
     """
     out = Path(out_dir)
     paths = {"json": out / "eval.json", "markdown": out / "eval.md"}
@@ -203,4 +235,7 @@ def write_report(result: dict[str, Any], out_dir: str | Path) -> dict[str, Path]
     if result.get("perception") is not None:
         paths["perception_confusion"] = out / "perception_confusion.png"
         plot_perception_confusion(result, paths["perception_confusion"])
+    if result.get("confidence") and result["confidence"]["curves"]:
+        paths["coverage_accuracy"] = out / "coverage_accuracy.png"
+        plot_coverage_accuracy(result, paths["coverage_accuracy"])
     return paths

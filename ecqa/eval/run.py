@@ -25,7 +25,7 @@ def evaluate(source, parse_rows: list[dict], perc_rows: list[dict], progress: bo
     report.write_report writes. The bar shows on a terminal only (tqdm's ``disable=None``)."""
     from tqdm import tqdm
 
-    from ecqa.eval.score import score_parse, score_perception
+    from ecqa.eval.score import score_confidence, score_parse, score_perception
 
     # Each (attribute, object) pair is asked once: the prompt is the same, so is the greedy
     # answer, and the regression and human sets repeat 238 of their 764 pairs.
@@ -39,14 +39,24 @@ def evaluate(source, parse_rows: list[dict], perc_rows: list[dict], progress: bo
     perc_pred = [answers[pair] for pair in pairs]
     bar.close()
     seconds = time.perf_counter() - t0
+    parse = score_parse(parse_rows, parse_pred) if parse_rows else None
+    # each answer's confidence (ecqa.confidence), where the source gives them: in its row, and measured
+    confidences = getattr(source, "confidences", None) if parse_rows else None
+    if confidences is not None:
+        for row, c in zip(parse["rows"], confidences):
+            row["confidence"] = c
+        for row, lp in zip(parse["rows"], getattr(source, "logprobs", None) or ()):
+            row["logprob"] = None if lp is None else round(lp, 6)  # what ecqa calibrate fits on
     return {
         "model": source.name,
-        "parse": score_parse(parse_rows, parse_pred) if parse_rows else None,
+        "parse": parse,
         "perception": score_perception(perc_rows, perc_pred) if perc_rows else None,
+        "confidence": score_confidence(parse["rows"], confidences) if confidences is not None else None,
         "predictions": {"parse": dict(zip([r["id"] for r in parse_rows], parse_pred)),
                         "perception": dict(zip([r["id"] for r in perc_rows], perc_pred))},
         "meta": {"seconds": round(seconds, 1), "parse_seconds": round(t_parse, 1),
-                 "questions": len(parse_rows), "perception_pairs": len(perc_rows)},
+                 "questions": len(parse_rows), "perception_pairs": len(perc_rows),
+                 "calibrated": getattr(getattr(source, "model", None), "calibration", None) is not None},
     }
 
 

@@ -231,3 +231,34 @@ def score_perception(rows: list[dict], predictions: list[str]) -> dict[str, Any]
                   "gold": gold, "predicted": raw, "correct": gold == pred}
                  for row, raw, (gold, pred) in zip(rows, predictions, pairs)],
     }
+
+
+# ---------------------------------------------------------------------------------------
+# Confidence: how well each answer's confidence tells the right answers from the wrong.
+# ---------------------------------------------------------------------------------------
+def score_confidence(verdicts: Sequence[dict], confidences: Sequence[float | None]) -> dict[str, Any]:
+    """``ecqa.confidence.measures`` of the answers' confidences against their verdicts (the
+    ``rows`` of :func:`score_parse`), by split and pooled over the held-out splits
+    (``held_out``: the questions nobody tunes to, what a confidence must be judged on) and over
+    the others (``tuned``), with the coverage-accuracy curve of each pool (100 points at most).
+    Answers without a confidence are left out, and counted."""
+    from ecqa.confidence import coverage_curve, measures
+
+    if len(verdicts) != len(confidences):
+        raise ValueError(f"confidence: {len(verdicts)} verdicts but {len(confidences)} confidences")
+    pairs = [(v, c) for v, c in zip(verdicts, confidences) if c is not None]
+    out: dict[str, Any] = {"n": len(pairs), "without": len(verdicts) - len(pairs), "by_split": {}, "pooled": {},
+                           "curves": {}}
+    if not pairs:
+        return out
+    out["by_split"] = _grouped([v for v, _ in pairs], pairs, "split",
+                               lambda ps: measures([c for _, c in ps], [v["exact"] for v, _ in ps]))
+    for pool, keep in (("held_out", lambda s: s in HELD_OUT_SPLITS), ("tuned", lambda s: s not in HELD_OUT_SPLITS)):
+        members = [(v, c) for v, c in pairs if keep(v["split"])]
+        if members:
+            conf, right = [c for _, c in members], [v["exact"] for v, _ in members]
+            out["pooled"][pool] = measures(conf, right)
+            curve = coverage_curve(conf, right)
+            step = max(1, len(curve) // 100)
+            out["curves"][pool] = [[round(k, 4), round(a, 4)] for k, a in curve[step - 1::step]]
+    return out

@@ -3,6 +3,10 @@
     source.parse(questions, progress) -> list of pattern texts
     source.perceive([(attribute, object), ...], progress) -> list of class texts
 
+and after ``parse``, ``confidences``: each answer's confidence (``ecqa.confidence``), or None
+where the model gives none (transformers, an OpenAI-compatible server); a GGUF's also
+``logprobs``, the raw scores ``ecqa calibrate`` fits on.
+
 - :class:`ChatSource`: a model asked with our chat prompts (``ecqa.prompts``): anything with a
   ``name`` and ``generate(conversations, progress, task)``, that is ``ecqa.inference``'s
   ``LlamaModel`` (a GGUF) and ``HFGenerator`` (a HF directory), and :class:`OpenAIModel`.
@@ -20,6 +24,7 @@ from __future__ import annotations
 import time
 from urllib.parse import urlsplit
 
+from ecqa.confidence import confidence
 from ecqa.prompts import parse_messages, perceive_messages
 
 SERVER_BATCH = 16  # questions per /v1/parse/batch request: under every server's max_batch (default 64)
@@ -34,9 +39,15 @@ class ChatSource:
 
     def __init__(self, model):
         self.model, self.name = model, model.name
+        self.confidences: list[float | None] | None = None
+        self.logprobs: list[float | None] | None = None
 
     def parse(self, questions: list[str], progress=None) -> list[str]:
-        return self.model.generate([parse_messages(q) for q in questions], progress, task="parse")
+        out = self.model.generate([parse_messages(q) for q in questions], progress, task="parse")
+        self.logprobs = getattr(self.model, "logprobs", None)  # llama.cpp's; calibrated as the server calibrates them
+        if self.logprobs is not None:
+            self.confidences = [confidence(lp, self.model.calibration) for lp in self.logprobs]
+        return out
 
     def perceive(self, pairs: list[tuple[str, str | None]], progress=None) -> list[str]:
         return self.model.generate([perceive_messages(a, o) for a, o in pairs], progress, task="perceive")
@@ -69,15 +80,17 @@ class ServerSource:
         self.engine = models[0].get("engine", "ecqa serve")
         self.client = ECQAClient(url, api_key=api_key, timeout=timeout)
         self.batch = SERVER_BATCH
+        self.confidences: list[float | None] | None = None
 
     def parse(self, questions: list[str], progress=None) -> list[str]:
         from ecqa.client import ClientError, InvalidRequest
 
         out: list[str] = []
+        confidences: list[float | None] = []
         while len(out) < len(questions):
             chunk = questions[len(out):len(out) + self.batch]
             try:
-                items = self.client.parse_many(chunk)
+                items = self.client.parse_many_scored(chunk)
             except InvalidRequest as e:
                 if "at most" in e.message and self.batch > 1:  # this server's max_batch is smaller
                     self.batch = max(1, self.batch // 2)
@@ -90,13 +103,16 @@ class ServerSource:
                                   f"for {len(chunk)} questions")
             for question, item in zip(chunk, items):
                 if not isinstance(item, ClientError):
-                    out.append(item.to_text())
+                    out.append(item.pattern.to_text())
+                    confidences.append(item.confidence)
                 elif item.code == "unparseable":  # scored as what the model wrote (the server sends it back)
                     out.append(str((item.detail or {}).get("output", "")))
+                    confidences.append(None)
                 else:  # the question's fault, not the model's (too long for the context)
                     raise SourceError(f"--server {self.url}: the server refused {question[:60]!r}: {item.message}")
             if progress is not None:
                 progress.update(len(chunk))
+        self.confidences = confidences if any(c is not None for c in confidences) else None
         return out
 
     def perceive(self, pairs: list[tuple[str, str | None]], progress=None) -> list[str]:

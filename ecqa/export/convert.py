@@ -35,6 +35,7 @@ from typing import Any
 import numpy as np
 from gguf import GGML_QUANT_VERSION, GGMLQuantizationType, GGUFReader, GGUFWriter
 
+from ecqa.confidence import calibration_path
 from ecqa.export import tensor_map
 from ecqa.export.architectures import (
     OUTTYPES,
@@ -247,6 +248,8 @@ def staged_outputs(out_dir: Path, names: list[str], force: bool) -> Iterator[Pat
         staged = sorted(stage.iterdir(), key=lambda p: p.name == "manifest.json")
         for p in staged:
             os.replace(p, out_dir / p.name)
+            # a confidence calibration fitted on the file replaced is not this file's (ecqa calibrate)
+            calibration_path(out_dir / p.name).unlink(missing_ok=True)
     except BaseException:
         shutil.rmtree(stage, ignore_errors=True)
         if created:

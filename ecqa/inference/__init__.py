@@ -27,6 +27,11 @@ class Generation:
     prompt_tokens: int = 0
     completion_tokens: int = 0
     seconds: float = 0.0
+    # llama.cpp: the answer's log-probability over the model's choices under the grammar (the
+    # tokens it allowed alone, and the text a reading wrote, are no choice), and how many there
+    # were; None where the engine says nothing of it (``ecqa.confidence`` turns it into a confidence)
+    logprob: float | None = None
+    choices: int | None = None
 
 
 class PromptTooLong(ValueError):

@@ -33,6 +33,7 @@ from contextlib import nullcontext
 from pathlib import Path
 from typing import Literal
 
+from ecqa.confidence import Calibration, load_beside
 from ecqa.decoding.contexts import BatchedContext, KVSlot, SeqSlot, end_of_generation
 from ecqa.decoding.drafting import DEFAULT_DRAFT, Drafter, auto_draft
 from ecqa.decoding.grammars import (
@@ -121,6 +122,9 @@ class LlamaModel:
         self.name = str(path) if lora is None else f"{path}+{lora}"
         self.path, self.n_ctx, self.max_tokens, self.grammar = path, n_ctx, max_tokens, grammar
         self.readings = select(readings)  # before the model loads: a misspelt name fails at once
+        # MODEL.gguf.confidence.json (ecqa calibrate): a confidence that means what it says; it was
+        # fitted on this file's answers, so not for it under an adapter
+        self.calibration: Calibration | None = load_beside(path) if lora is None else None
         self.fast_forward = fast_forward  # the tokens the grammar forces, written without a choice (greedy_decode)
         # Default half the cores, for the prompt too (llama-cpp-python would take all of them
         # there). More threads than free cores is far slower, not faster: llama.cpp's threads
@@ -156,6 +160,7 @@ class LlamaModel:
         self.draft_tokens = self._draft_tokens(draft, draft_max, warm)
         self.drafters = {task: Drafter(self.draft_tokens) if self.draft_tokens else None for task in self.slots}
         self.finish_reasons: list[str] = []  # generate(): "stop" or "length", one per conversation of the last call
+        self.logprobs: list[float] = []  # generate(): each answer's log-probability over its choices (Generation.logprob)
         self.grammar_fallbacks = 0  # parses decoded under the free grammar after the question's failed
         self.fixes: Counter[str] = Counter()  # the fixes the readings made, by name (ecqa.readings.NAMES)
 
@@ -176,7 +181,8 @@ class LlamaModel:
         other.slots = self._new_slots(index)
         other.drafters = {task: Drafter(self.draft_tokens) if self.draft_tokens else None for task in other.slots}
         other._perceive = self._perceive.copy() if self._perceive is not None else None
-        other.finish_reasons, other.grammar_fallbacks, other.forks_left, other.is_fork = [], 0, 0, True
+        other.finish_reasons, other.logprobs, other.grammar_fallbacks, other.forks_left = [], [], 0, 0
+        other.is_fork = True
         other.fixes = Counter()
         return other
 
@@ -225,7 +231,7 @@ class LlamaModel:
                                 f"{self.n_ctx}, with room for the answer under {self.n_ctx - CONTEXT_MARGIN}")
         limit = max_tokens or (self.max_tokens if task == "parse" else PERCEIVE_MAX_TOKENS)
         try:
-            out, reason = self._decode(task, tokens, messages[-1]["content"], self.grammar, limit, deadline)
+            out, reason, choices = self._decode(task, tokens, messages[-1]["content"], self.grammar, limit, deadline)
         except GrammarError as e:
             if task != "parse" or self.grammar != "question":
                 raise
@@ -233,11 +239,14 @@ class LlamaModel:
             # the pattern grammar without the question's words still makes every answer valid
             log.warning("the question's grammar failed (%s); decoding under the pattern grammar alone", e)
             self.grammar_fallbacks += 1
-            out, reason = self._decode(task, tokens, messages[-1]["content"], "free", limit, deadline)
-        return Generation(self._text(out).strip(), reason, len(tokens), len(out), time.perf_counter() - t0)
+            out, reason, choices = self._decode(task, tokens, messages[-1]["content"], "free", limit, deadline)
+        return Generation(self._text(out).strip(), reason, len(tokens), len(out), time.perf_counter() - t0,
+                          logprob=sum(choices.values()), choices=len(choices))
 
     def _decode(self, task: Task, tokens: list[int], question: str, grammar: str, limit: int,
-                deadline: float) -> tuple[list[int], str]:
+                deadline: float) -> tuple[list[int], str, dict[int, float]]:
+        """The answer's tokens, its finish reason and the model's choices in it (by position:
+        ``ecqa.decoding.grammars.Choices``)."""
         # the parse grammar is the question's own: its words are the names a pattern may use
         if grammar == "none":
             new_chooser = Greedy
@@ -256,22 +265,24 @@ class LlamaModel:
                                             self.drafters[task], done, self.fast_forward)
             finally:
                 chooser.close()
+            choices = dict(chooser.choices)
             if task == "parse" and self.readings:
-                out, reason, made = relevel(out, reason, self._text, self._tokens,
-                                         redecoder(self.slots[task], tokens, new_chooser, self.is_stop, limit,
-                                                   deadline, self.drafters[task], self.fast_forward),
-                                         bind(question, self.lexicon, self.readings))
+                out, reason, made, choices = relevel(out, reason, self._text, self._tokens,
+                                                     redecoder(self.slots[task], tokens, new_chooser, self.is_stop,
+                                                               limit, deadline, self.drafters[task], self.fast_forward),
+                                                     bind(question, self.lexicon, self.readings), choices=choices)
                 self.fixes.update(made)
-        return out, reason
+        return out, reason, choices
 
     def generate(self, conversations: list[list[dict]], progress=None, task: Task = "parse") -> list[str]:
         """One answer per conversation (the interface ``HFGenerator`` shares); their finish
-        reasons in ``finish_reasons``."""
-        out, self.finish_reasons = [], []
+        reasons in ``finish_reasons``, their log-probabilities in ``logprobs``."""
+        out, self.finish_reasons, self.logprobs = [], [], []
         for messages in conversations:
             gen = self.complete(task, messages)
             out.append(gen.text)
             self.finish_reasons.append(gen.finish_reason)
+            self.logprobs.append(gen.logprob)
             if progress is not None:
                 progress.update(1)
         return out

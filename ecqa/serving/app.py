@@ -182,9 +182,10 @@ async def parse_route(body: ParseRequest, request: Request) -> ParseResponse:
     deadline = time.monotonic() + s.deadline_s
     result, queued = await _run(request, lambda e: parse_question(e, question, deadline, s.perception), deadline)
     request.app.state.metrics.add_tokens(result.tokens.get("prompt", 0), result.tokens.get("generated", 0))
+    request.app.state.metrics.observe_confidence(result.confidence)
     timing = {"queue": queued, **result.timing_ms, "total": (time.perf_counter() - t0) * 1000}
     return ParseResponse(pattern=result.pattern.to_text(), parsed=result.pattern.to_json(),
-                         perception=result.pattern.perception, model=s.name,
+                         perception=result.pattern.perception, confidence=result.confidence, model=s.name,
                          timing_ms={k: round(v, 2) for k, v in timing.items()}, tokens=result.tokens)
 
 
@@ -214,8 +215,9 @@ async def parse_batch_route(body: BatchParseRequest, request: Request) -> BatchP
                                               "detail": {"output": e.output[:500], **e.detail}}))
                 continue
             metrics.add_tokens(r.tokens.get("prompt", 0), r.tokens.get("generated", 0))
+            metrics.observe_confidence(r.confidence)
             items.append(BatchItem(pattern=r.pattern.to_text(), parsed=r.pattern.to_json(),
-                                   perception=r.pattern.perception))
+                                   perception=r.pattern.perception, confidence=r.confidence))
         return items
 
     items, queued = await _run(request, job, deadline)
@@ -241,8 +243,10 @@ async def perceive_route(body: PerceiveRequest, request: Request) -> PerceiveRes
 async def models_route(request: Request) -> ModelList:
     s: ServeSettings = request.app.state.settings
     pool = request.app.state.pool
-    draft = getattr(pool.engines[0], "draft_tokens", None) if pool is not None else None
-    return ModelList(data=[ModelInfo(id=s.name, engine=s.engine, draft_tokens=draft)])
+    engine = pool.engines[0] if pool is not None else None
+    calibrated = getattr(engine, "calibration", None) is not None if s.engine == "llama-cpp" else None
+    return ModelList(data=[ModelInfo(id=s.name, engine=s.engine, draft_tokens=getattr(engine, "draft_tokens", None),
+                                     calibrated=calibrated)])
 
 
 @router.get("/readyz", summary="200 when the model is loaded and the server is not shutting down")

@@ -24,6 +24,7 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass, field
 
+from ecqa.confidence import confidence
 from ecqa.decoding.grammars import parse_grammar, parse_relations, parse_words
 from ecqa.inference import PERCEIVE_MAX_TOKENS, Generation, PromptTooLong, Task  # noqa: F401 - the engines' API
 from ecqa.inference.llama import PERCEIVE_GBNF, LlamaModel
@@ -209,6 +210,7 @@ class ParseResult:
     pattern: Pattern
     timing_ms: dict[str, float] = field(default_factory=dict)
     tokens: dict[str, int] = field(default_factory=dict)
+    confidence: float | None = None  # the pattern's, perception aside (ecqa.confidence); None: the engine gives none
 
 
 def _check_deadline(gen: Generation) -> Generation:
@@ -274,7 +276,8 @@ def parse_question(engine, question: str, deadline: float, with_perception: bool
                                {"position": e.position, "rule": e.rule, "incomplete": e.incomplete,
                                 "finish_reason": gen.finish_reason}) from None
     result = ParseResult(pattern, {"parse": gen.seconds * 1000},
-                         {"prompt": gen.prompt_tokens, "generated": gen.completion_tokens})
+                         {"prompt": gen.prompt_tokens, "generated": gen.completion_tokens},
+                         confidence(gen.logprob, getattr(engine, "calibration", None)))
     if with_perception and pattern.perception is None and isinstance(pattern.target, Attribute):
         cls, pgen = perceive(engine, pattern.target.name, pattern.last_node.name, deadline)
         result.pattern = pattern.with_perception(cls)

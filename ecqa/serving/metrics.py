@@ -10,6 +10,8 @@ from ecqa.readings import NAMES
 
 # Latency buckets in seconds: a cached small model answers in tens of ms, a 7B one in seconds.
 BUCKETS = (0.005, 0.01, 0.025, 0.05, 0.1, 0.25, 0.5, 1.0, 2.5, 5.0, 10.0, 30.0)
+# Confidence buckets: the low ones are where a robot should ask back, the high ones most answers
+CONFIDENCE_BUCKETS = (0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 0.95, 0.99, 1.0)
 CONTENT_TYPE = CONTENT_TYPE_LATEST
 
 
@@ -32,6 +34,9 @@ class Metrics:
                                        "after the question's grammar failed (llguidance's work bound).", registry=r)
         self.fixes = Gauge("ecqa_answer_fixes", "Parses redone by a reading, by its name "
                            "(ecqa.readings.NAMES; docs/pattern-readings.md).", ["reading"], registry=r)
+        self.confidence = Histogram("ecqa_parse_confidence", "The confidence of each pattern served (a fall in it "
+                                    "is questions unlike those the model was tuned on).", buckets=CONFIDENCE_BUCKETS,
+                                    registry=r)
         for kind in ("prompt", "generated"):
             self.tokens.labels(kind)  # present at 0 from the start
 
@@ -42,6 +47,10 @@ class Metrics:
     def add_tokens(self, prompt: int, generated: int) -> None:
         self.tokens.labels("prompt").inc(prompt)
         self.tokens.labels("generated").inc(generated)
+
+    def observe_confidence(self, confidence: float | None) -> None:
+        if confidence is not None:
+            self.confidence.observe(confidence)
 
     def model_error(self, code: str) -> None:
         """Why a 200 was not possible: unparseable, deadline_exceeded, upstream_error."""

@@ -31,6 +31,10 @@ class ParseResponse(BaseModel):
     pattern: str = Field(description="the text form (PATTERNS.md)", examples=["V2 living room > V3 sofa > A color"])
     parsed: dict = Field(description="the JSON form; target.perception is set for an attribute target")
     perception: Perception | None
+    confidence: float | None = Field(
+        default=None, ge=0, le=1, description="how likely the pattern is right (perception aside): calibrated on "
+        "questions people wrote where the model has a calibration (/v1/models: calibrated), else the probability of "
+        "the model's choices under the grammar; null where the engine gives none (transformers, openai)")
     model: str
     timing_ms: dict[str, float] = Field(description="queue, parse, perceive (when asked), total")
     tokens: dict[str, int] = Field(description="prompt and generated tokens")
@@ -42,6 +46,7 @@ class BatchItem(BaseModel):
     pattern: str | None = None
     parsed: dict | None = None
     perception: Perception | None = None
+    confidence: float | None = None  # as in ParseResponse
     error: dict | None = None
 
 
@@ -63,6 +68,7 @@ class ModelInfo(BaseModel):
     engine: str
     owned_by: str = "ecqa"
     draft_tokens: int | None = None  # llama-cpp: lookup draft tokens per pass (prompt_lookup auto: chosen at load)
+    calibrated: bool | None = None  # llama-cpp: whether the confidences are calibrated (MODEL.gguf.confidence.json)
 
 
 class ModelList(BaseModel):

@@ -41,6 +41,10 @@ def test_sync_client(server):
             assert p.perception in ("remote", "close")
         many = c.parse_many(["Where are my keys?", "Is the door open?"])
         assert len(many) == 2 and all(isinstance(x, Pattern) for x in many)
+        # the same patterns with how sure the server is of each
+        scored = c.parse_many_scored(["Where are my keys?", "Is the door open?"])
+        assert [s.pattern for s in scored] == many and all(0 < s.confidence <= 1 for s in scored)
+        assert c.parse_scored("Where are my keys?") == scored[0]
         assert c.perceive("material", "table") in ("remote", "close")
         assert c.models()[0]["id"] == "tiny-chat" and c.ready()
         with pytest.raises(InvalidRequest, match="at most 512") as e:
@@ -57,6 +61,9 @@ def test_async_client(server):
             assert all(isinstance(p, Pattern) for p in ps)
             assert await c.perceive("color") in ("remote", "close")
             assert len(await c.parse_many(["Where?"] * 3)) == 3
+            scored = await c.parse_scored("Where is the cup number 0?")
+            assert scored.pattern == ps[0] and 0 < scored.confidence <= 1
+            assert [s.pattern for s in await c.parse_many_scored(["Where?"] * 2)] == await c.parse_many(["Where?"] * 2)
             with pytest.raises(InvalidRequest):
                 await c.parse("")
             return await c.ready()

@@ -331,3 +331,48 @@ def test_a_question_grammar_llguidance_gives_up_on_falls_back_to_the_pattern_gra
         assert gen.finish_reason == "length" or parse(gen.text)
     finally:
         e.close()
+
+
+def test_an_answers_logprob_is_the_sum_of_its_choices_under_the_grammar(tiny_chat_gguf):
+    """Generation.logprob, recomputed token by token: at each position of the answer (and the
+    end of turn) where the question's grammar allows more than one token, the log-softmax of the
+    written token over the allowed tokens' logits. The same with fast forward off (the forced
+    tokens then go through the chooser, one allowed) and with drafts (rows from one batch)."""
+    import numpy as np
+
+    from ecqa.decoding.grammars import GreedyGrammar
+
+    ours = _engine(tiny_chat_gguf, "max_tokens=24", "prompt_lookup=false", "readings=none")
+    others = [_engine(tiny_chat_gguf, "max_tokens=24", "prompt_lookup=false", "readings=none", "fast_forward=false"),
+              _engine(tiny_chat_gguf, "max_tokens=24", "prompt_lookup=true", "prompt_lookup_tokens=3", "readings=none")]
+    try:
+        slot, checked = ours.slots["parse"], 0
+        for q in QUESTIONS:
+            prompt = ours.prompt_tokens(parse_messages(q))
+            out, reason, choices = ours._decode("parse", prompt, q, "question", 24, float("inf"))
+            grammar = GreedyGrammar(ours.guidance, ours.parse_grammar(q))
+            slot.keep(0)
+            rows = slot.eval(prompt + out, n_logits=len(out) + 1)
+            expected, noted = 0.0, 0
+            for pos, row in enumerate(rows[:len(out) + (reason == "stop")]):
+                allowed = np.unpackbits(grammar._bits().view(np.uint8), bitorder="little")[:len(row)].astype(bool)
+                t = out[pos] if pos < len(out) else int(np.argmax(np.where(allowed, row, -np.inf)))
+                assert allowed[t], (q, pos)
+                if allowed.sum() > 1:
+                    sub = row[allowed].astype(np.float64)
+                    expected += float(row[t]) - float(np.log(np.exp(sub - sub.max()).sum()) + sub.max())
+                    noted += 1
+                if pos < len(out):
+                    grammar.accept(t)
+            assert len(choices) == noted and noted > 0, q
+            assert sum(choices.values()) == pytest.approx(expected, abs=1e-3), q
+            gen = ours.complete("parse", parse_messages(q), time.monotonic() + 30)
+            assert (gen.logprob, gen.choices) == (pytest.approx(expected, abs=1e-3), noted)
+            for other in others:
+                again = other.complete("parse", parse_messages(q), time.monotonic() + 30)
+                assert again.text == gen.text and again.logprob == pytest.approx(gen.logprob, abs=1e-3), q
+            checked += 1
+        assert checked == len(QUESTIONS)
+    finally:
+        for e in (ours, *others):
+            e.close()

@@ -45,6 +45,8 @@ def test_batch_perceive_models_health(server):
     assert len(results) == 2 and all(parse(x["pattern"]) for x in results)
     single = _post(server.url, "/v1/parse", {"question": "Where are my keys?"}).json()
     assert results[0]["pattern"] == single["pattern"]  # a batch answers as single requests do
+    # and as sure of it; no calibration beside the file: the raw probability of its choices
+    assert results[0]["confidence"] == single["confidence"] and 0 < single["confidence"] <= 1
 
     r = _post(server.url, "/v1/perceive", {"attribute": "material", "object": "table"})
     assert r.status_code == 200 and r.json()["perception"] in ("remote", "close")
@@ -52,7 +54,8 @@ def test_batch_perceive_models_health(server):
 
     model = httpx.get(server.url + "/v1/models").json()["data"][0]
     assert model.pop("draft_tokens") in (0, 1, 2, 3)  # prompt_lookup auto: what this host's timing chose
-    assert model == {"id": "tiny-chat", "object": "model", "engine": "llama-cpp", "owned_by": "ecqa"}
+    assert model == {"id": "tiny-chat", "object": "model", "engine": "llama-cpp", "owned_by": "ecqa",
+                     "calibrated": False}
     assert httpx.get(server.url + "/healthz").json() == {"status": "ok"}
     assert httpx.get(server.url + "/readyz").json()["status"] == "ready"
     assert "swagger" in httpx.get(server.url + "/docs").text.lower()
@@ -68,6 +71,8 @@ def test_batch_perceive_models_health(server):
     assert samples[("ecqa_request_duration_seconds_bucket", (("le", "+Inf"), ("route", "/v1/parse")))] >= 1
     assert samples[("ecqa_queue_depth", ())] == 0 and samples[("ecqa_ready", ())] == 1
     assert samples[("ecqa_tokens_total", (("kind", "generated"),))] > 0
+    # every pattern served has its confidence counted: the three of this test at least
+    assert samples[("ecqa_parse_confidence_count", ())] >= 3
     from ecqa.readings import NAMES  # the fixes of the readings, each present from the start
 
     assert {n: samples[("ecqa_answer_fixes", (("reading", n),))] >= 0 for n in NAMES} == dict.fromkeys(NAMES, True)
