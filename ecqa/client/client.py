@@ -39,10 +39,16 @@ from ecqa.pattern import Pattern, PatternError, from_json
 class Scored:
     """A pattern and the server's confidence that it is the right one (``/v1/parse``'s
     ``confidence``: calibrated where the served model has a calibration; None where the engine
-    gives none)."""
+    gives none); with ``n_best`` > 1 the next readings, each a Scored, most probable first."""
 
     pattern: Pattern
     confidence: float | None
+    alternatives: tuple[Scored, ...] = ()
+
+
+def _body(key: str, value, n_best: int) -> dict:
+    # n_best only when asked: a server from before it would refuse the field (extra fields are a 422)
+    return {key: value, **({"n_best": n_best} if n_best != 1 else {})}
 
 
 class _Core:
@@ -105,7 +111,10 @@ class _Core:
         conf = item.get("confidence")
         if conf is not None and not (isinstance(conf, (int, float)) and 0 <= conf <= 1):
             raise ServerError(f"the server's confidence {conf!r} is not a number in [0, 1]")
-        return Scored(pattern, conf)
+        alternatives = item.get("alternatives") or []
+        if not isinstance(alternatives, list):
+            raise ServerError(f"the server's alternatives {alternatives!r:.80} are not a list")
+        return Scored(pattern, conf, tuple(_Core._pattern(a) for a in alternatives))
 
     @staticmethod
     def _patterns(body: dict) -> list[Scored | ClientError]:
@@ -147,17 +156,17 @@ class ECQAClient(_Core):
     def parse(self, question: str) -> Pattern:
         return self.parse_scored(question).pattern
 
-    def parse_scored(self, question: str) -> Scored:
-        """The pattern and the server's confidence in it."""
-        return self._pattern(self._request("POST", "/v1/parse", {"question": question}))
+    def parse_scored(self, question: str, n_best: int = 1) -> Scored:
+        """The pattern and the server's confidence in it; with ``n_best`` (up to 5) the next readings."""
+        return self._pattern(self._request("POST", "/v1/parse", _body("question", question, n_best)))
 
     def parse_many(self, questions: list[str]) -> list[Pattern | ClientError]:
         """One batch request; an unparseable question gives a ModelError in its place, not an exception."""
         return self._plain(self.parse_many_scored(questions))
 
-    def parse_many_scored(self, questions: list[str]) -> list[Scored | ClientError]:
-        """:meth:`parse_many` with each pattern's confidence."""
-        return self._patterns(self._request("POST", "/v1/parse/batch", {"questions": list(questions)}))
+    def parse_many_scored(self, questions: list[str], n_best: int = 1) -> list[Scored | ClientError]:
+        """:meth:`parse_many` with each pattern's confidence (and ``n_best``)."""
+        return self._patterns(self._request("POST", "/v1/parse/batch", _body("questions", list(questions), n_best)))
 
     def perceive(self, attribute: str, object: str | None = None) -> str:  # noqa: A002 - the API's name
         return self._request("POST", "/v1/perceive", {"attribute": attribute, "object": object})["perception"]
@@ -205,14 +214,15 @@ class AsyncECQAClient(_Core):
     async def parse(self, question: str) -> Pattern:
         return (await self.parse_scored(question)).pattern
 
-    async def parse_scored(self, question: str) -> Scored:
-        return self._pattern(await self._request("POST", "/v1/parse", {"question": question}))
+    async def parse_scored(self, question: str, n_best: int = 1) -> Scored:
+        return self._pattern(await self._request("POST", "/v1/parse", _body("question", question, n_best)))
 
     async def parse_many(self, questions: list[str]) -> list[Pattern | ClientError]:
         return self._plain(await self.parse_many_scored(questions))
 
-    async def parse_many_scored(self, questions: list[str]) -> list[Scored | ClientError]:
-        return self._patterns(await self._request("POST", "/v1/parse/batch", {"questions": list(questions)}))
+    async def parse_many_scored(self, questions: list[str], n_best: int = 1) -> list[Scored | ClientError]:
+        return self._patterns(await self._request("POST", "/v1/parse/batch",
+                                                  _body("questions", list(questions), n_best)))
 
     async def perceive(self, attribute: str, object: str | None = None) -> str:  # noqa: A002
         return (await self._request("POST", "/v1/perceive", {"attribute": attribute, "object": object}))["perception"]

@@ -26,21 +26,31 @@ class Choices(dict):
     alone), the sum of which is how sure the model was of the answer (``ecqa.confidence``). A
     token the grammar allowed alone is no choice and is not noted (with ``fast_forward`` such
     tokens are written without a pass); neither is one a reading forced (``relevel``). About
-    50 us a choice on SmolLM2's 49k-token vocabulary, against 6-12 ms for the pass before it."""
+    50 us a choice on SmolLM2's 49k-token vocabulary, against 6-12 ms for the pass before it.
+
+    ``runner_ups`` (a dict, where the caller wants alternatives: ``n_best``): also the best token
+    the model did not choose at each position, and its log-probability, what the next most
+    probable answers begin with (``LlamaModel.complete``)."""
+
+    def __init__(self, *args, runner_ups: dict[int, tuple[int, float]] | None = None):
+        super().__init__(*args)
+        self.runner_ups = runner_ups
 
     def note(self, pos: int, logits: np.ndarray, token: int, allowed: np.ndarray | None) -> None:
         row = logits if allowed is None else logits[allowed]
         if len(row) < 2:
             return
         top = float(row.max())
-        self[pos] = float(logits[token]) - top - math.log(float(np.exp(row - top).sum()))
+        norm = top + math.log(float(np.exp(row - top).sum()))
+        self[pos] = float(logits[token]) - norm
+        if self.runner_ups is not None:
+            rest = np.where(allowed, logits, -np.inf) if allowed is not None else logits.copy()
+            rest[token] = -np.inf
+            second = int(np.argmax(rest))
+            self.runner_ups[pos] = (second, float(logits[second]) - norm)
 
     def copy(self) -> Choices:
-        return Choices(self)
-
-    def logprob(self) -> float:
-        """The answer's log-probability over its choices (0.0 for an answer the grammar forced)."""
-        return sum(self.values())
+        return Choices(self, runner_ups=None if self.runner_ups is None else dict(self.runner_ups))
 
 
 

@@ -13,7 +13,7 @@ Every model answers the two tasks of ``ecqa.prompts``: "parse" (a question -> a 
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Literal
 
 Task = Literal["parse", "perceive"]
@@ -32,6 +32,8 @@ class Generation:
     # were; None where the engine says nothing of it (``ecqa.confidence`` turns it into a confidence)
     logprob: float | None = None
     choices: int | None = None
+    # n_best > 1: the next most probable answers, (text, logprob), most probable first
+    alternatives: list[tuple[str, float]] = field(default_factory=list)
 
 
 class PromptTooLong(ValueError):

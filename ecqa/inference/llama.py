@@ -57,6 +57,7 @@ PERCEIVE_GBNF = perceive_gbnf()  # for an upstream server (ecqa.serving.engine.O
 PERCEIVE_REGEX = perceive_regex()
 _USER_SLOT = "\x00ecqa-user-text\x00"  # stands for the user's text while the template renders
 CONTEXT_MARGIN = 8  # tokens the answer needs at least after the prompt
+MAX_N_BEST = 5  # alternatives cost one redecode each: a robot asks back between a few readings, not dozens
 log = logging.getLogger("ecqa.inference")
 
 
@@ -222,16 +223,22 @@ class LlamaModel:
         return tok(head, True) + tok(user["content"], False) + tok(tail, True)
 
     def complete(self, task: Task, messages: list[dict], deadline: float = math.inf,
-                 max_tokens: int | None = None) -> Generation:
-        """The answer to one conversation of ``task`` ("parse" or "perceive")."""
+                 max_tokens: int | None = None, n_best: int = 1) -> Generation:
+        """The answer to one conversation of ``task`` ("parse" or "perceive"); with ``n_best`` > 1
+        (parse, under a grammar) also up to ``n_best - 1`` alternatives (:meth:`_alternatives`)."""
+        if not 1 <= n_best <= MAX_N_BEST:
+            raise ValueError(f"n_best: {n_best}; 1 to {MAX_N_BEST}")
         t0 = time.perf_counter()
         tokens = self.prompt_tokens(messages)
         if len(tokens) >= self.n_ctx - CONTEXT_MARGIN:
             raise PromptTooLong(f"the text makes a prompt of {len(tokens)} tokens; the context (n_ctx) holds "
                                 f"{self.n_ctx}, with room for the answer under {self.n_ctx - CONTEXT_MARGIN}")
         limit = max_tokens or (self.max_tokens if task == "parse" else PERCEIVE_MAX_TOKENS)
+        n_best = n_best if task == "parse" and self.grammar != "none" else 1
+        question = messages[-1]["content"]
         try:
-            out, reason, choices = self._decode(task, tokens, messages[-1]["content"], self.grammar, limit, deadline)
+            out, reason, choices, alternatives = self._decode(task, tokens, question, self.grammar, limit, deadline,
+                                                              n_best)
         except GrammarError as e:
             if task != "parse" or self.grammar != "question":
                 raise
@@ -239,14 +246,14 @@ class LlamaModel:
             # the pattern grammar without the question's words still makes every answer valid
             log.warning("the question's grammar failed (%s); decoding under the pattern grammar alone", e)
             self.grammar_fallbacks += 1
-            out, reason, choices = self._decode(task, tokens, messages[-1]["content"], "free", limit, deadline)
+            out, reason, choices, alternatives = self._decode(task, tokens, question, "free", limit, deadline, n_best)
         return Generation(self._text(out).strip(), reason, len(tokens), len(out), time.perf_counter() - t0,
-                          logprob=sum(choices.values()), choices=len(choices))
+                          logprob=sum(choices.values()), choices=len(choices), alternatives=alternatives)
 
     def _decode(self, task: Task, tokens: list[int], question: str, grammar: str, limit: int,
-                deadline: float) -> tuple[list[int], str, dict[int, float]]:
-        """The answer's tokens, its finish reason and the model's choices in it (by position:
-        ``ecqa.decoding.grammars.Choices``)."""
+                deadline: float, n_best: int = 1):
+        """The answer's tokens, its finish reason, the model's choices in it (by position:
+        ``ecqa.decoding.grammars.Choices``) and its alternatives (``n_best``)."""
         # the parse grammar is the question's own: its words are the names a pattern may use
         if grammar == "none":
             new_chooser = Greedy
@@ -258,6 +265,8 @@ class LlamaModel:
         # under its grammar a perception answer ends with its class: no pass for the end of turn
         done = self._is_class if task == "perceive" and self.grammar != "none" else None
         chooser = new_chooser()
+        if n_best > 1:
+            chooser.choices.runner_ups = {}
         # parallel: counted in only now, the grammar compiled (milliseconds the others' pass would wait)
         with self.shared.decoding() if self.shared is not None else nullcontext():
             try:
@@ -265,14 +274,49 @@ class LlamaModel:
                                             self.drafters[task], done, self.fast_forward)
             finally:
                 chooser.close()
-            choices = dict(chooser.choices)
-            if task == "parse" and self.readings:
-                out, reason, made, choices = relevel(out, reason, self._text, self._tokens,
-                                                     redecoder(self.slots[task], tokens, new_chooser, self.is_stop,
-                                                               limit, deadline, self.drafters[task], self.fast_forward),
-                                                     bind(question, self.lexicon, self.readings), choices=choices)
-                self.fixes.update(made)
+            greedy, choices = (out, reason), dict(chooser.choices)
+            redecode = redecoder(self.slots[task], tokens, new_chooser, self.is_stop, limit, deadline,
+                                 self.drafters[task], self.fast_forward)
+            out, reason, choices = self._read(question, out, reason, choices, redecode, task)
+            alternatives = self._alternatives(question, greedy, chooser.choices, redecode, n_best,
+                                              self._text(out)) if n_best > 1 and reason == "stop" else []
+        return out, reason, choices, alternatives
+
+    def _read(self, question: str, out: list[int], reason: str, choices: dict, redecode, task: Task = "parse"):
+        """The answer redone where it breaks a reading (``readings``; parse only)."""
+        if task != "parse" or not self.readings:
+            return out, reason, choices
+        out, reason, made, choices = relevel(out, reason, self._text, self._tokens, redecode,
+                                             bind(question, self.lexicon, self.readings), choices=choices)
+        self.fixes.update(made)
         return out, reason, choices
+
+    def _alternatives(self, question: str, greedy: tuple[list[int], str], choices, redecode, n_best: int,
+                      answer: str) -> list[tuple[str, float]]:
+        """The next most probable answers after ``answer``: the greedy answer turned at one choice
+        to the token the model liked next (the most probable turns first, twice as many as
+        wanted, as some lead to an answer already found), written on greedily from there under
+        the grammar, then read as the answer is (``readings``); each with its log-probability over
+        its choices. Beam search would find the exact n best; this costs one redecode from the
+        turn per alternative, in the cache, and finds the alternatives that differ in one
+        decision, which is what a robot can ask back about."""
+        out, _ = greedy
+        found: dict[str, float] = {}
+        turns = sorted(choices.runner_ups.items(), key=lambda kv: -kv[1][1])[:2 * (n_best - 1)]
+        for pos, (token, logp) in turns:
+            head = {k: v for k, v in choices.items() if k < pos} | {pos: logp}
+            if self.is_stop(token):  # the answer could have ended there
+                alt, alt_reason, alt_choices = out[:pos], "stop", head
+            else:
+                more = redecode(out[:pos] + [token])
+                if more is None or more[1] != "stop":
+                    continue
+                alt, alt_reason, alt_choices = out[:pos] + [token] + more[0], "stop", head | more[2]
+            alt, alt_reason, alt_choices = self._read(question, alt, alt_reason, alt_choices, redecode)
+            text = self._text(alt).strip()
+            if alt_reason == "stop" and text != answer.strip() and text not in found:
+                found[text] = sum(alt_choices.values())
+        return sorted(found.items(), key=lambda kv: -kv[1])[:n_best - 1]
 
     def generate(self, conversations: list[list[dict]], progress=None, task: Task = "parse") -> list[str]:
         """One answer per conversation (the interface ``HFGenerator`` shares); their finish

@@ -32,6 +32,7 @@ from ecqa.serving.errors import ApiError, error_response, install_handlers, log
 from ecqa.serving.metrics import CONTENT_TYPE, Metrics
 from ecqa.serving.pool import InstancePool, Overloaded
 from ecqa.serving.schemas import (
+    Alternative,
     BatchItem,
     BatchParseRequest,
     BatchParseResponse,
@@ -171,6 +172,17 @@ async def _run(request: Request, fn, deadline: float):
     return result, (started.get("t", t_queued) - t_queued) * 1000
 
 
+def _check_n_best(settings: ServeSettings, n_best: int) -> None:
+    if n_best > 1 and settings.engine != "llama-cpp":
+        raise ApiError(422, "invalid_request", f"n_best: {n_best}; alternatives come from the llama-cpp engine's "
+                       f"decoding, and this server runs {settings.engine}")
+
+
+def _alternatives(result) -> list[Alternative]:
+    return [Alternative(pattern=p.to_text(), parsed=p.to_json(), perception=p.perception, confidence=c)
+            for p, c in result.alternatives]
+
+
 router = APIRouter(dependencies=[Depends(require_key)], responses=_ERRORS)
 
 
@@ -179,13 +191,16 @@ async def parse_route(body: ParseRequest, request: Request) -> ParseResponse:
     s: ServeSettings = request.app.state.settings
     t0 = time.perf_counter()
     question = _question(s, body.question, "question")
+    _check_n_best(s, body.n_best)
     deadline = time.monotonic() + s.deadline_s
-    result, queued = await _run(request, lambda e: parse_question(e, question, deadline, s.perception), deadline)
+    result, queued = await _run(request, lambda e: parse_question(e, question, deadline, s.perception, body.n_best),
+                                deadline)
     request.app.state.metrics.add_tokens(result.tokens.get("prompt", 0), result.tokens.get("generated", 0))
     request.app.state.metrics.observe_confidence(result.confidence)
     timing = {"queue": queued, **result.timing_ms, "total": (time.perf_counter() - t0) * 1000}
     return ParseResponse(pattern=result.pattern.to_text(), parsed=result.pattern.to_json(),
-                         perception=result.pattern.perception, confidence=result.confidence, model=s.name,
+                         perception=result.pattern.perception, confidence=result.confidence,
+                         alternatives=_alternatives(result), model=s.name,
                          timing_ms={k: round(v, 2) for k, v in timing.items()}, tokens=result.tokens)
 
 
@@ -198,6 +213,7 @@ async def parse_batch_route(body: BatchParseRequest, request: Request) -> BatchP
     if len(body.questions) > s.max_batch:
         raise ApiError(422, "invalid_request", f"questions: {len(body.questions)} questions; at most {s.max_batch}")
     questions = [_question(s, q, f"questions[{i}]") for i, q in enumerate(body.questions)]
+    _check_n_best(s, body.n_best)
     deadline = time.monotonic() + s.deadline_s * len(questions)  # the deadline is per question
     metrics = request.app.state.metrics
 
@@ -205,7 +221,7 @@ async def parse_batch_route(body: BatchParseRequest, request: Request) -> BatchP
         items = []
         for q in questions:
             try:
-                r = parse_question(engine, q, deadline, s.perception)
+                r = parse_question(engine, q, deadline, s.perception, body.n_best)
             except PromptTooLong as e:
                 items.append(BatchItem(error={"code": "invalid_request", "message": str(e), "detail": None}))
                 continue
@@ -217,7 +233,8 @@ async def parse_batch_route(body: BatchParseRequest, request: Request) -> BatchP
             metrics.add_tokens(r.tokens.get("prompt", 0), r.tokens.get("generated", 0))
             metrics.observe_confidence(r.confidence)
             items.append(BatchItem(pattern=r.pattern.to_text(), parsed=r.pattern.to_json(),
-                                   perception=r.pattern.perception, confidence=r.confidence))
+                                   perception=r.pattern.perception, confidence=r.confidence,
+                                   alternatives=_alternatives(r)))
         return items
 
     items, queued = await _run(request, job, deadline)

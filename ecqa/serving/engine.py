@@ -211,6 +211,7 @@ class ParseResult:
     timing_ms: dict[str, float] = field(default_factory=dict)
     tokens: dict[str, int] = field(default_factory=dict)
     confidence: float | None = None  # the pattern's, perception aside (ecqa.confidence); None: the engine gives none
+    alternatives: list[tuple[Pattern, float | None]] = field(default_factory=list)  # n_best > 1: the next readings
 
 
 def _check_deadline(gen: Generation) -> Generation:
@@ -265,9 +266,25 @@ def perceive(engine, attribute: str, obj: str | None, deadline: float) -> tuple[
     return gen.text, gen
 
 
-def parse_question(engine, question: str, deadline: float, with_perception: bool = True) -> ParseResult:
-    """The model's pattern for ``question``, valid by ``ecqa.pattern.parse`` or an exception."""
-    gen = _check_deadline(engine.complete("parse", parse_messages(question), deadline))
+def _perceived(engine, pattern: Pattern, deadline: float, result: ParseResult | None = None) -> Pattern:
+    """``pattern`` with the perception class of its attribute target (asked of the model where
+    the pattern has none); the time and tokens counted into ``result``."""
+    if pattern.perception is not None or not isinstance(pattern.target, Attribute):
+        return pattern
+    cls, pgen = perceive(engine, pattern.target.name, pattern.last_node.name, deadline)
+    if result is not None:
+        result.timing_ms["perceive"] = result.timing_ms.get("perceive", 0.0) + pgen.seconds * 1000
+        result.tokens["prompt"] += pgen.prompt_tokens
+        result.tokens["generated"] += pgen.completion_tokens
+    return pattern.with_perception(cls)
+
+
+def parse_question(engine, question: str, deadline: float, with_perception: bool = True,
+                   n_best: int = 1) -> ParseResult:
+    """The model's pattern for ``question``, valid by ``ecqa.pattern.parse`` or an exception;
+    with ``n_best`` > 1 (llama-cpp) also up to ``n_best - 1`` alternatives, each with its confidence."""
+    gen = _check_deadline(engine.complete("parse", parse_messages(question), deadline,
+                                          **({"n_best": n_best} if n_best > 1 else {})))
     try:
         pattern = parse(gen.text)
     except PatternError as e:
@@ -275,13 +292,13 @@ def parse_question(engine, question: str, deadline: float, with_perception: bool
         raise ModelOutputError(f"the model's output is not a valid pattern ({why}): {e.message}", gen.text,
                                {"position": e.position, "rule": e.rule, "incomplete": e.incomplete,
                                 "finish_reason": gen.finish_reason}) from None
+    calibration = getattr(engine, "calibration", None)
     result = ParseResult(pattern, {"parse": gen.seconds * 1000},
                          {"prompt": gen.prompt_tokens, "generated": gen.completion_tokens},
-                         confidence(gen.logprob, getattr(engine, "calibration", None)))
-    if with_perception and pattern.perception is None and isinstance(pattern.target, Attribute):
-        cls, pgen = perceive(engine, pattern.target.name, pattern.last_node.name, deadline)
-        result.pattern = pattern.with_perception(cls)
-        result.timing_ms["perceive"] = pgen.seconds * 1000
-        result.tokens["prompt"] += pgen.prompt_tokens
-        result.tokens["generated"] += pgen.completion_tokens
+                         confidence(gen.logprob, calibration))
+    for text, logprob in gen.alternatives:
+        result.alternatives.append((parse(text), confidence(logprob, calibration)))  # under the grammar: valid
+    if with_perception:
+        result.pattern = _perceived(engine, pattern, deadline, result)
+        result.alternatives = [(_perceived(engine, p, deadline, result), c) for p, c in result.alternatives]
     return result

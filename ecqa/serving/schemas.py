@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from typing import Literal
 
-from pydantic import BaseModel, ConfigDict, Field, StrictStr
+from pydantic import BaseModel, ConfigDict, Field, StrictInt, StrictStr
 
 Perception = Literal["remote", "close"]
 
@@ -14,12 +14,27 @@ class _Strict(BaseModel):
     model_config = ConfigDict(extra="forbid")  # a misspelt field is a 422, not ignored
 
 
+N_BEST = Field(default=1, ge=1, le=5, description="with the pattern, up to n_best - 1 alternatives: the next most "
+                "probable valid patterns, each with its confidence (llama-cpp; one redecode each)")
+
+
 class ParseRequest(_Strict):
     question: StrictStr = Field(examples=["What color is the sofa in the living room?"])
+    n_best: StrictInt = N_BEST
 
 
 class BatchParseRequest(_Strict):
     questions: list[StrictStr] = Field(examples=[["Where are the keys?", "Is the door open?"]])
+    n_best: StrictInt = N_BEST
+
+
+class Alternative(BaseModel):
+    """Another reading of the question: the next most probable valid pattern."""
+
+    pattern: str
+    parsed: dict
+    perception: Perception | None
+    confidence: float | None
 
 
 class PerceiveRequest(_Strict):
@@ -35,6 +50,8 @@ class ParseResponse(BaseModel):
         default=None, ge=0, le=1, description="how likely the pattern is right (perception aside): calibrated on "
         "questions people wrote where the model has a calibration (/v1/models: calibrated), else the probability of "
         "the model's choices under the grammar; null where the engine gives none (transformers, openai)")
+    alternatives: list[Alternative] = Field(default_factory=list, description="n_best > 1: the next readings, "
+                                            "most probable first")
     model: str
     timing_ms: dict[str, float] = Field(description="queue, parse, perceive (when asked), total")
     tokens: dict[str, int] = Field(description="prompt and generated tokens")
@@ -47,6 +64,7 @@ class BatchItem(BaseModel):
     parsed: dict | None = None
     perception: Perception | None = None
     confidence: float | None = None  # as in ParseResponse
+    alternatives: list[Alternative] = Field(default_factory=list)
     error: dict | None = None
 
 

@@ -349,7 +349,7 @@ def test_an_answers_logprob_is_the_sum_of_its_choices_under_the_grammar(tiny_cha
         slot, checked = ours.slots["parse"], 0
         for q in QUESTIONS:
             prompt = ours.prompt_tokens(parse_messages(q))
-            out, reason, choices = ours._decode("parse", prompt, q, "question", 24, float("inf"))
+            out, reason, choices, _ = ours._decode("parse", prompt, q, "question", 24, float("inf"))
             grammar = GreedyGrammar(ours.guidance, ours.parse_grammar(q))
             slot.keep(0)
             rows = slot.eval(prompt + out, n_logits=len(out) + 1)
@@ -376,3 +376,29 @@ def test_an_answers_logprob_is_the_sum_of_its_choices_under_the_grammar(tiny_cha
     finally:
         for e in (ours, *others):
             e.close()
+
+
+def test_n_best_gives_other_valid_readings_and_leaves_the_answer_as_it_was(engine):
+    """Alternatives: valid patterns under the question's grammar, none the answer, no two the
+    same, the most probable first, each with its log-probability; the answer itself is the one
+    n_best=1 gives, and n_best is bounded."""
+    from ecqa.words import question_words, unsaid
+
+    found, some = 0, None
+    for q in QUESTIONS:
+        one = engine.complete("parse", parse_messages(q), time.monotonic() + 30)
+        three = engine.complete("parse", parse_messages(q), time.monotonic() + 30, n_best=3)
+        assert (three.text, three.logprob) == (one.text, pytest.approx(one.logprob, abs=1e-3)) and not one.alternatives
+        texts = [t for t, _ in three.alternatives]
+        assert len(texts) == len(set(texts)) <= 2 and one.text not in texts
+        assert [lp for _, lp in three.alternatives] == sorted((lp for _, lp in three.alternatives), reverse=True)
+        allowed = question_words(q, is_known=engine.known_words.__contains__)
+        for text, logprob in three.alternatives:
+            assert logprob <= 0 and (not unsaid(parse(text), allowed) or not allowed), (q, text)
+        found += len(texts)
+        some = some or (q if texts else None)
+    assert found >= len(QUESTIONS)  # the random model's answers have runners-up
+    result = parse_question(engine, some, time.monotonic() + 30, n_best=3)
+    assert result.alternatives and all(0 <= c <= 1 for _, c in result.alternatives)
+    with pytest.raises(ValueError, match="1 to 5"):
+        engine.complete("parse", parse_messages(QUESTIONS[0]), time.monotonic() + 30, n_best=6)

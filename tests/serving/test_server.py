@@ -47,6 +47,14 @@ def test_batch_perceive_models_health(server):
     assert results[0]["pattern"] == single["pattern"]  # a batch answers as single requests do
     # and as sure of it; no calibration beside the file: the raw probability of its choices
     assert results[0]["confidence"] == single["confidence"] and 0 < single["confidence"] <= 1
+    assert single["alternatives"] == [] and results[0]["alternatives"] == []
+    # the next readings on request, each a valid pattern with its confidence, in a batch as alone
+    many = _post(server.url, "/v1/parse", {"question": "Is the laptop on the desk closed?", "n_best": 4}).json()
+    assert many["alternatives"] and len(many["alternatives"]) <= 3
+    assert all(parse(a["pattern"]).to_text() == a["pattern"] != many["pattern"] and 0 <= a["confidence"] <= 1
+               for a in many["alternatives"])
+    batch = _post(server.url, "/v1/parse/batch", {"questions": ["Is the laptop on the desk closed?"], "n_best": 4})
+    assert batch.json()["results"][0]["alternatives"] == many["alternatives"]
 
     r = _post(server.url, "/v1/perceive", {"attribute": "material", "object": "table"})
     assert r.status_code == 200 and r.json()["perception"] in ("remote", "close")
@@ -89,6 +97,9 @@ def test_batch_perceive_models_health(server):
     ("/v1/parse/batch", {"questions": ["Where is it?"] * 65}, 422, "at most 64"),
     ("/v1/parse/batch", {"questions": []}, 422, "empty"),
     ("/v1/parse/batch", {"questions": ["ok?", ""]}, 422, "questions[1]"),
+    ("/v1/parse", {"question": "Where?", "n_best": 6}, 422, "n_best"),
+    ("/v1/parse", {"question": "Where?", "n_best": 0}, 422, "n_best"),
+    ("/v1/parse/batch", {"questions": ["Where?"], "n_best": "3"}, 422, "n_best"),
     ("/v1/perceive", {"attribute": ""}, 422, "attribute"),
     ("/v1/perceive", {"attribute": "color", "object": 7}, 422, "object"),
 ])
