@@ -7,7 +7,7 @@ import math
 import pytest
 
 from ecqa.decoding.contexts import LLAMA_CPP_VERSION, KVSlot, check_llama_cpp, end_of_generation
-from ecqa.decoding.drafting import DRAFT_YIELD, Drafter, choose_draft, lookup_draft
+from ecqa.decoding.drafting import DRAFT_YIELD, Drafter, choose_draft, choose_fast_forward, lookup_draft
 from ecqa.decoding.grammars import Greedy
 from ecqa.decoding.loop import greedy_decode, relevel
 from ecqa.prompts import parse_messages
@@ -54,6 +54,14 @@ def test_choose_draft_weighs_the_pass_cost_against_the_tokens_it_writes():
     assert choose_draft({1: 10.0, 2: 11.0}, {0: 1.0, 1: 1.36}) == 1
     assert choose_draft({1: 10.0}) == 0  # nothing else timed: no drafts
     assert list(DRAFT_YIELD) == sorted(DRAFT_YIELD) and DRAFT_YIELD[0] == 1.0
+
+
+def test_fast_forward_is_on_where_a_pass_over_two_tokens_costs_less_than_two_over_one():
+    assert choose_fast_forward({1: 9.9, 2: 14.8, 3: 19.8})  # the AVX2 host: 1.5x
+    assert not choose_fast_forward({1: 6.3, 2: 27.2})  # the AVX-512 host of issue 45: 4.3x
+    assert not choose_fast_forward({1: 10.0, 2: 19.5})  # within the margin: off, the plainer path
+    with pytest.raises(ValueError, match="over 1 and 2 tokens"):
+        choose_fast_forward({1: 10.0})
 
 
 def _chars(text):

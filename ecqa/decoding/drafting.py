@@ -1,5 +1,7 @@
 """Prompt-lookup drafts (:class:`Drafter`) and whether they pay on this host: a pass over several
-tokens timed against a pass over one (:func:`auto_draft`), as ``prompt_lookup: auto`` decides."""
+tokens timed against a pass over one (:func:`auto_draft`), as ``prompt_lookup: auto`` decides;
+and from the same timing whether writing the grammar's forced tokens in the next pass pays
+(:func:`choose_fast_forward`, ``fast_forward: auto``)."""
 
 from __future__ import annotations
 
@@ -115,6 +117,20 @@ def choose_draft(costs: dict[int, float], yields: dict[int, float] = DRAFT_YIELD
     rate = {k: y / costs[k + 1] for k, y in yields.items() if k + 1 in costs}
     best = max(rate, key=rate.get)
     return best if best == 0 or rate[best] > rate[0] * (1 + margin) else 0
+
+
+
+def choose_fast_forward(costs: dict[int, float], margin: float = 0.05) -> bool:
+    """Whether the tokens the grammar forces should be written without a pass of their own and
+    evaluated in the next pass with the token before them (``greedy_decode``'s fast forward).
+    A forced run is a token or two (the "V" that opens a pattern, the rest of a word once
+    begun): one forced token written this way turns two passes over one token into one pass
+    over two, which pays where ``costs[2] < 2 * costs[1]``, by ``margin``. On this AVX2 host a
+    pass over 2 tokens cost 1.4x one and fast forward paid; on an AVX-512 host it cost 4.3x
+    (27.2 against 6.3 ms) and the answers were slower with it (p50 189 against 172 ms)."""
+    if 1 not in costs or 2 not in costs:
+        raise ValueError(f"fast forward is chosen from the passes over 1 and 2 tokens; timed: {sorted(costs)}")
+    return costs[2] < 2 * costs[1] * (1 - margin)
 
 
 

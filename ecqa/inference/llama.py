@@ -35,7 +35,7 @@ from typing import Literal
 
 from ecqa.confidence import Calibration, load_beside
 from ecqa.decoding.contexts import BatchedContext, KVSlot, SeqSlot, end_of_generation
-from ecqa.decoding.drafting import DEFAULT_DRAFT, Drafter, auto_draft
+from ecqa.decoding.drafting import DEFAULT_DRAFT, Drafter, auto_draft, choose_fast_forward, pass_costs
 from ecqa.decoding.grammars import (
     GrammarError,
     Greedy,
@@ -109,7 +109,8 @@ class LlamaModel:
                  n_threads_batch: int | None = None, n_gpu_layers: int = 0, lora: str | Path | None = None,
                  grammar: Literal["none", "free", "question"] = "question",
                  readings: str | Sequence[str] = "all", draft: int | Literal["auto"] = "auto",
-                 draft_max: int = DEFAULT_DRAFT, max_tokens: int = 64, fast_forward: bool = True, parallel: int = 1,
+                 draft_max: int = DEFAULT_DRAFT, max_tokens: int = 64, fast_forward: bool | Literal["auto"] = "auto",
+                 parallel: int = 1,
                  flash_attn: bool = True):
         from llama_cpp import Llama
 
@@ -126,7 +127,9 @@ class LlamaModel:
         # MODEL.gguf.confidence.json (ecqa calibrate): a confidence that means what it says; it was
         # fitted on this file's answers, so not for it under an adapter
         self.calibration: Calibration | None = load_beside(path) if lora is None else None
-        self.fast_forward = fast_forward  # the tokens the grammar forces, written without a choice (greedy_decode)
+        # the tokens the grammar forces, written without a choice in the next pass (greedy_decode);
+        # "auto": where this host's passes make it pay (below, once the model is loaded)
+        self.fast_forward = fast_forward
         # Default half the cores, for the prompt too (llama-cpp-python would take all of them
         # there). More threads than free cores is far slower, not faster: llama.cpp's threads
         # spin while they wait, and on a busy 2-core machine 2 threads were 40x slower than 1.
@@ -159,6 +162,10 @@ class LlamaModel:
             # sequence of the pass, so drafts pay less there than the timing says: none
             draft = 0
         self.draft_tokens = self._draft_tokens(draft, draft_max, warm)
+        if self.fast_forward == "auto":
+            if not self.pass_ms:  # drafts not timed: the passes over 1 and 2 tokens, about 0.1 s
+                self.pass_ms = {k: round(c * 1000, 2) for k, c in pass_costs(self.slots["parse"], warm, (1, 2)).items()}
+            self.fast_forward = choose_fast_forward(self.pass_ms)
         self.drafters = {task: Drafter(self.draft_tokens) if self.draft_tokens else None for task in self.slots}
         self.finish_reasons: list[str] = []  # generate(): "stop" or "length", one per conversation of the last call
         self.logprobs: list[float] = []  # generate(): each answer's log-probability over its choices (Generation.logprob)

@@ -263,7 +263,7 @@ async def models_route(request: Request) -> ModelList:
     engine = pool.engines[0] if pool is not None else None
     calibrated = getattr(engine, "calibration", None) is not None if s.engine == "llama-cpp" else None
     return ModelList(data=[ModelInfo(id=s.name, engine=s.engine, draft_tokens=getattr(engine, "draft_tokens", None),
-                                     calibrated=calibrated)])
+                                     calibrated=calibrated, fast_forward=getattr(engine, "fast_forward", None))])
 
 
 @router.get("/readyz", summary="200 when the model is loaded and the server is not shutting down")
@@ -308,8 +308,8 @@ async def lifespan(app: FastAPI):
     log.info("ecqa: %s loaded (%s, %d instance(s) x %d parallel, %d thread(s))", s.name, s.engine, s.instances,
              s.parallel, s.threads)
     if getattr(engines[0], "pass_ms", None):
-        log.info("ecqa: prompt_lookup auto: %d draft token(s) per pass (ms per pass over n tokens: %s)",
-                 engines[0].draft_tokens, engines[0].pass_ms)
+        log.info("ecqa: %d draft token(s) per pass, fast forward %s (ms per pass over n tokens here: %s)",
+                 engines[0].draft_tokens, "on" if engines[0].fast_forward else "off", engines[0].pass_ms)
     try:
         yield
     finally:

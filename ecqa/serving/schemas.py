@@ -87,6 +87,7 @@ class ModelInfo(BaseModel):
     owned_by: str = "ecqa"
     draft_tokens: int | None = None  # llama-cpp: lookup draft tokens per pass (prompt_lookup auto: chosen at load)
     calibrated: bool | None = None  # llama-cpp: whether the confidences are calibrated (MODEL.gguf.confidence.json)
+    fast_forward: bool | None = None  # llama-cpp: forced tokens written in the next pass (fast_forward auto: chosen at load)
 
 
 class ModelList(BaseModel):

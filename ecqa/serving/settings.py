@@ -42,7 +42,10 @@ class ServeSettings:
     n_threads_batch: int = 0         # 0: as n_threads. llama.cpp's own default (all cores) was 45x slower on a busy CPU
     n_ctx: int = 512                 # prompts are ~40 tokens, patterns ~30: 512 leaves room for 512-char questions
     grammar: bool = True             # constrain decoding to PATTERNS.md's grammar (ecqa.pattern.regex); off only to measure it
-    fast_forward: bool = True        # write the tokens the grammar forces without a choice, in one pass; off only to measure it
+    # write the tokens the grammar forces without a choice, in the next pass with the token before
+    # them: it paid on an AVX2 host and lost on an AVX-512 one, so "auto" decides from the passes
+    # over 1 and 2 tokens timed at load (ecqa.decoding.drafting.choose_fast_forward)
+    fast_forward: bool | Literal["auto"] = "auto"
     names: Literal["question", "free"] = "question"  # under the grammar, names, qualifiers and relations are the question's (docs/pattern-readings.md)
     # llama-cpp: with "all" an answer that breaks a reading the lexicon or the question settles
     # (a name the lexicon knows at another level, a storey or room left out, a tested value as a

@@ -402,3 +402,10 @@ def test_n_best_gives_other_valid_readings_and_leaves_the_answer_as_it_was(engin
     assert result.alternatives and all(0 <= c <= 1 for _, c in result.alternatives)
     with pytest.raises(ValueError, match="1 to 5"):
         engine.complete("parse", parse_messages(QUESTIONS[0]), time.monotonic() + 30, n_best=6)
+
+
+def test_fast_forward_auto_is_chosen_from_this_hosts_passes(engine):
+    from ecqa.decoding.drafting import choose_fast_forward
+
+    assert engine.settings.fast_forward == "auto" and {1, 2} <= set(engine.pass_ms)
+    assert engine.fast_forward is choose_fast_forward(engine.pass_ms)

@@ -62,6 +62,7 @@ def test_batch_perceive_models_health(server):
 
     model = httpx.get(server.url + "/v1/models").json()["data"][0]
     assert model.pop("draft_tokens") in (0, 1, 2, 3)  # prompt_lookup auto: what this host's timing chose
+    assert model.pop("fast_forward") in (True, False)  # fast_forward auto: the same
     assert model == {"id": "tiny-chat", "object": "model", "engine": "llama-cpp", "owned_by": "ecqa",
                      "calibrated": False}
     assert httpx.get(server.url + "/healthz").json() == {"status": "ok"}
