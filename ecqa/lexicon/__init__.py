@@ -154,6 +154,32 @@ class Lexicon:
         kind = self._noun_index.get(noun)
         return kind is not None and kind[0] == "beings"
 
+    def names_a_part(self, noun: str) -> bool:
+        """Whether a surface noun names a part kind (knob, handle, drawer)."""
+        kind = self._noun_index.get(noun)
+        return kind is not None and kind[0] == "parts"
+
+    @functools.cached_property
+    def hosting_kinds(self) -> frozenset[str]:
+        """Big-object kinds that can hold small things or seat a person or pet: where the
+        planner searches for a thing the map does not hold."""
+        seats = {k for b in self.beings.values() for hosts in b.poses.values() for k in hosts if k}
+        return frozenset({k for k, b in self.big.items() if b.holds} | seats)
+
+    def likely_hosts(self, noun: str) -> frozenset[str]:
+        """Big-object kinds where a thing a surface noun names is usually found (an item's
+        hosts, a person's or pet's seats): the commonsense prior an LLM brings to a search.
+        Empty for a noun the lexicon lacks or a kind that is not found on things."""
+        kind = self._noun_index.get(noun)
+        if kind is None:
+            return frozenset()
+        section, key = kind
+        if section == "items":
+            return frozenset(self.items[key].hosts)
+        if section == "beings":
+            return frozenset(k for hosts in self.beings[key].poses.values() for k in hosts if k)
+        return frozenset()
+
     def worn(self, clothing: str) -> tuple[str, str] | None:
         """What a person's clothing value says they wear: its colour and the item kind of the
         garment, the longest known tail of its words ("black leather jacket" -> ("black",

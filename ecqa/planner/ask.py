@@ -36,8 +36,25 @@ def add_ask_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentParse
     parser.add_argument("--visibility", type=float, default=DEFAULT_VISIBILITY,
                         help="chance that a small thing on furniture is seen from the room")
     parser.add_argument("--budget", type=_budget, default=DEFAULT_BUDGET, help="looks at most (>= 1)")
+    parser.add_argument("--n-best", type=int, default=3, choices=range(1, 6), metavar="1-5",
+                        help="--server: the readings the server offers (1: its pattern alone); the planner acts "
+                             "on the most confident one its map can hold (default 3)")
+    parser.add_argument("--ask-below", type=float, default=0.5, metavar="P",
+                        help="ask back which reading is meant when the best that fits the map is less sure "
+                             "than P and another fits too (on a terminal; else the best fit stands)")
     parser.add_argument("--json", action="store_true", help="print the trace as one JSON object")
     return parser
+
+
+def _ask_person(question: str, options: list) -> int | None:
+    """The question back, answered at the terminal: an option's number, or nothing for the first."""
+    if not sys.stdin.isatty():
+        return None
+    print(question, file=sys.stderr)
+    for i, p in enumerate(options, 1):
+        print(f"  {i}. {p.to_text()}", file=sys.stderr)
+    answer = input(f"1-{len(options)} (Enter: 1): ").strip()
+    return int(answer) - 1 if answer.isdigit() and 1 <= int(answer) <= len(options) else None
 
 
 def _make_parser(args):
@@ -74,7 +91,8 @@ def ask_main(args) -> int:
     try:
         parser = _make_parser(args)
         trace = run_question(scene, args.question, parser, args.planner, seed=args.seed,
-                             visibility=args.visibility, budget=args.budget)
+                             visibility=args.visibility, budget=args.budget, n_best=args.n_best,
+                             ask_below=args.ask_below, ask=_ask_person)
     except server_errors as e:
         print(f"error: the server at {args.server} did not answer: {type(e).__name__}: {e}", file=sys.stderr)
         return 2

@@ -85,6 +85,11 @@ class E2EConfig:
     seed: int = 0  # occlusion draws of the simulated homes
     visibility: float = 0.7  # chance that a small thing on or under furniture is seen from the room
     budget: int = 40  # looks per question
+    # with a server, n_best > 1 also runs "server+map": the planner acts on the most confident of
+    # n_best readings that its map can hold, and asks back below ask_below, answered from the gold
+    # (ecqa.planner.reading)
+    n_best: int = 1
+    ask_below: float = 0.0
     judge: JudgeConfig = field(default_factory=JudgeConfig)
     out: Path = Path("benchmarks/results/e2e")
 
@@ -100,6 +105,8 @@ class E2EConfig:
             raise ValueError(f"visibility: {self.visibility} is not a probability")
         if self.limit < 0 or self.budget < 1:
             raise ValueError("limit must be >= 0 and budget >= 1")
+        if not 1 <= self.n_best <= 5 or not 0.0 <= self.ask_below <= 1.0:
+            raise ValueError(f"n_best {self.n_best} (1 to 5) and ask_below {self.ask_below} (a probability)")
 
 
 # ---------------------------------------------------------------------------------------------
@@ -186,7 +193,17 @@ def _parsers(cfg: E2EConfig, rows: list[dict]) -> dict[str, Any]:
         finally:
             probe.close()
         parsers["server"] = ECQAClient(cfg.server, api_key=api_key)
+        if cfg.n_best > 1:
+            parsers["server+map"] = parsers["server"]
     return parsers
+
+
+def _gold_answer(gold: str):
+    """The person's answer to a question back, from the gold pattern: the option it is, or none."""
+    from ecqa.pattern import parse
+
+    text = parse(gold).to_text()
+    return lambda question, options: next((i for i, p in enumerate(options) if p.to_text() == text), None)
 
 
 def _summary(records: list[dict]) -> dict[str, Any]:
@@ -200,6 +217,7 @@ def _summary(records: list[dict]) -> dict[str, Any]:
             "moves": round(sum(r["moves"] for r in records) / n, 3),
             "observations": round(sum(r["observations"] for r in records) / n, 3),
             "found": round(100 * sum(r["found"] for r in records) / n, 2),
+            "asked": round(100 * sum(r.get("asked", False) for r in records) / n, 2),
             "errors": sum(r["error"] is not None for r in records),
             "judge_errors": sum(r.get("judge_error") is not None for r in records)}
 
@@ -240,11 +258,14 @@ def run_e2e(cfg: E2EConfig, progress: bool = False, write: bool = True) -> dict[
         for planner_name in cfg.planners:
             for i, r in enumerate(rows):
                 sim = SimulatedHome(scenes[r["scene_id"]], seed=cfg.seed, visibility=cfg.visibility)
-                planner = PLANNERS[planner_name](maps[r["scene_id"]], sim, parser, cfg.budget)
-                error = None
+                reading = {"n_best": cfg.n_best, "ask_below": cfg.ask_below, "ask": _gold_answer(r["pattern"])} \
+                    if parser_name == "server+map" else {}
+                planner = PLANNERS[planner_name](maps[r["scene_id"]], sim, parser, cfg.budget, **reading)
+                error, asked = None, False
                 try:
                     trace = planner.run(r["question"])
                     answer, moves, looks, found = trace.answer, trace.moves, trace.observations, trace.found
+                    asked = trace.asked is not None
                     server_streak.ok()
                 except Exception as e:  # noqa: BLE001 - a failed parse is a wrong answer, and counted
                     error = f"{type(e).__name__}: {e}"
@@ -261,7 +282,7 @@ def run_e2e(cfg: E2EConfig, progress: bool = False, write: bool = True) -> dict[
                 rec = {"id": r["id"], "family": r["family"], "group": r["group"], "split": r["split"],
                        "answer": r["answer"], "predicted": answer, "correct": answers_match(answer, r["answer"]),
                        "score": score, "moves": moves, "observations": looks, "found": found, "error": error,
-                       "judge_error": judge_error}
+                       "judge_error": judge_error, "asked": asked}
                 records[parser_name][planner_name].append(rec)
                 if progress and (i + 1) % 500 == 0:
                     print(f"  {parser_name}/{planner_name}: {i + 1}/{len(rows)}", file=sys.stderr)
@@ -292,7 +313,7 @@ def run_e2e(cfg: E2EConfig, progress: bool = False, write: bool = True) -> dict[
 # ---------------------------------------------------------------------------------------------
 def format_table(out: dict[str, Any]) -> str:
     groups = [g for g in GROUPS if any(g in p["groups"] for r in out["results"].values() for p in r.values())]
-    head = f"{'parser/planner':22s} {'acc':>6s} {'LLM-M':>6s} {'moves':>6s} {'looks':>6s} {'errors':>6s}  " + \
+    head = f"{'parser/planner':22s} {'acc':>6s} {'LLM-M':>6s} {'moves':>6s} {'looks':>6s} {'asked':>6s} {'errors':>6s}  " + \
         " ".join(f"{g[:10]:>10s}" for g in groups)
     lines = [f"e2e: {out['questions']} questions in {out['homes']} homes; LLM-Match by {out['judge']}", head,
              "-" * len(head)]
@@ -302,7 +323,7 @@ def format_table(out: dict[str, Any]) -> str:
             cells = " ".join(f"{res['groups'][g]['llm_match']:10.1f}" if g in res["groups"] else f"{'-':>10s}"
                              for g in groups)
             lines.append(f"{parser_name + '/' + planner_name:22s} {o['accuracy']:6.1f} {o['llm_match']:6.1f} "
-                         f"{o['moves']:6.2f} {o['observations']:6.2f} {_errors(o):>6s}  {cells}")
+                         f"{o['moves']:6.2f} {o['observations']:6.2f} {o['asked']:6.1f} {_errors(o):>6s}  {cells}")
     lines.append("paper (LLM-Match, sequential vs one-step): " +
                  "; ".join(f"{g} {v['sequential']} vs {v['one-step']}" for g, v in PAPER.items()))
     return "\n".join(lines)

@@ -19,7 +19,6 @@ Every run returns a :class:`Trace` (JSON-serialisable; the final answer under ``
 from __future__ import annotations
 
 import dataclasses
-import functools
 
 from ecqa.home import PLACE_ATTRIBUTES
 from ecqa.lexicon import load_lexicon
@@ -27,6 +26,7 @@ from ecqa.pattern import Attribute, Node, Pattern, Query
 from ecqa.planner.answers import format_count, format_names, format_yesno, none_in, not_found
 from ecqa.planner.observe import Observation, Seen, View
 from ecqa.planner.parsers import Parser
+from ecqa.planner.reading import choose
 from ecqa.planner.scene import SceneGraph, kind_of_name
 from ecqa.planner.tools import (
     COLLECTIVE,
@@ -43,46 +43,6 @@ DEFAULT_BUDGET = 40  # looks per question: a whole-home search of a 9-room home 
 
 class _OutOfBudget(Exception):
     pass
-
-
-@functools.lru_cache(maxsize=1)
-def _hosting_kinds() -> frozenset[str]:
-    """Big-object kinds that can hold small things or seat a person or pet (the lexicon's prior)."""
-    lex = load_lexicon()
-    seats = {k for b in lex.beings.values() for hosts in b.poses.values() for k in hosts if k}
-    return frozenset({k for k, b in lex.big.items() if b.holds} | seats)
-
-
-@functools.cache
-def _likely_hosts(name: str) -> frozenset[str]:
-    """Big-object kinds where a thing of this name is usually found: the commonsense prior an
-    LLM brings to a search, read from the lexicon (empty for a name it does not know)."""
-    lex = load_lexicon()
-    hit = lex.kind_of(name)
-    if hit is None:
-        return frozenset()
-    section, key = hit
-    if section == "items":
-        return frozenset(lex.items[key].hosts)
-    if section == "beings":
-        return frozenset(k for hosts in lex.beings[key].poses.values() for k in hosts if k)
-    return frozenset()
-
-
-def _known_kind(kind: str) -> bool:
-    return kind in load_lexicon().big
-
-
-@functools.cache
-def _names_a_part(name: str) -> bool:
-    """A name of the lexicon's part kinds (knob, handle, drawer): what is counted is parts."""
-    hit = load_lexicon().kind_of(name)
-    return hit is not None and hit[0] == "parts"
-
-
-@functools.cache
-def _is_being(kind: str) -> bool:
-    return kind in load_lexicon().beings
 
 
 def _collective_answer(target: Attribute, n: int) -> str:
@@ -244,7 +204,7 @@ class _Episode:
     # -- where to look for a thing the map does not hold ---------------------------------
     def hosts(self, room: str) -> list[str]:
         return [n.id for n in self.map.children(room, "in")
-                if n.level == 3 and (n.kind in _hosting_kinds() or not _known_kind(n.kind))]
+                if n.level == 3 and (n.kind in load_lexicon().hosting_kinds or n.kind not in load_lexicon().big)]
 
     def search_points(self, scope: str | None, name: str | None = None) -> list[str]:
         """Coarse to fine: a thing or big object is looked at; a room from inside, then each big
@@ -262,7 +222,7 @@ class _Episode:
                 here = min(left, key=lambda r, at=here: self.map.distance(at, r))
                 rooms.append(here)
                 left.remove(here)
-        likely = _likely_hosts(name) if name else frozenset()
+        likely = load_lexicon().likely_hosts(name) if name else frozenset()
         first = [p for r in rooms for p in (r, *(h for h in self.hosts(r) if self.map[h].kind in likely))]
         if len(rooms) == 1:
             return first + [h for h in self.hosts(rooms[0]) if h not in first]
@@ -275,7 +235,7 @@ class _Episode:
         a part when the step names a part kind or the scope is its whole (the knobs of the dresser)."""
         if relation == "held by":
             return False
-        return relation != "part of" or parent == scope or _names_a_part(step.name)
+        return relation != "part of" or parent == scope or load_lexicon().names_a_part(step.name)
 
     # -- resolving one step of the pattern -----------------------------------------------
     def choose(self, step: Node, ordered: list[str], scope: str | None) -> str:
@@ -492,7 +452,7 @@ class _Episode:
         but the person's clothing says it (``Lexicon.worn``: "green sweater" is a green thing of
         the jumper's kind). Returns its id, None when they wear no such thing."""
         seen = self.memory.get(person)
-        if seen is None or not _is_being(seen.kind):
+        if seen is None or seen.kind not in load_lexicon().beings:
             return None
         self.look(person)
         value = self.attrs(person).get("clothing", "")
@@ -528,22 +488,27 @@ class _Episode:
 class _Planner:
     name = "planner"
 
-    def __init__(self, scene_map: SceneGraph, observer: Observation, parser: Parser, budget: int = DEFAULT_BUDGET):
+    def __init__(self, scene_map: SceneGraph, observer: Observation, parser: Parser, budget: int = DEFAULT_BUDGET,
+                 n_best: int = 1, ask_below: float = 0.0, ask=None):
         if any(not n.known for n in scene_map.nodes.values()):
             scene_map = scene_map.known()  # plan on the map only, never on the truth
         self.map, self.obs, self.parser, self.budget = scene_map, observer, parser, budget
+        self.n_best, self.ask_below, self.ask = n_best, ask_below, ask  # the reading's choice: ecqa.planner.reading
 
     def run(self, question: str) -> Trace:
         trace = Trace(question, self.map.scene_id, self.name)
         ep = _Episode(self.map, self.obs, self.budget, trace)
         moves0, looks0, dist0 = self.obs.moves, self.obs.observations, getattr(self.obs, "distance", 0)
         ep.begin("parse", "Language Parsing: the question -> the standard pattern")
-        pattern = self.parser.parse(question)
+        reading = choose(self.parser, question, self.map, self.n_best, self.ask_below, self.ask)
+        pattern, trace.confidence, trace.asked = reading.pattern, reading.confidence, reading.asked
         perception = None
         if isinstance(pattern.target, Attribute):
             perception = pattern.perception or self.parser.perceive(pattern.target.name, pattern.last_node.name)
             pattern = pattern.with_perception(perception)
         trace.pattern, trace.perception = pattern.to_text(), perception
+        for note in reading.notes():
+            ep.note(note)
         ep.note(f"{pattern}" + (f"; LLM-based Plan: {pattern.target.name} of a {pattern.last_node.name} "
                                 f"is {perception}" if perception else ""))
         try:
@@ -686,11 +651,13 @@ PLANNERS = {SequentialPlanner.name: SequentialPlanner, OneStepPlanner.name: OneS
 
 
 def run_question(scene: SceneGraph, question: str, parser: Parser, planner: str = "sequential", seed: int = 0,
-                 visibility: float | None = None, budget: int = DEFAULT_BUDGET) -> Trace:
-    """Answer one question in a simulated home: the simulator holds ``scene``, the planner its map."""
+                 visibility: float | None = None, budget: int = DEFAULT_BUDGET, **reading) -> Trace:
+    """Answer one question in a simulated home: the simulator holds ``scene``, the planner its map;
+    ``reading``: how the planner picks the reading it acts on (``n_best``, ``ask_below``, ``ask``:
+    ``ecqa.planner.reading.choose``)."""
     from ecqa.planner.sim import DEFAULT_VISIBILITY, SimulatedHome
 
     if planner not in PLANNERS:
         raise ValueError(f"unknown planner {planner!r}; known: {sorted(PLANNERS)}")
     sim = SimulatedHome(scene, seed=seed, visibility=DEFAULT_VISIBILITY if visibility is None else visibility)
-    return PLANNERS[planner](scene.known(), sim, parser, budget).run(question)
+    return PLANNERS[planner](scene.known(), sim, parser, budget, **reading).run(question)

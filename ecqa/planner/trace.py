@@ -34,6 +34,8 @@ class Trace:
     planner: str
     pattern: str | None = None
     perception: str | None = None
+    confidence: float | None = None  # the parser's, where it gives one (ecqa.planner.reading)
+    asked: str | None = None  # the question asked back, if any
     steps: list[TraceStep] = field(default_factory=list)
     answer: str = ""
     found: bool = False  # the answer comes from what was observed (not "I could not find ...")
@@ -53,7 +55,10 @@ class Trace:
     def format(self) -> str:
         """The trace as readable steps."""
         lines = [f"question: {self.question}", f"pattern:  {self.pattern}" +
-                 (f"  [{self.perception}]" if self.perception else "")]
+                 (f"  [{self.perception}]" if self.perception else "") +
+                 (f"  (confidence {self.confidence:.2f})" if self.confidence is not None else "")]
+        if self.asked:
+            lines.append(f"asked:    {self.asked}")
         for i, s in enumerate(self.steps, 1):
             lines.append(f"{i}. {s.subgoal}: {s.plan}")
             for look in s.observed:
