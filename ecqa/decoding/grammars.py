@@ -20,13 +20,20 @@ class GrammarError(RuntimeError):
 
 
 
+NEGLIGIBLE = 20.0  # logits this far under the chosen token's add nothing a confidence can show
+
+
+
 class Choices(dict):
     """The model's choices in one answer, by the answer's token position: the log-probability of
     the token chosen there among the tokens the grammar allowed (a softmax over those logits
     alone), the sum of which is how sure the model was of the answer (``ecqa.confidence``). A
     token the grammar allowed alone is no choice and is not noted (with ``fast_forward`` such
-    tokens are written without a pass); neither is one a reading forced (``relevel``). About
-    50 us a choice on SmolLM2's 49k-token vocabulary, against 6-12 ms for the pass before it.
+    tokens are written without a pass); neither is one a reading forced (``relevel``). The
+    softmax is over the allowed tokens within :data:`NEGLIGIBLE` of the chosen one's logit (the
+    others add at most 150k * e^-20, 3e-4, to the normaliser), so a choice costs 25-40 us on
+    SmolLM2's 49k-token vocabulary however many tokens the grammar allows, against 6-12 ms for
+    the pass before it (the whole allowed set cost up to 290 us where the grammar allows half).
 
     ``runner_ups`` (a dict, where the caller wants alternatives: ``n_best``): also the best token
     the model did not choose at each position, and its log-probability, what the next most
@@ -37,9 +44,10 @@ class Choices(dict):
         self.runner_ups = runner_ups
 
     def note(self, pos: int, logits: np.ndarray, token: int, allowed: np.ndarray | None) -> None:
-        row = logits if allowed is None else logits[allowed]
-        if len(row) < 2:
-            return
+        if allowed is not None and np.count_nonzero(allowed) < 2:
+            return  # the grammar allowed this token alone: no choice
+        near = logits > logits[token] - NEGLIGIBLE
+        row = logits[near if allowed is None else near & allowed]
         top = float(row.max())
         norm = top + math.log(float(np.exp(row - top).sum()))
         self[pos] = float(logits[token]) - norm

@@ -27,6 +27,7 @@ from pathlib import Path
 from typing import Any
 
 from ecqa.config import ConfigError, load_config, to_dict
+from ecqa.eval import HELD_OUT_SPLITS
 from ecqa.io import atomic_savefig, atomic_write_text, read_jsonl
 from ecqa.planner.answers import answers_match
 
@@ -78,6 +79,10 @@ class JudgeConfig:
 @dataclass
 class E2EConfig:
     data: Path = Path("data/ecqa")  # a generated dataset: SPLIT.jsonl and homes/
+    # question files instead (data/eval/human.jsonl, real.jsonl: no homes of their own): each
+    # question asked in a home built around its gold pattern (ecqa.planner.around), its splits
+    # named in ``splits``
+    questions: list[Path] = field(default_factory=list)
     splits: list[str] = field(default_factory=lambda: ["test"])
     limit: int = 0  # questions per split (the first N); 0: all
     server: str | None = None  # an ECQA server URL: also run the real parser (the gold one always runs)
@@ -171,6 +176,29 @@ class _ErrorStreak:
 # ---------------------------------------------------------------------------------------------
 # The run
 # ---------------------------------------------------------------------------------------------
+def _rows_around(cfg: E2EConfig) -> tuple[list[dict], dict[str, Any], int]:
+    """The questions of ``cfg.questions`` (``cfg.splits`` of them), each with a home built around
+    its gold pattern and the answer the planner gives with that pattern there; those it cannot
+    answer with the gold are left out, and counted."""
+    from ecqa.eval.data import load_rows
+    from ecqa.pattern import parse
+    from ecqa.planner.around import gold_answer, home_around
+    from ecqa.planner.scene import SceneGraph
+
+    parse_rows, _, _ = load_rows(cfg.questions, splits=cfg.splits)
+    rows, scenes, left_out = [], {}, 0
+    for r in parse_rows[:cfg.limit] if cfg.limit else parse_rows:
+        pattern = parse(r["pattern"])
+        doc = home_around(pattern, r["id"])
+        answer, found = gold_answer(doc, r["question"], pattern, seed=cfg.seed, visibility=cfg.visibility)
+        if not found:
+            left_out += 1
+            continue
+        scenes[r["id"]] = SceneGraph.from_json(doc)
+        rows.append({**r, "answer": answer, "scene_id": r["id"], "group": r["split"]})
+    return rows, scenes, left_out
+
+
 def _parsers(cfg: E2EConfig, rows: list[dict]) -> dict[str, Any]:
     from ecqa.planner.parsers import GoldParser
 
@@ -229,15 +257,18 @@ def run_e2e(cfg: E2EConfig, progress: bool = False, write: bool = True) -> dict[
     from ecqa.planner.sim import SimulatedHome
 
     t0 = time.time()
-    rows: list[dict] = []
-    for split in cfg.splits:
-        path = Path(cfg.data) / f"{split}.jsonl"
-        if not path.exists():
-            raise FileNotFoundError(f"{path}: no such split (generate the dataset: ecqa data generate)")
-        part = read_jsonl(path, required=("id", "question", "pattern", "answer", "scene_id", "family",
-                                         "group", "split"))
-        rows += part[:cfg.limit] if cfg.limit else part
-    scenes = {s: load_scene(Path(cfg.data) / "homes" / f"{s}.json") for s in sorted({r["scene_id"] for r in rows})}
+    if cfg.questions:
+        rows, scenes, left_out = _rows_around(cfg)
+    else:
+        rows, left_out = [], 0
+        for split in cfg.splits:
+            path = Path(cfg.data) / f"{split}.jsonl"
+            if not path.exists():
+                raise FileNotFoundError(f"{path}: no such split (generate the dataset: ecqa data generate)")
+            part = read_jsonl(path, required=("id", "question", "pattern", "answer", "scene_id", "family",
+                                             "group", "split"))
+            rows += part[:cfg.limit] if cfg.limit else part
+        scenes = {s: load_scene(Path(cfg.data) / "homes" / f"{s}.json") for s in sorted({r["scene_id"] for r in rows})}
     maps = {s: g.known() for s, g in scenes.items()}
     from ecqa.planner.parsers import client_errors
 
@@ -286,8 +317,9 @@ def run_e2e(cfg: E2EConfig, progress: bool = False, write: bool = True) -> dict[
                 records[parser_name][planner_name].append(rec)
                 if progress and (i + 1) % 500 == 0:
                     print(f"  {parser_name}/{planner_name}: {i + 1}/{len(rows)}", file=sys.stderr)
+            # the wrong answers to read, none of a held-out split (scored only to report: ecqa.eval)
             examples[f"{parser_name}/{planner_name}"] = [x for x in records[parser_name][planner_name]
-                                                         if not x["correct"]][:20]
+                                                         if not x["correct"] and x["split"] not in HELD_OUT_SPLITS][:20]
     results: dict[str, Any] = {}
     for parser_name, by_planner in records.items():
         results[parser_name] = {}
@@ -298,9 +330,10 @@ def run_e2e(cfg: E2EConfig, progress: bool = False, write: bool = True) -> dict[
                 by_family[x["family"]].append(x)
             results[parser_name][planner_name] = {
                 "overall": _summary(recs),
-                "groups": {g: _summary(by_group[g]) for g in GROUPS if g in by_group},
+                "groups": {g: _summary(by_group[g]) for g in _groups(by_group)},
                 "families": {f: _summary(by_family[f]) for f in sorted(by_family)}}
     out = {"benchmark": "e2e", "judge": judge.label, "config": to_dict(cfg), "questions": len(rows),
+           "left_out": left_out,
            "homes": len(scenes), "seconds": round(time.time() - t0, 2), "results": results,
            "paper_llm_match": PAPER, "wrong_examples": examples}
     if write:
@@ -311,8 +344,14 @@ def run_e2e(cfg: E2EConfig, progress: bool = False, write: bool = True) -> dict[
 # ---------------------------------------------------------------------------------------------
 # Outputs
 # ---------------------------------------------------------------------------------------------
+def _groups(present) -> list[str]:
+    """The question groups of the table: the generator's, in its order, then any others (the
+    splits of question files) in sorted order."""
+    return [g for g in GROUPS if g in present] + sorted(set(present) - set(GROUPS))
+
+
 def format_table(out: dict[str, Any]) -> str:
-    groups = [g for g in GROUPS if any(g in p["groups"] for r in out["results"].values() for p in r.values())]
+    groups = _groups({g for r in out["results"].values() for p in r.values() for g in p["groups"]})
     head = f"{'parser/planner':22s} {'acc':>6s} {'LLM-M':>6s} {'moves':>6s} {'looks':>6s} {'asked':>6s} {'errors':>6s}  " + \
         " ".join(f"{g[:10]:>10s}" for g in groups)
     lines = [f"e2e: {out['questions']} questions in {out['homes']} homes; LLM-Match by {out['judge']}", head,
@@ -342,7 +381,7 @@ def plot(out: dict[str, Any], path: Path) -> None:
     import matplotlib.pyplot as plt
 
     series = [(f"{p}/{q}", res) for p, by in out["results"].items() for q, res in by.items()]
-    groups = [g for g in GROUPS if any(g in res["groups"] for _, res in series)]
+    groups = _groups({g for _, res in series for g in res["groups"]})
     fig, ax = plt.subplots(figsize=(1.6 * len(groups) + 2, 4))
     width = 0.8 / max(1, len(series))
     for k, (name, res) in enumerate(series):

@@ -84,9 +84,9 @@ def choose(parser, question: str, scene_map, n_best: int = 1, ask_below: float =
     if n_best <= 1 or scored is None:
         return Reading(parser.parse(question))
     s = scored(question, n_best=n_best)
-    readings = [(s.pattern, s.confidence), *((a.pattern, a.confidence) for a in s.alternatives)]
-    # the surest first; the parser's own answer first among equals
-    readings.sort(key=lambda r: -(r[1] if r[1] is not None else 0.0))
+    # the parser's own answer first (its readings were applied to it), then the others, surest first
+    readings = [(s.pattern, s.confidence), *sorted(((a.pattern, a.confidence) for a in s.alternatives),
+                                                   key=lambda r: -(r[1] if r[1] is not None else 0.0))]
     fitting = [r for r in readings if fits_map(r[0], scene_map)]
     chosen = Reading(*(fitting or readings)[0], readings=len(readings),
                      off_map=[p.to_text() for p, _ in readings if not fits_map(p, scene_map)])

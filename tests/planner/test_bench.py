@@ -181,3 +181,39 @@ def test_a_server_that_wants_a_key_says_to_set_it(monkeypatch):
         parsers["server"].close()
     finally:
         server.shutdown()
+
+
+def test_people_s_questions_run_in_homes_built_around_their_gold(tmp_path):
+    """configs/bench/e2e-people.yaml on the dev splits: every question a home of its own, the gold
+    pattern's answer there the right one, so the gold parser is right on all it keeps."""
+    cfg = load_config(E2EConfig, REPO / "configs/bench/e2e-people.yaml",
+                      ["splits=[human_dev,real_dev]", "limit=40", f"out={tmp_path}"])
+    out = run_e2e(cfg)
+    gold = out["results"]["gold"]["sequential"]
+    assert out["questions"] + out["left_out"] == 40 and out["homes"] == out["questions"] >= 30
+    assert gold["overall"]["accuracy"] == 100.0 and set(gold["groups"]) <= {"human_dev", "real_dev"}
+    assert "human_dev" in bench_format(out)
+    # a held-out split is scored only to report: none of its wrong answers is written out
+    lost = E2EConfig(questions=cfg.questions, splits=["human_test"], limit=5, out=tmp_path / "held",
+                     planners=["one-step"])
+    held = run_e2e(lost)
+    assert held["results"]["gold"]["one-step"]["overall"]["accuracy"] < 100 and held["wrong_examples"] == \
+        {"gold/one-step": []}
+
+
+def bench_format(out) -> str:
+    from ecqa.planner.bench import format_table
+
+    return format_table(out)
+
+
+@pytest.mark.llama
+def test_map_aware_choice_runs_beside_the_server_s_own_pattern(server, tmp_path):
+    cfg = load_config(E2EConfig, REPO / "configs/bench/e2e-people.yaml",
+                      ["splits=[human_dev]", "limit=8", f"out={tmp_path}", f"server={server.url}", "ask_below=1.0"])
+    out = run_e2e(cfg)
+    assert set(out["results"]) == {"gold", "server", "server+map"}
+    plain, chosen = out["results"]["server"]["sequential"], out["results"]["server+map"]["sequential"]
+    assert plain["overall"]["asked"] == 0 and plain["overall"]["n"] == chosen["overall"]["n"] == out["questions"]
+    # ask_below 1.0: asked wherever two readings fit the map, answered from the gold
+    assert 0 <= chosen["overall"]["asked"] <= 100 and chosen["overall"]["errors"] == 0
