@@ -1,8 +1,11 @@
 """What an answer's confidence costs on the served path: the same questions decoded with the
 choice as it was before confidences (the grammar's mask unpacked only when the model's best
 token is not allowed, nothing noted) and as it is now (``ecqa.decoding.grammars.Choices``: the
-mask unpacked and a softmax over the allowed logits at every choice), alternating question by
-question in one process, so both see the same host and the same load.
+mask unpacked and a softmax over the allowed logits at every choice), and with ``n_best`` 3 (the
+answer and up to two other readings), in turn question by question in one process, so all see
+the same host and the same load. Before each decode the cache is cut back to the instruction
+every prompt shares, as a new question finds it on a server: the second decode of a question
+would otherwise find its whole prompt cached, and seem faster.
 
     python benchmarks/confidence_cost.py --model checkpoints/demo/export/ecqa-Q8_0.gguf
 
@@ -23,6 +26,7 @@ from pathlib import Path
 import numpy as np
 
 from ecqa.decoding.grammars import GrammarError, GreedyGrammar
+from ecqa.decoding.loop import common_prefix
 from ecqa.eval.data import load_rows
 from ecqa.inference.llama import LlamaModel
 from ecqa.io import atomic_write_text
@@ -57,15 +61,20 @@ def main(argv=None) -> int:
     rows, _, _ = load_rows(args.data, splits=["human_dev", "real_dev"])
     rows = rows[::max(1, len(rows) // args.questions)][:args.questions]
     model = LlamaModel(args.model, n_threads=args.threads)  # the served defaults
-    times: dict[str, list[float]] = {"before": [], "now": []}
-    texts: dict[str, list[str]] = {"before": [], "now": []}
+    slot = model.slots["parse"]
+    prefix = common_prefix(model.prompt_tokens(parse_messages(rows[0]["question"])),
+                           model.prompt_tokens(parse_messages(rows[1]["question"])))
+    modes = ("before", "now", "n_best 3")
+    times: dict[str, list[float]] = {m: [] for m in modes}
+    texts: dict[str, list[str]] = {m: [] for m in modes}
     try:
         for _ in range(args.repeats):
-            for r in rows:
-                for mode in ("before", "now") if len(times["now"]) % 2 else ("now", "before"):
+            for i, r in enumerate(rows):
+                for mode in modes[i % 3:] + modes[:i % 3]:  # each mode first as often as the others
                     GreedyGrammar.choose = choose_before if mode == "before" else NOW
+                    slot.keep(min(prefix, len(slot.tokens)))
                     t0 = time.perf_counter()
-                    gen = model.complete("parse", parse_messages(r["question"]))
+                    gen = model.complete("parse", parse_messages(r["question"]), n_best=3 if mode == "n_best 3" else 1)
                     times[mode].append(time.perf_counter() - t0)
                     texts[mode].append(gen.text)
     finally:
@@ -78,14 +87,17 @@ def main(argv=None) -> int:
     result = {"host": {"machine": platform.machine(), "processor": platform.processor() or platform.machine(),
                        "cpus": os.cpu_count(), "threads": args.threads},
               "date": time.strftime("%Y-%m-%d"), "model": str(args.model), "questions": len(rows),
-              "repeats": args.repeats, "same_answers": same, "answers": len(texts["now"]), **stats,
+              "repeats": args.repeats, "fast_forward": model.fast_forward, "draft_tokens": model.draft_tokens,
+              "same_answers": same, "answers": len(texts["now"]), **stats,
               "ratio_now_over_before": {"p50_of_pairs": round(statistics.median(pairs), 4),
-                                        "of_p50s": round(stats["now"]["p50_ms"] / stats["before"]["p50_ms"], 4)}}
+                                        "of_p50s": round(stats["now"]["p50_ms"] / stats["before"]["p50_ms"], 4)},
+              "n_best_3_over_now": round(stats["n_best 3"]["p50_ms"] / stats["now"]["p50_ms"], 3),
+              "n_best_3_same_answer": sum(a == b for a, b in zip(texts["now"], texts["n_best 3"]))}
     print("| choice | p50 ms | mean ms |\n|---|---|---|")
-    for mode in ("before", "now"):
+    for mode in modes:
         print(f"| {mode} | {stats[mode]['p50_ms']} | {stats[mode]['mean_ms']} |")
     print(f"now / before, the median of paired ratios: {result['ratio_now_over_before']['p50_of_pairs']}; "
-          f"the same answer {same} of {len(texts['now'])}")
+          f"the same answer {same} of {len(texts['now'])}; n_best 3 / now (p50): {result['n_best_3_over_now']}")
     atomic_write_text(args.out, json.dumps(result, indent=2) + "\n")
     print(f"wrote {args.out}")
     return 0

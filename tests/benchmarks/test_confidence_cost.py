@@ -19,4 +19,5 @@ def test_the_confidence_cost_benchmark_compares_the_two_choices(tiny_chat_gguf, 
     assert result["questions"] == 6 and result["answers"] == 6
     assert result["same_answers"] == 6  # noting the choices changes no choice
     assert result["now"]["p50_ms"] > 0 and result["before"]["p50_ms"] > 0
+    assert result["n_best_3_same_answer"] == 6 and result["n_best 3"]["p50_ms"] > 0
     assert f"| now | {result['now']['p50_ms']} |" in proc.stdout
