@@ -16,6 +16,10 @@ goes to ``OUT/demo.json`` next to its outputs.
 from __future__ import annotations
 
 import json
+import socket
+import statistics
+import subprocess
+import sys
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -220,8 +224,6 @@ def sample_questions(data_dir: Path, scene: str, n: int) -> list[dict]:
 
 
 def _free_port() -> int:
-    import socket
-
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
         return s.getsockname()[1]
@@ -230,9 +232,6 @@ def _free_port() -> int:
 def _serve_and_plan(cfg: DemoConfig, p: Paths, log: Callable[[str], None]) -> dict:
     """Start `ecqa serve` on loopback with the quantized file, answer the sample questions through
     it with the sequential planner in the simulated home, print each trace, stop the server."""
-    import statistics
-    import subprocess
-    import sys
 
     from ecqa.client import ClientError, ECQAClient
     from ecqa.planner.answers import normalise_answer

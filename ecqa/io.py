@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import contextlib
 import hashlib
+import io
 import json
 import os
 import shutil
@@ -60,7 +61,6 @@ def atomic_write_text(path: str | Path, text: str) -> None:
 
 def atomic_savefig(fig, path: str | Path, **kwargs) -> None:
     """A matplotlib figure as a PNG, rendered in memory and written atomically."""
-    import io
 
     buf = io.BytesIO()
     fig.savefig(buf, format="png", **kwargs)

@@ -5,6 +5,7 @@ and from the same timing whether writing the grammar's forced tokens in the next
 
 from __future__ import annotations
 
+import statistics
 import time
 from typing import TYPE_CHECKING
 
@@ -89,7 +90,6 @@ def pass_costs(slot: KVSlot, context: list[int], sizes, repeats: int = 7) -> dic
     """Median seconds of one pass over ``n`` tokens for each ``n`` in ``sizes``, appended to
     ``context`` (a real prompt, so the attention spans what a request's does) in ``slot``,
     whose cache is empty afterwards."""
-    import statistics
 
     n_max = max(sizes)
     if len(context) <= n_max or len(context) >= slot.n_ctx:

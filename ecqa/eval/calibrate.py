@@ -35,7 +35,8 @@ def _rows_of(report: Path, model: Path) -> list[dict]:
                           "--model FILE.gguf` of this ecqa (evaluate the GGUF again, or leave --report out)")
     if Path(str(result.get("model", ""))).resolve() != model.resolve():
         raise ConfigError(f"--report {report} evaluated {result.get('model')!r}, not {model}")
-    if "readings all" not in str((result.get("meta") or {}).get("engine", "")):
+    engine = str((result.get("meta") or {}).get("engine", ""))
+    if "grammar question" not in engine or "readings all" not in engine:
         raise ConfigError(f"--report {report}: not the served decoding (--grammar question --readings all); "
                           f"it was {result.get('meta', {}).get('engine')!r}")
     return rows

@@ -11,6 +11,7 @@ also gates perception: every attribute target gives an (attribute, object) pair 
 
 from __future__ import annotations
 
+import os
 import time
 from pathlib import Path
 
@@ -63,7 +64,6 @@ def evaluate(source, parse_rows: list[dict], perc_rows: list[dict], progress: bo
 def _source(model, server, openai, chat_template, lora, grammar, readings, dtype, batch_size, threads, constraint):
     """(source, engine description, report name, default report directory) for the arguments
     of ``run_eval``; a combination that makes no sense is a ConfigError."""
-    import os
 
     remote = [flag for flag, value in (("--server", server), ("--openai", openai)) if value]
     if len(remote) > 1:

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import contextlib
 import dataclasses
+import hashlib
 import json
 import os
 import shutil
@@ -29,6 +30,7 @@ import zlib
 from collections import Counter
 from collections.abc import Iterator
 from dataclasses import dataclass
+from importlib.metadata import version
 from pathlib import Path
 from typing import Any
 
@@ -203,7 +205,6 @@ def converter_info() -> dict:
 
         info["llama_cpp_python"] = llama_cpp.__version__
     if info["gguf"] is None:
-        from importlib.metadata import version
 
         info["gguf"] = version("gguf")
     return info
@@ -214,7 +215,6 @@ def source_fingerprint(model_dir: Path, weight_files: list[Path]) -> dict:
     files = {p.name: sha256_file(p) for p in sorted({*weight_files, *(model_dir / f for f in SOURCE_FILES)})
              if p.is_file()}
     combined = "".join(f"{name} {digest}\n" for name, digest in sorted(files.items()))
-    import hashlib
 
     return {"sha256": hashlib.sha256(combined.encode()).hexdigest(), "files": files}
 

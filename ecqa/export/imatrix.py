@@ -16,7 +16,9 @@ what it will see far better than generic text.
 
 from __future__ import annotations
 
+import argparse
 import ctypes
+import io
 from pathlib import Path
 
 import numpy as np
@@ -97,7 +99,6 @@ class ImatrixParam:
 
 def save_imatrix(path: str | Path, imatrix: dict[str, np.ndarray]) -> None:
     """An .npz beside the exports, so a requantization reuses it (written atomically)."""
-    import io
 
     buf = io.BytesIO()
     np.savez(buf, **imatrix)
@@ -124,7 +125,6 @@ def load_imatrix(path: str | Path) -> dict[str, np.ndarray]:
 
 def main(argv: list[str] | None = None) -> int:
     """python -m ecqa.export.imatrix --model MERGED_DIR --data DATA_DIR --out FILE.npz"""
-    import argparse
 
     from ecqa.training.data import load_examples
 

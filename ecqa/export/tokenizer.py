@@ -15,6 +15,7 @@ then add a row.
 
 from __future__ import annotations
 
+import argparse
 import hashlib
 import json
 import re
@@ -287,8 +288,6 @@ def build_spm_vocab(tokenizer, n_vocab: int, where: str) -> Vocab:
 
 
 def main(argv: list[str] | None = None) -> int:
-    import argparse
-
     p = argparse.ArgumentParser(description="print a tokenizer's reference hash and its llama.cpp pre-tokenizer")
     p.add_argument("dirs", nargs="+")
     args = p.parse_args(argv)

@@ -29,8 +29,10 @@ import os
 import time
 from collections import Counter
 from collections.abc import Sequence
+from concurrent.futures import ThreadPoolExecutor
 from contextlib import nullcontext
 from pathlib import Path
+from queue import Queue
 from typing import Literal
 
 from ecqa.confidence import Calibration, load_beside
@@ -64,8 +66,6 @@ log = logging.getLogger("ecqa.inference")
 def complete_all(decoders: list[LlamaModel], conversations: list[list[dict]], task: Task = "parse") -> list[str]:
     """The answers to ``conversations``, as many at a time as there are ``decoders`` (a
     ``parallel`` model and its forks), each decoder on its own thread."""
-    from concurrent.futures import ThreadPoolExecutor
-    from queue import Queue
 
     free: Queue = Queue()
     for d in decoders:
@@ -289,13 +289,16 @@ class LlamaModel:
                                               self._text(out)) if n_best > 1 and reason == "stop" else []
         return out, reason, choices, alternatives
 
-    def _read(self, question: str, out: list[int], reason: str, choices: dict, redecode, task: Task = "parse"):
-        """The answer redone where it breaks a reading (``readings``; parse only)."""
+    def _read(self, question: str, out: list[int], reason: str, choices: dict, redecode, task: Task = "parse",
+              counted: bool = True):
+        """The answer redone where it breaks a reading (``readings``; parse only); ``counted``:
+        its fixes go into ``fixes`` (the answer's, not an alternative's)."""
         if task != "parse" or not self.readings:
             return out, reason, choices
         out, reason, made, choices = relevel(out, reason, self._text, self._tokens, redecode,
                                              bind(question, self.lexicon, self.readings), choices=choices)
-        self.fixes.update(made)
+        if counted:
+            self.fixes.update(made)
         return out, reason, choices
 
     def _alternatives(self, question: str, greedy: tuple[list[int], str], choices, redecode, n_best: int,
@@ -319,7 +322,7 @@ class LlamaModel:
                 if more is None or more[1] != "stop":
                     continue
                 alt, alt_reason, alt_choices = out[:pos] + [token] + more[0], "stop", head | more[2]
-            alt, alt_reason, alt_choices = self._read(question, alt, alt_reason, alt_choices, redecode)
+            alt, alt_reason, alt_choices = self._read(question, alt, alt_reason, alt_choices, redecode, counted=False)
             text = self._text(alt).strip()
             if alt_reason == "stop" and text != answer.strip() and text not in found:
                 found[text] = sum(alt_choices.values())

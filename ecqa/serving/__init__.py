@@ -14,6 +14,8 @@ docs/serving.md describes the API. Heavy imports wait inside the functions.
 from __future__ import annotations
 
 import argparse
+import logging
+import socket
 import sys
 from pathlib import Path
 
@@ -32,7 +34,6 @@ def add_serve_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentPar
 
 def serve_main(args: argparse.Namespace) -> int:
     """Load the settings, then run uvicorn until SIGINT/SIGTERM (requests in flight finish)."""
-    import logging
 
     import uvicorn
 
@@ -75,7 +76,6 @@ def _startup_problem(settings) -> str | None:
     """What would make the server fail to start, found before it starts: a model file that is
     missing or not a GGUF (a model directory that is not one, for engine=transformers), or a
     port another process holds."""
-    import socket
 
     from ecqa.inference.llama import check_gguf
 

@@ -38,10 +38,14 @@ import argparse
 import json
 import os
 import platform
+import socket
 import statistics
+import subprocess
 import sys
+import tempfile
 import time
 from concurrent.futures import ThreadPoolExecutor
+from functools import partial
 from pathlib import Path
 
 from ecqa.config import ConfigError
@@ -83,8 +87,6 @@ def _questions(path: str, n: int) -> list[str]:
 
 
 def _free_port() -> int:
-    import socket
-
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
         return s.getsockname()[1]
@@ -92,8 +94,6 @@ def _free_port() -> int:
 
 def _started(argv: list[str], ready: str, what: str):
     """A server subprocess, once ``GET ready`` answers 200: (the process, its URL)."""
-    import subprocess
-    import tempfile
 
     import httpx
 
@@ -229,8 +229,6 @@ def _measure(model: str, config: str, overrides: list[str], questions: list[str]
 
 
 def _measure_peer(model: str, settings, questions: list[str], levels: list[int], lora: str | None) -> list[dict]:
-    from functools import partial
-
     proc, url = _peer_server(model, settings.threads, settings.n_ctx, lora)
     try:
         return [_load(url, questions, c, partial(_ask_peer, max_tokens=settings.max_tokens)) for c in levels]

@@ -21,7 +21,10 @@ Engines are not thread-safe; the pool (:mod:`ecqa.serving.pool`) gives each to o
 
 from __future__ import annotations
 
+import copy
+import threading
 import time
+from collections import OrderedDict
 from dataclasses import dataclass, field
 
 from ecqa.confidence import confidence
@@ -100,8 +103,6 @@ class TransformersEngine:
 
 
 def _shorter(gen, max_new_tokens: int):
-    import copy
-
     short = copy.copy(gen)  # shares the model and the tokenizer
     short.max_new_tokens = max_new_tokens
     return short
@@ -229,9 +230,6 @@ class PerceptionCache:
     much as the parse (and evicts the parse instruction from the KV cache)."""
 
     def __init__(self, size: int):
-        import threading
-        from collections import OrderedDict
-
         self.size, self.items, self.hits, self.misses = size, OrderedDict(), 0, 0
         self.lock = threading.Lock()  # the forks of a parallel engine share one cache
 
@@ -297,7 +295,10 @@ def parse_question(engine, question: str, deadline: float, with_perception: bool
                          {"prompt": gen.prompt_tokens, "generated": gen.completion_tokens},
                          confidence(gen.logprob, calibration))
     for text, logprob in gen.alternatives:
-        result.alternatives.append((parse(text), confidence(logprob, calibration)))  # under the grammar: valid
+        try:  # decoded under the grammar, so valid; one that is not would be dropped, not served
+            result.alternatives.append((parse(text), confidence(logprob, calibration)))
+        except PatternError:
+            continue
     if with_perception:
         result.pattern = _perceived(engine, pattern, deadline, result)
         result.alternatives = [(_perceived(engine, p, deadline, result), c) for p, c in result.alternatives]

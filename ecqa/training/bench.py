@@ -26,6 +26,8 @@ speed drifts tilts no ratio. Prints a table and writes JSON (``--out``).
 from __future__ import annotations
 
 import argparse
+import gc
+import importlib.util
 import json
 import platform
 import tempfile
@@ -87,8 +89,6 @@ class PeakMemory:
     resident set it starts from (``start_gib``)."""
 
     def __enter__(self):
-        import gc
-
         import torch
 
         gc.collect()
@@ -215,8 +215,6 @@ def run_baseline(cfg) -> dict:
 
 
 def _flash_attention() -> bool:
-    import importlib.util
-
     import torch
 
     return torch.cuda.is_available() and importlib.util.find_spec("flash_attn") is not None

@@ -14,10 +14,12 @@ A run directory holds everything about one run:
 
 from __future__ import annotations
 
+import ctypes
 import json
 import os
 import re
 import shutil
+import sys
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -312,8 +314,6 @@ def keep_freed_memory() -> bool:
     step faults the same pages in again; on this 2-core VM that made a rank-16 LoRA matmul 3.5 ms
     instead of 1.3 ms, and training about 6% slower (docs/training.md). The price: the process
     keeps its peak memory. True when applied (glibc only)."""
-    import ctypes
-    import sys
 
     if not sys.platform.startswith("linux"):
         return False
