@@ -28,6 +28,7 @@ from pathlib import Path
 from ecqa.confidence import CalibrationError, calibration_path
 from ecqa.config import ConfigError, load_config
 from ecqa.eval import DEFAULT_DATA
+from ecqa.eval.calibrate import FIT_SPLITS, calibrate
 from ecqa.eval.data import load_rows
 from ecqa.io import atomic_write_text, read_jsonl
 from ecqa.training.data import load_real_examples
@@ -160,12 +161,7 @@ def _scores(result: dict) -> dict:
 
 
 def _calibrate(cfg: DemoConfig, p: Paths) -> dict:
-    from ecqa.eval.calibrate import FIT_SPLITS, calibrate
-
-    splits = tuple(s for s in FIT_SPLITS if s in (cfg.eval_splits or FIT_SPLITS))
-    if not splits:
-        raise ConfigError(f"eval_splits {cfg.eval_splits}: the calibration needs a dev split of "
-                          f"{', '.join(FIT_SPLITS)} scored")
+    splits = tuple(s for s in FIT_SPLITS if s in cfg.eval_splits)
     try:
         out = calibrate(p.gguf(cfg.serve_quant), report=p.eval(cfg.serve_quant) / "eval.json", splits=splits)
     except CalibrationError as e:  # a model right (or wrong) on every dev question: its raw confidence is served
@@ -334,8 +330,10 @@ def run_demo(cfg: DemoConfig, force: bool = False, log: Callable[[str], None] = 
         *[(f"eval {q}", (lambda q=q: _evaluated(p.eval(q), cfg.eval_splits if q == cfg.serve_quant else None)),
            (lambda f, q=q: _eval_file(cfg, p, q)))
           for q in cfg.quants],
-        # the served file's confidence, fitted on its answers to the dev splits just scored
-        ("calibrate", lambda: calibration_path(p.gguf(cfg.serve_quant)).exists(), lambda f: _calibrate(cfg, p)),
+        # the served file's confidence, fitted on its answers to the dev splits just scored (where
+        # eval_splits names one: people's dev questions, human_dev or real_dev)
+        *([("calibrate", lambda: calibration_path(p.gguf(cfg.serve_quant)).exists(), lambda f: _calibrate(cfg, p))]
+          if set(cfg.eval_splits or ()) & set(FIT_SPLITS) else []),
     ]
     record_path = cfg.out / "demo.json"
     record = json.loads(record_path.read_text()) if record_path.exists() and not force else {"stages": {}}

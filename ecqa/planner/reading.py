@@ -6,7 +6,9 @@ picks when asked back.
 A misread question sends the robot to the wrong room with full conviction. Two things tell it
 otherwise: the parser's confidence (``ecqa.confidence``) and the map. A pattern whose storey,
 room or furniture (V1-V3) the map does not have names a place the robot cannot go to, so a
-reading that names only what the map has is likelier the one meant; small things (V4) are not on
+reading that names only what the map has is likelier the one meant: the parser's own answer
+if it fits (the readings were applied to it), else the surest alternative that fits, else the
+parser's answer still; small things (V4) are not on
 the map and decide nothing here. When the best reading that fits is less sure than
 ``ask_below`` and another fits too, the robot asks one short question built from the readings
 ("Do you mean the lamp in the bedroom, or the lamp in the hall?"), and ``ask(question, options)``

@@ -50,9 +50,13 @@ def test_the_surest_reading_the_map_can_hold_is_chosen():
     assert parser.asked_for == [3]
     # n_best 1, or a parser without alternatives: its pattern as it is
     assert choose(parser, "q", MAP).pattern.to_text() == "V2 bedroom > V3 table > A color"
-    # nothing fits: the parser's surest reading stands (the planner then says it cannot find it)
+    # nothing fits: the parser's own answer stands (the planner then says it cannot find it)
     lost = ScoredParser(("V2 bedroom > V3 bed > A color", 0.4), ("V2 attic > V3 bed > A color", 0.5))
-    assert choose(lost, "q", MAP, n_best=2).pattern.to_text() == "V2 attic > V3 bed > A color"
+    assert choose(lost, "q", MAP, n_best=2).pattern.to_text() == "V2 bedroom > V3 bed > A color"
+    # among those that fit, the parser's own answer first, then the others surest first
+    mixed = ScoredParser(("V2 attic > V3 table > A color", 0.5), ("V2 kitchen > V3 table > A color", 0.1),
+                         ("V2 living room > V3 table > A color", 0.3))
+    assert choose(mixed, "q", MAP, n_best=3).pattern.to_text() == "V2 living room > V3 table > A color"
 
 
 def test_below_the_threshold_it_asks_back_between_the_readings_that_fit():
