@@ -28,10 +28,10 @@ class Generation:
     completion_tokens: int = 0
     seconds: float = 0.0
     # llama.cpp: the answer's log-probability over the model's choices under the grammar (the
-    # tokens it allowed alone, and the text a reading wrote, are no choice), and how many there
-    # were; None where the engine says nothing of it (``ecqa.confidence`` turns it into a confidence)
+    # tokens it allowed alone, and the text a reading wrote, are no choice), and each choice's, in
+    # order; None and () where the engine says nothing of it (``ecqa.confidence`` turns it into a confidence)
     logprob: float | None = None
-    choices: int | None = None
+    choices: tuple[float, ...] = ()
     # n_best > 1: the next most probable answers, (text, logprob), most probable first
     alternatives: list[tuple[str, float]] = field(default_factory=list)
 
