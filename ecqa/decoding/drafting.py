@@ -86,10 +86,13 @@ class Drafter:
 
 
 
-def pass_costs(slot: KVSlot, context: list[int], sizes, repeats: int = 7) -> dict[int, float]:
+def pass_costs(slot: KVSlot, context: list[int], sizes, repeats: int = 7, all_logits: bool = True) -> dict[int, float]:
     """Median seconds of one pass over ``n`` tokens for each ``n`` in ``sizes``, appended to
     ``context`` (a real prompt, so the attention spans what a request's does) in ``slot``,
-    whose cache is empty afterwards."""
+    whose cache is empty afterwards. With the logits after each of the ``n`` tokens (a draft's
+    pass checks every one), or with ``all_logits=False`` after the last only (fast forward's:
+    the forced tokens are not chosen). On a 135M model the second row of logits is a tenth of a
+    pass: 2.7 ms of 24.1 on an AVX2 host."""
 
     n_max = max(sizes)
     if len(context) <= n_max or len(context) >= slot.n_ctx:
@@ -102,7 +105,7 @@ def pass_costs(slot: KVSlot, context: list[int], sizes, repeats: int = 7) -> dic
         for n in sizes:
             slot.keep(len(head))
             t = time.perf_counter()
-            slot.eval(tail[:n], n_logits=n)
+            slot.eval(tail[:n], n_logits=n if all_logits else 1)
             times[n].append(time.perf_counter() - t)
     slot.keep(0)
     return {n: statistics.median(ts) for n, ts in times.items()}
@@ -125,9 +128,12 @@ def choose_fast_forward(costs: dict[int, float], margin: float = 0.05) -> bool:
     evaluated in the next pass with the token before them (``greedy_decode``'s fast forward).
     A forced run is a token or two (the "V" that opens a pattern, the rest of a word once
     begun): one forced token written this way turns two passes over one token into one pass
-    over two, which pays where ``costs[2] < 2 * costs[1]``, by ``margin``. On this AVX2 host a
-    pass over 2 tokens cost 1.4x one and fast forward paid; on an AVX-512 host it cost 4.3x
-    (27.2 against 6.3 ms) and the answers were slower with it (p50 189 against 172 ms)."""
+    over two, which pays where ``costs[2] < 2 * costs[1]``, by ``margin``: ``costs`` as fast
+    forward's passes run, one row of logits (:func:`pass_costs` with ``all_logits=False``). On
+    an AVX2 host (2026-12-25) a pass over 2 tokens cost 1.72x one so (1.93x with both rows, which
+    turned it off) and the answers took 0.95x the time with it
+    (``benchmarks/fast_forward_cost.py``); on an AVX-512 host it cost 4.3x (27.2 against 6.3
+    ms) and the answers were slower with it (p50 189 against 172 ms)."""
     if 1 not in costs or 2 not in costs:
         raise ValueError(f"fast forward is chosen from the passes over 1 and 2 tokens; timed: {sorted(costs)}")
     return costs[2] < 2 * costs[1] * (1 - margin)

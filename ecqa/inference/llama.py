@@ -157,15 +157,16 @@ class LlamaModel:
         if grammar != "none":
             self.parse_grammar("What color is the vase?")  # loads the lexicon now, not in a request
         self.pass_ms: dict[int, float] = {}  # draft "auto": what a pass over n tokens took here
+        self.fast_forward_ms: dict[int, float] = {}  # fast_forward "auto": the same, one row of logits
         if parallel > 1 and draft == "auto":
             # auto times one sequence's passes; batched, every draft token is paid once per
             # sequence of the pass, so drafts pay less there than the timing says: none
             draft = 0
         self.draft_tokens = self._draft_tokens(draft, draft_max, warm)
-        if self.fast_forward == "auto":
-            if not self.pass_ms:  # drafts not timed: the passes over 1 and 2 tokens, about 0.1 s
-                self.pass_ms = {k: round(c * 1000, 2) for k, c in pass_costs(self.slots["parse"], warm, (1, 2)).items()}
-            self.fast_forward = choose_fast_forward(self.pass_ms)
+        if self.fast_forward == "auto":  # the passes over 1 and 2 tokens as fast forward runs them, about 0.1 s
+            costs = pass_costs(self.slots["parse"], warm, (1, 2), all_logits=False)
+            self.fast_forward_ms = {k: round(c * 1000, 2) for k, c in costs.items()}
+            self.fast_forward = choose_fast_forward(self.fast_forward_ms)
         self.drafters = {task: Drafter(self.draft_tokens) if self.draft_tokens else None for task in self.slots}
         self.finish_reasons: list[str] = []  # generate(): "stop" or "length", one per conversation of the last call
         self.logprobs: list[float] = []  # generate(): each answer's log-probability over its choices (Generation.logprob)
@@ -255,7 +256,7 @@ class LlamaModel:
             self.grammar_fallbacks += 1
             out, reason, choices, alternatives = self._decode(task, tokens, question, "free", limit, deadline, n_best)
         return Generation(self._text(out).strip(), reason, len(tokens), len(out), time.perf_counter() - t0,
-                          logprob=sum(choices.values()), choices=len(choices), alternatives=alternatives)
+                          logprob=sum(choices.values()), choices=tuple(choices.values()), alternatives=alternatives)
 
     def _decode(self, task: Task, tokens: list[int], question: str, grammar: str, limit: int,
                 deadline: float, n_best: int = 1):

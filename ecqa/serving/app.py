@@ -307,9 +307,10 @@ async def lifespan(app: FastAPI):
     app.state.ready = True
     log.info("ecqa: %s loaded (%s, %d instance(s) x %d parallel, %d thread(s))", s.name, s.engine, s.instances,
              s.parallel, s.threads)
-    if getattr(engines[0], "pass_ms", None):
-        log.info("ecqa: %d draft token(s) per pass, fast forward %s (ms per pass over n tokens here: %s)",
-                 engines[0].draft_tokens, "on" if engines[0].fast_forward else "off", engines[0].pass_ms)
+    if getattr(engines[0], "pass_ms", None) or getattr(engines[0], "fast_forward_ms", None):
+        log.info("ecqa: %d draft token(s) per pass (ms per pass over n tokens here: %s), fast forward %s (%s)",
+                 engines[0].draft_tokens, engines[0].pass_ms or "not timed", "on" if engines[0].fast_forward else "off",
+                 engines[0].fast_forward_ms or "not timed")
     try:
         yield
     finally:

@@ -367,7 +367,7 @@ def test_an_answers_logprob_is_the_sum_of_its_choices_under_the_grammar(tiny_cha
             assert len(choices) == noted and noted > 0, q
             assert sum(choices.values()) == pytest.approx(expected, abs=1e-3), q
             gen = ours.complete("parse", parse_messages(q), time.monotonic() + 30)
-            assert (gen.logprob, gen.choices) == (pytest.approx(expected, abs=1e-3), noted)
+            assert gen.logprob == pytest.approx(expected, abs=1e-3) and gen.choices == tuple(choices.values())
             for other in others:
                 again = other.complete("parse", parse_messages(q), time.monotonic() + 30)
                 assert again.text == gen.text and again.logprob == pytest.approx(gen.logprob, abs=1e-3), q
@@ -407,5 +407,5 @@ def test_n_best_gives_other_valid_readings_and_leaves_the_answer_as_it_was(engin
 def test_fast_forward_auto_is_chosen_from_this_hosts_passes(engine):
     from ecqa.decoding.drafting import choose_fast_forward
 
-    assert engine.settings.fast_forward == "auto" and {1, 2} <= set(engine.pass_ms)
-    assert engine.fast_forward is choose_fast_forward(engine.pass_ms)
+    assert engine.settings.fast_forward == "auto" and set(engine.fast_forward_ms) == {1, 2}
+    assert engine.fast_forward is choose_fast_forward(engine.fast_forward_ms)
