@@ -27,11 +27,20 @@ from pathlib import Path
 
 from ecqa.confidence import CalibrationError, calibration_path
 from ecqa.config import ConfigError, load_config
+from ecqa.datagen.generate import generate, load_data_config
 from ecqa.eval import DEFAULT_DATA
 from ecqa.eval.calibrate import FIT_SPLITS, calibrate
 from ecqa.eval.data import load_rows
+from ecqa.eval.run import run_eval
 from ecqa.io import atomic_write_text, read_jsonl
+from ecqa.planner.answers import normalise_answer
+from ecqa.planner.plan import run_question
+from ecqa.planner.scene import load_scene
+from ecqa.serving.settings import load_settings
 from ecqa.training.data import load_real_examples
+from ecqa.training.merge import merge
+from ecqa.training.models import BASE_DIR, REGISTRY, PrepareError, is_prepared, prepare
+from ecqa.training.train import load_train_config, train
 
 
 @dataclass
@@ -97,48 +106,37 @@ class Paths:
 
 
 def _prepare(cfg: DemoConfig, p: Paths) -> dict:
-    from ecqa.training.models import BASE_DIR, prepare
 
     return {"path": str(prepare(cfg.base_model, out=BASE_DIR / cfg.base_model))}
 
 
 def _prepared(cfg: DemoConfig, p: Paths) -> bool:
-    from ecqa.training.models import BASE_DIR, is_prepared
 
     return is_prepared(BASE_DIR / cfg.base_model)
 
 
 def _data(cfg: DemoConfig, p: Paths, force: bool) -> dict:
-    from ecqa.datagen.generate import generate, load_data_config
 
     manifest = generate(load_data_config(cfg.data_config, cfg.data_overrides), cfg.data_dir, force=force)
     return {"counts": manifest["counts"]}
 
 
 def _train_config(cfg: DemoConfig, p: Paths):
-    from ecqa.training.train import load_train_config
-
     return load_train_config(cfg.train_config, [*cfg.train_overrides, f"train.output_dir={p.run}",
                                                 f"data.dir={cfg.data_dir}"])
 
 
 def _train(cfg: DemoConfig, p: Paths, force: bool) -> dict:
-    from ecqa.training.train import train
-
     run = train(_train_config(cfg, p), force=force)
     summary = json.loads((run / "train.json").read_text())
     return {k: summary.get(k) for k in ("steps", "examples", "tokens_non_padding", "tokens_per_second")}
 
 
 def _merge(cfg: DemoConfig, p: Paths, force: bool) -> dict:
-    from ecqa.training.merge import merge
-
     return {"path": str(merge(p.run, out=p.merged, force=force))}
 
 
 def _eval(model: Path, out: Path, cfg: DemoConfig, data: list[Path], splits: list[str] | None) -> dict:
-    from ecqa.eval.run import run_eval
-
     result = run_eval(model, data, out=out, limit=cfg.eval_limit, threads=cfg.threads, grammar="question",
                       readings="all", splits=splits or None)
     return _scores(result)
@@ -230,9 +228,6 @@ def _serve_and_plan(cfg: DemoConfig, p: Paths, log: Callable[[str], None]) -> di
     it with the sequential planner in the simulated home, print each trace, stop the server."""
 
     from ecqa.client import ClientError, ECQAClient
-    from ecqa.planner.answers import normalise_answer
-    from ecqa.planner.plan import run_question
-    from ecqa.planner.scene import load_scene
 
     scene = load_scene(cfg.data_dir / "homes" / f"{cfg.scene}.json")
     rows = sample_questions(cfg.data_dir, cfg.scene, cfg.questions)
@@ -293,9 +288,6 @@ def _ready(client) -> bool:
 def _check_inputs(cfg: DemoConfig, p: Paths) -> None:
     """The configs and files the later stages read, read now: a typo in the serve config is an
     error before the hour of training, not after it."""
-    from ecqa.datagen.generate import load_data_config
-    from ecqa.serving.settings import load_settings
-    from ecqa.training.models import REGISTRY, PrepareError
 
     if cfg.base_model not in REGISTRY:
         raise PrepareError(f"base_model {cfg.base_model!r}: not a base model; known: {', '.join(REGISTRY)}")

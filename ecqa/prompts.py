@@ -10,11 +10,12 @@ from __future__ import annotations
 import re
 import unicodedata
 
+from ecqa.pattern import PERCEPTIONS
 from ecqa.words import default_speller
 
 PARSE_INSTRUCTION = "Parse the question into a standard pattern."
 PERCEIVE_INSTRUCTION = "Is the attribute seen from afar (remote) or only up close (close)?"
-PERCEPTION_CLASSES = ("remote", "close")
+PERCEPTION_CLASSES = PERCEPTIONS  # the contract's two classes
 
 
 # Curly quotes and primes that phones and word processors type for ' and " (NFKC keeps them).

@@ -42,6 +42,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from ecqa.lexicon import load_lexicon
+from ecqa.lexicon.function_words import load_function_words
 
 WORD = re.compile(r"[a-z0-9][a-z0-9'-]*")  # a pattern word (ecqa.pattern's WORD_FIRST / WORD_REST)
 _PHRASE = re.compile(r"[a-z0-9][a-z0-9'-]*( [a-z0-9][a-z0-9'-]*)*")  # words of a name
@@ -197,11 +198,12 @@ def question_words(question: str, vocabulary: Vocabulary | None = None,
 
 
 def _after_with(tokens: list[str]) -> set[str]:
-    """The words of the phrases after "with" (up to three words past its articles)."""
+    """The words of the phrases after "with" (up to three words past its determiners)."""
+    determiners = load_function_words().determiners
     out: set[str] = set()
     for i, t in enumerate(tokens):
         if t == "with":
-            rest = [w for w in tokens[i + 1:i + 6] if w not in ("the", "a", "an", "some", "its", "his", "her", "their")]
+            rest = [w for w in tokens[i + 1:i + 6] if w not in determiners]
             out.update(rest[:3])
     return out
 

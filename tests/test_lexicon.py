@@ -324,6 +324,13 @@ def test_unknown_key_is_named(raw):
         parse_lexicon(doc)
 
 
+def test_a_relation_word_for_no_relation_of_the_contract_is_named(raw):
+    doc = fresh(raw)
+    doc["relation_words"]["atop"] = "on top"
+    with pytest.raises(LexiconError, match=r"relation_words\.atop.*'on top' is not a relation"):
+        parse_lexicon(doc)
+
+
 def test_unknown_room_is_named(raw):
     doc = fresh(raw)
     doc["big"]["piano"]["rooms"]["ballroom"] = 1.0

@@ -18,10 +18,11 @@ from pathlib import Path
 from ecqa.datagen.homes import ORDINALS
 from ecqa.io import DataError, read_jsonl
 from ecqa.lexicon import load_lexicon
+from ecqa.lexicon.function_words import load_function_words
 from ecqa.pattern import Attribute, Pattern, PatternError, Query, parse
 
 MIN_PHRASINGS = 5
-PLACES = ("top", "middle", "bottom", *ORDINALS)  # a part's place among its whole's alike parts (homes.stack_place)
+PLACES = (*load_function_words().positions, *ORDINALS)  # a part's place among its whole's alike parts (homes.stack_place)
 
 
 @dataclass(frozen=True)

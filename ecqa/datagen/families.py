@@ -15,6 +15,7 @@ from dataclasses import dataclass
 
 from ecqa.datagen.homes import HomeNode
 from ecqa.datagen.phrases import FLOOR_ADVERBS, NOT_COUNTED, Mention, Writer, Written
+from ecqa.lexicon.function_words import load_function_words
 from ecqa.pattern import Attribute, Pattern, Query
 
 
@@ -109,7 +110,7 @@ PLURAL_ATTR = {"color": ["What {attrs} are {np}?", "Which {attrs} are {np}?"],
                "state": ["What {attrs} are {np} in?"]}
 TEXT_ATTRIBUTES = ("title", "brand", "label", "writing", "time shown", "number shown", "contents")
 GENERIC_ADJECTIVES = ("shiny", "small", "big", "little", "round", "long", "weird", "square", "tall")
-OWNERS = ("my", "our", "your")  # "my mug": the owner is no node (PATTERNS.md rule 4)
+OWNERS = load_function_words().owners  # "my mug": the owner is no node (PATTERNS.md rule 4)
 
 
 def attribute_family(name: str, group: str, attrs: tuple[str, ...], levels: tuple[int, ...],

@@ -27,6 +27,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import yaml
+from tqdm import tqdm
 
 from ecqa.config import ConfigError, load_config, to_dict
 from ecqa.datagen.families import FAMILIES
@@ -307,8 +308,6 @@ def generate(cfg: DataConfig, out: str | Path, force: bool = False, progress: bo
 
 
 def _progress(total: int, unit: str):
-    from tqdm import tqdm
-
     return tqdm(total=total, unit=unit, desc="generating", disable=None, file=sys.stderr)
 
 

@@ -21,6 +21,7 @@ from typing import Any
 
 from ecqa.home import HOME_FORMAT, HomeNode
 from ecqa.lexicon import Lexicon
+from ecqa.lexicon.function_words import load_function_words
 
 PARENT_RELATIONS = ("in", "on", "under", "held by", "part of")
 
@@ -260,7 +261,7 @@ def stack_place(i: int, n: int, stack: str) -> dict[str, str]:
     return place
 
 
-ORDINALS = ("first", "second", "third", "fourth", "fifth", "sixth")
+ORDINALS = load_function_words().ordinals
 
 
 def home_from_json(doc: dict[str, Any]) -> Home:

@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 from ecqa.datagen.homes import Home, HomeNode
 from ecqa.home import PLACE_ATTRIBUTES
 from ecqa.lexicon import Lexicon, Noun
+from ecqa.lexicon.function_words import load_function_words
 from ecqa.pattern import Node, Pattern
 
 # Attributes whose values read as a qualifier, and where the value stands in the phrase.
@@ -23,7 +24,7 @@ QUALIFIER_STATES_AFTER = ("open", "asleep", "awake")  # "the book open on the ta
 QUALIFIER_STATES_CLAUSE = ("on", "off", "running", "lit", "unlit", "locked", "unlocked", "folded", "unfolded")
 CLAUSES = ("that's", "that is", "which is")  # "the book that's open"
 POSE_CLAUSES = ("who is", "who's", "that is")  # "the man who's sitting" (never "the man who sitting")
-FLOOR_ADVERBS = ("upstairs", "downstairs")  # said without a preposition
+FLOOR_ADVERBS = load_function_words().bare_storeys  # said without a preposition
 # Parts a home holds one node for but people name in the plural: "the table with the curved legs"
 SAID_PLURAL_PARTS = ("leg", "armrest", "wheel", "burner")
 HANGING_HOSTS = ("wall", "door", "whiteboard", "bulletin board", "coat rack", "towel rack", "clothes rack")
@@ -33,7 +34,10 @@ NOT_COUNTED = ("floor", "ceiling", "wall")  # "how many floors are in the study"
 ROOM_MODIFIER = 0.3
 
 
-PART_ORDINALS = ("top", "bottom", "first", "second", "third", "middle")
+# a part's ordinal said without the homes' rank (top, bottom, first, second, third, middle: the
+# order the generator picks from, which the data depends on)
+_POSITIONS = load_function_words().positions
+PART_ORDINALS = (_POSITIONS[0], _POSITIONS[2], *load_function_words().ordinals[:3], _POSITIONS[1])
 
 
 @dataclass

@@ -20,6 +20,7 @@ from pathlib import Path
 from ecqa.confidence import Calibration, CalibrationError, calibration_path, measures
 from ecqa.config import ConfigError
 from ecqa.eval import DEFAULT_DATA, HELD_OUT_SPLITS
+from ecqa.eval.run import run_eval
 
 FIT_SPLITS = ("human_dev", "real_dev")
 
@@ -56,8 +57,6 @@ def calibrate(model: str | Path, report: str | Path | None = None, data=DEFAULT_
     if report is not None:
         rows = _rows_of(Path(report), model)
     else:
-        from ecqa.eval.run import run_eval
-
         result = run_eval(model, data, threads=threads, grammar="question", readings="all", splits=list(splits),
                           progress=progress)
         rows = result["parse"]["rows"]

@@ -21,6 +21,9 @@ import difflib
 from pathlib import Path
 from typing import Any
 
+import yaml
+
+from ecqa.config import StrictLoader
 from ecqa.io import DataError
 
 PARSE_METRICS = ("exact_match", "valid", "step_precision", "step_recall", "step_f1", "target_accuracy")
@@ -28,9 +31,6 @@ PARSE_METRICS = ("exact_match", "valid", "step_precision", "step_recall", "step_
 
 def load_floors(path: str | Path) -> dict[str, float]:
     """The floors of a YAML file, checked for shape and range (not yet against the data)."""
-    import yaml
-
-    from ecqa.config import StrictLoader
 
     path = Path(path)
     if not path.is_file():

@@ -15,18 +15,22 @@ import os
 import time
 from pathlib import Path
 
+from tqdm import tqdm
+
 from ecqa.config import ConfigError
 from ecqa.eval.data import data_name, load_rows
-from ecqa.eval.sources import ChatSource
+from ecqa.eval.gate import check_floors, format_gate, gate
+from ecqa.eval.junit import write_junit
+from ecqa.eval.report import write_report
+from ecqa.eval.score import score_confidence, score_parse, score_perception
+from ecqa.eval.sources import ChatSource, OpenAIModel, ServerSource
+from ecqa.inference.hf import HFGenerator
 from ecqa.readings import label, select
 
 
 def evaluate(source, parse_rows: list[dict], perc_rows: list[dict], progress: bool = True) -> dict:
     """Ask ``source`` (``ecqa.eval.sources``) every row and score. Returns the result that
     report.write_report writes. The bar shows on a terminal only (tqdm's ``disable=None``)."""
-    from tqdm import tqdm
-
-    from ecqa.eval.score import score_confidence, score_parse, score_perception
 
     # Each (attribute, object) pair is asked once: the prompt is the same, so is the greedy
     # answer, and the regression and human sets repeat 238 of their 764 pairs.
@@ -71,16 +75,12 @@ def _source(model, server, openai, chat_template, lora, grammar, readings, dtype
     gguf = model is not None and not remote and Path(model).suffix == ".gguf"
     readings = select(readings)  # a misspelt name is an error before anything loads
     if server:
-        from ecqa.eval.sources import ServerSource
-
         if model is not None or lora or grammar is not None or readings or chat_template:
             raise ConfigError("--server judges the model as that server serves it: --model, --lora, --grammar, "
                               "--readings and --chat-template are the server's settings, not eval's")
         source = ServerSource(server, api_key=os.environ.get("ECQA_API_KEY") or None)
         return source, f"ecqa serve at {server} ({source.engine})", "", Path("eval") / _dir_name(source.name)
     if openai:
-        from ecqa.eval.sources import OpenAIModel
-
         if model is None:
             raise ConfigError("--openai URL needs --model NAME: the model's name on that server")
         if lora or readings:
@@ -111,7 +111,6 @@ def _source(model, server, openai, chat_template, lora, grammar, readings, dtype
             ("" if not readings else f", readings {label(readings)}")
         suffix = ("" if grammar == "none" else f".{grammar}") + ("" if not readings else f".readings-{label(readings)}")
         return source, engine, suffix, model.with_name(model.stem + (f"+{Path(lora).stem}" if lora else "") + ".eval")
-    from ecqa.inference.hf import HFGenerator  # it checks the directory (check_hf_model) before loading torch
 
     return ChatSource(HFGenerator(model, dtype=dtype, batch_size=batch_size)), "transformers", "", model / "eval"
 
@@ -145,8 +144,6 @@ def run_eval(model: str | Path | None, data, out: str | Path | None = None, batc
     the verdict is ``result["gate"]``; ``junit``: also write one JUnit test case per question.
     ``splits``: score only the rows of these splits (``human_dev``, ``test``...).
     """
-    from ecqa.eval.gate import check_floors, gate
-    from ecqa.eval.report import write_report
 
     if floors is not None and limit:
         raise ConfigError("--floors with --limit: a gate holds on the whole question set, not on its first rows")
@@ -174,8 +171,6 @@ def run_eval(model: str | Path | None, data, out: str | Path | None = None, batc
     out = Path(out) if out is not None else default_out / (data_name(data) + suffix)
     result["paths"] = {k: str(v) for k, v in write_report(result, out).items()}
     if junit is not None:
-        from ecqa.eval.junit import write_junit
-
         result["paths"]["junit"] = str(write_junit(result, junit))
     return result
 
@@ -190,7 +185,5 @@ def headline(result: dict) -> str:
     if result.get("perception"):
         parts.append(f"perception {result['perception']['accuracy']:.1%} (n={result['perception']['n']})")
     if result.get("gate"):
-        from ecqa.eval.gate import format_gate
-
         parts.append(format_gate(result["gate"]))
     return "\n".join(parts)

@@ -15,6 +15,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
+from ecqa.confidence import coverage_curve, measures
 from ecqa.eval import HELD_OUT_SPLITS
 from ecqa.pattern import PERCEPTIONS, Attribute, Pattern, PatternError, parse
 
@@ -242,7 +243,6 @@ def score_confidence(verdicts: Sequence[dict], confidences: Sequence[float | Non
     (``held_out``: the questions nobody tunes to, what a confidence must be judged on) and over
     the others (``tuned``), with the coverage-accuracy curve of each pool (100 points at most).
     Answers without a confidence are left out, and counted."""
-    from ecqa.confidence import coverage_curve, measures
 
     if len(verdicts) != len(confidences):
         raise ValueError(f"confidence: {len(verdicts)} verdicts but {len(confidences)} confidences")

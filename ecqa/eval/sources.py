@@ -26,6 +26,7 @@ from urllib.parse import urlsplit
 
 from ecqa.confidence import confidence
 from ecqa.prompts import parse_messages, perceive_messages
+from ecqa.serving.settings import ServeSettings
 
 SERVER_BATCH = 16  # questions per /v1/parse/batch request: under every server's max_batch (default 64)
 
@@ -145,7 +146,6 @@ class OpenAIModel:
         import httpx
 
         from ecqa.serving.engine import OpenAIEngine
-        from ecqa.serving.settings import ServeSettings
 
         settings = ServeSettings(engine="openai", model=model, base_url=url, chat_template=chat_template,
                                  names=names, constraint=constraint, upstream_api_key=api_key,

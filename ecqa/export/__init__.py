@@ -20,6 +20,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Literal
 
+from ecqa.adapters import adapter_dir_of
 from ecqa.config import ConfigError, load_config
 from ecqa.io import OutputExistsError
 
@@ -89,7 +90,6 @@ def load_export_config(args) -> ExportConfig:
 
 def export_main(args) -> int:
     """``ecqa export``: returns the exit status (2 for bad input, with the reason on stderr)."""
-    from ecqa.adapters import adapter_dir_of
     from ecqa.export.convert import ExportError, dry_run, export, format_dry_run
     from ecqa.export.lora import export_lora
 

@@ -36,6 +36,7 @@ from typing import Any
 
 import numpy as np
 from gguf import GGML_QUANT_VERSION, GGMLQuantizationType, GGUFReader, GGUFWriter
+from tqdm import tqdm
 
 from ecqa.confidence import calibration_path
 from ecqa.export import tensor_map
@@ -102,7 +103,6 @@ def write_gguf(path: Path, arch: str, plans: list[TensorPlan], metadata, tensor_
     gives each tensor as float32 (already in llama.cpp's layout). Returns name -> crc32 of the
     bytes written. ``sparse`` writes shapes and no data (a hole of the right size): enough for
     llama.cpp's quantizer to plan a dry run over a 14B model without 28 GB of disk."""
-    from tqdm import tqdm
 
     w = GGUFWriter(str(path), arch)
     metadata(w)
@@ -205,7 +205,6 @@ def converter_info() -> dict:
 
         info["llama_cpp_python"] = llama_cpp.__version__
     if info["gguf"] is None:
-
         info["gguf"] = version("gguf")
     return info
 

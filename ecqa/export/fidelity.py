@@ -24,6 +24,12 @@ import tempfile
 import time
 from pathlib import Path
 
+from tqdm import tqdm
+
+from ecqa.adapters import adapter_base, adapter_dir_of
+from ecqa.eval.data import load_rows
+from ecqa.eval.score import score_parse
+from ecqa.inference.hf import HFGenerator
 from ecqa.io import atomic_write_text
 from ecqa.prompts import parse_messages
 
@@ -36,10 +42,7 @@ def compare(model_dir: str | Path, ggufs: dict[str, Path | tuple[Path, Path]], r
             n_threads: int | None = None, progress: bool = False) -> dict:
     """Generate for every row with HF and with each GGUF (a file, or a (base, LoRA adapter) pair);
     score each; count agreement with HF."""
-    from tqdm import tqdm
 
-    from ecqa.eval.score import score_parse
-    from ecqa.inference.hf import HFGenerator
     from ecqa.inference.llama import LlamaModel
     convs = [parse_messages(r["question"]) for r in rows]
     t0 = time.perf_counter()
@@ -112,7 +115,6 @@ def _exported(model: str | Path, out: Path, types: list[str], progress: bool) ->
 
 def _base_and_adapter(run: Path, out: Path, types: list[str], progress: bool) -> dict[str, tuple[Path, Path]]:
     """Export the run's base model at ``types`` and its adapter (f16 GGUF LoRA) into ``out``."""
-    from ecqa.adapters import adapter_base, adapter_dir_of
     from ecqa.export.lora import export_lora
 
     adapter = adapter_dir_of(run)
@@ -126,7 +128,6 @@ def _base_and_adapter(run: Path, out: Path, types: list[str], progress: bool) ->
 
 
 def main(argv: list[str] | None = None) -> int:
-    from ecqa.eval.data import load_rows
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--model", default="checkpoints/runs/smollm2-135m-lora-cpu/merged", help="the HF model (merged)")
     p.add_argument("--gguf-dir", help="an export of --model to use, made there first when it has no manifest.json "

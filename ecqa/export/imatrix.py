@@ -22,9 +22,11 @@ import io
 from pathlib import Path
 
 import numpy as np
+from tqdm import tqdm
 
 from ecqa.export.tensor_map import gguf_name
 from ecqa.io import atomic_write_bytes
+from ecqa.training.data import load_examples
 
 
 def compute_imatrix(model_dir: str | Path, examples: list[dict], batch_size: int = 16,
@@ -36,7 +38,6 @@ def compute_imatrix(model_dir: str | Path, examples: list[dict], batch_size: int
     reads rows of the first, and quantizes the second by its own rule.
     """
     import torch
-    from tqdm import tqdm
     from transformers import AutoModelForCausalLM, AutoTokenizer
 
     if not examples:
@@ -125,8 +126,6 @@ def load_imatrix(path: str | Path) -> dict[str, np.ndarray]:
 
 def main(argv: list[str] | None = None) -> int:
     """python -m ecqa.export.imatrix --model MERGED_DIR --data DATA_DIR --out FILE.npz"""
-
-    from ecqa.training.data import load_examples
 
     parser = argparse.ArgumentParser(prog="python -m ecqa.export.imatrix", description=__doc__.split("\n")[0])
     parser.add_argument("--model", required=True, help="the merged HF model the GGUF is exported from")

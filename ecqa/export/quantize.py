@@ -17,6 +17,7 @@ from collections.abc import Callable, Iterator
 from pathlib import Path
 
 from gguf import GGMLQuantizationType
+from tqdm import tqdm
 
 
 class QuantizeError(RuntimeError):
@@ -101,7 +102,6 @@ def quantize(src: str | Path, dst: str | Path, quant: str, threads: int = 0, pro
     chose for every tensor. With ``dry_run`` nothing is written and no tensor data is read.
     ``imatrix``: GGUF weight name -> importance per input column (``ecqa.export.imatrix``)."""
     import llama_cpp
-    from tqdm import tqdm
 
     from ecqa.export.imatrix import ImatrixParam
 

@@ -2,7 +2,7 @@
 # its level (PATTERNS.md rule 7: V3 stands in its place, V4 is carried about), the names people
 # use (British and American, one word or two), and the public category lists that hold it.
 #
-# Read by ecqa/lexicon/__init__.py (add_household): each kind is placed in homes like the
+# Read by ecqa/lexicon/load.py (add_household): each kind is placed in homes like the
 # lexicon.yaml kind it names in `like` (its rooms and holds for V3, its hosts for V4, and its
 # attributes), less often than the hand-written kinds (lexicon.HOUSEHOLD_WEIGHT). Its names are
 # lexicon nouns everywhere: the generator writes them, the served grammar holds each to its

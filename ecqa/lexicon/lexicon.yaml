@@ -1,6 +1,6 @@
 # The ecqa lexicon: what can be in a procedural home, and what users call it.
 #
-# Read and checked by ecqa/lexicon/__init__.py (parse_lexicon / load_lexicon); the contract for
+# Read and checked by ecqa/lexicon/load.py (parse_lexicon / load_lexicon); the contract for
 # levels, names and relations is shared/PATTERNS.md (V1 floors, V2 rooms, V3 big objects,
 # V4 small objects, people and pets).
 #

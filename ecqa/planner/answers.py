@@ -11,11 +11,13 @@ from __future__ import annotations
 import re
 from collections.abc import Iterable
 
+from ecqa.lexicon.function_words import load_function_words
+
 NOTHING = "nothing"
 _NUMBERS = {w: str(i) for i, w in enumerate(
     "zero one two three four five six seven eight nine ten eleven twelve thirteen fourteen fifteen sixteen "
     "seventeen eighteen nineteen twenty".split())}
-_ARTICLES = {"a", "an", "the"}
+_ARTICLES = frozenset(load_function_words().articles)
 _YES = {"yes", "yeah", "yep", "true", "correct"}
 _NO = {"no", "nope", "false"}
 

@@ -21,6 +21,8 @@ import zlib
 from ecqa.home import HOME_FORMAT
 from ecqa.lexicon import load_lexicon
 from ecqa.pattern import Attribute, Node, Pattern, Query
+from ecqa.planner.parsers import FixedParser
+from ecqa.planner.plan import run_question
 from ecqa.planner.scene import SceneGraph, kind_of_name
 from ecqa.planner.tools import canonical_attribute, qualifier_attributes
 
@@ -120,8 +122,6 @@ def gold_answer(doc: dict, question: str, pattern: Pattern, seed: int = 0, visib
                 planner: str = "sequential") -> tuple[str, bool]:
     """What the planner answers with the gold pattern in the home ``doc``, and whether it found
     it (a question whose gold the planner cannot answer in its own home measures nothing)."""
-    from ecqa.planner.parsers import FixedParser
-    from ecqa.planner.plan import run_question
 
     trace = run_question(SceneGraph.from_json(doc), question, FixedParser(pattern), planner, seed=seed,
                          visibility=visibility)

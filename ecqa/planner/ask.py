@@ -13,6 +13,10 @@ import json
 import sys
 
 from ecqa.pattern import PatternError
+from ecqa.planner.parsers import FixedParser, client_errors
+from ecqa.planner.plan import DEFAULT_BUDGET, PLANNERS, run_question
+from ecqa.planner.scene import SceneError, load_scene
+from ecqa.planner.sim import DEFAULT_VISIBILITY
 
 
 def _budget(text: str) -> int:
@@ -23,8 +27,6 @@ def _budget(text: str) -> int:
 
 
 def add_ask_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentParser:
-    from ecqa.planner.plan import DEFAULT_BUDGET, PLANNERS  # light: no model, no client
-    from ecqa.planner.sim import DEFAULT_VISIBILITY
 
     parser.add_argument("question", help="the question, in quotes")
     parser.add_argument("--scene", required=True, help="a home file (ecqa-home/1, e.g. data/ecqa/homes/test-00001.json)")
@@ -58,8 +60,6 @@ def _ask_person(question: str, options: list) -> int | None:
 
 
 def _make_parser(args):
-    from ecqa.planner.parsers import FixedParser
-
     if args.gold:
         try:
             return FixedParser(args.gold)
@@ -74,10 +74,6 @@ def _make_parser(args):
 
 
 def ask_main(args) -> int:
-    from ecqa.planner.parsers import client_errors
-    from ecqa.planner.plan import run_question
-    from ecqa.planner.scene import SceneError, load_scene
-
     if not args.gold and not args.server:
         print("error: give --server URL (the ECQA server) or --gold PATTERN", file=sys.stderr)
         return 2

@@ -28,8 +28,15 @@ from typing import Any
 
 from ecqa.config import ConfigError, load_config, to_dict
 from ecqa.eval import HELD_OUT_SPLITS
+from ecqa.eval.data import load_rows
 from ecqa.io import atomic_savefig, atomic_write_text, read_jsonl
+from ecqa.pattern import PatternError, parse
 from ecqa.planner.answers import answers_match
+from ecqa.planner.around import gold_answer, home_around
+from ecqa.planner.parsers import GoldParser, client_errors
+from ecqa.planner.plan import PLANNERS
+from ecqa.planner.scene import SceneGraph, load_scene
+from ecqa.planner.sim import SimulatedHome
 
 GROUPS = ("eqa", "template", "multi_step", "small_object", "people", "floor")
 # Lan et al. (TCSVT 2025), LLM-Match: their planner against one-shot planning.
@@ -99,8 +106,6 @@ class E2EConfig:
     out: Path = Path("benchmarks/results/e2e")
 
     def validate(self) -> None:
-        from ecqa.planner.plan import PLANNERS
-
         for p in self.planners:
             if p not in PLANNERS:
                 raise ValueError(f"planners: unknown planner {p!r}; known: {sorted(PLANNERS)}")
@@ -180,10 +185,6 @@ def _rows_around(cfg: E2EConfig) -> tuple[list[dict], dict[str, Any], int]:
     """The questions of ``cfg.questions`` (``cfg.splits`` of them), each with a home built around
     its gold pattern and the answer the planner gives with that pattern there; those it cannot
     answer with the gold are left out, and counted."""
-    from ecqa.eval.data import load_rows
-    from ecqa.pattern import parse
-    from ecqa.planner.around import gold_answer, home_around
-    from ecqa.planner.scene import SceneGraph
 
     parse_rows, _, _ = load_rows(cfg.questions, splits=cfg.splits)
     rows, scenes, left_out = [], {}, 0
@@ -200,8 +201,6 @@ def _rows_around(cfg: E2EConfig) -> tuple[list[dict], dict[str, Any], int]:
 
 
 def _parsers(cfg: E2EConfig, rows: list[dict]) -> dict[str, Any]:
-    from ecqa.planner.parsers import GoldParser
-
     parsers: dict[str, Any] = {"gold": GoldParser.from_rows(rows)}
     if cfg.server:
         # only with a server: the planner stays light without it
@@ -228,7 +227,6 @@ def _parsers(cfg: E2EConfig, rows: list[dict]) -> dict[str, Any]:
 
 def _gold_answer(gold: str):
     """The person's answer to a question back, from the gold pattern: the option it is, or none."""
-    from ecqa.pattern import parse
 
     text = parse(gold).to_text()
     return lambda question, options: next((i for i, p in enumerate(options) if p.to_text() == text), None)
@@ -252,9 +250,6 @@ def _summary(records: list[dict]) -> dict[str, Any]:
 
 def run_e2e(cfg: E2EConfig, progress: bool = False, write: bool = True) -> dict[str, Any]:
     """Run the benchmark; returns (and writes) the results."""
-    from ecqa.planner.plan import PLANNERS
-    from ecqa.planner.scene import load_scene
-    from ecqa.planner.sim import SimulatedHome
 
     t0 = time.time()
     if cfg.questions:
@@ -270,14 +265,12 @@ def run_e2e(cfg: E2EConfig, progress: bool = False, write: bool = True) -> dict[
             rows += part[:cfg.limit] if cfg.limit else part
         scenes = {s: load_scene(Path(cfg.data) / "homes" / f"{s}.json") for s in sorted({r["scene_id"] for r in rows})}
     maps = {s: g.known() for s, g in scenes.items()}
-    from ecqa.planner.parsers import client_errors
 
     judge = make_judge(cfg.judge)
     remote_errors = client_errors()
     judge_streak = _ErrorStreak(f"the judge ({judge.label})")
     records: dict[str, dict[str, list[dict]]] = defaultdict(lambda: defaultdict(list))
     examples: dict[str, list[dict]] = {}
-    from ecqa.pattern import PatternError
 
     try:
         parsers = _parsers(cfg, rows)

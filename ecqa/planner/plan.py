@@ -18,21 +18,19 @@ Every run returns a :class:`Trace` (JSON-serialisable; the final answer under ``
 
 from __future__ import annotations
 
-import dataclasses
-
-from ecqa.home import PLACE_ATTRIBUTES
 from ecqa.lexicon import load_lexicon
 from ecqa.pattern import Attribute, Node, Pattern, Query
-from ecqa.planner.answers import format_count, format_names, format_yesno, none_in, not_found
+from ecqa.planner.answers import format_count, format_yesno, none_in, not_found
+from ecqa.planner.belief import Belief
 from ecqa.planner.observe import Observation, Seen, View
 from ecqa.planner.parsers import Parser
 from ecqa.planner.reading import choose
 from ecqa.planner.scene import SceneGraph, kind_of_name
+from ecqa.planner.sim import DEFAULT_VISIBILITY, SimulatedHome
 from ecqa.planner.tools import (
     COLLECTIVE,
     canonical_attribute,
     observation_rule,
-    qualifier_attributes,
     said_values,
     simplified_question,
 )
@@ -50,14 +48,13 @@ def _collective_answer(target: Attribute, n: int) -> str:
 
 
 # ---------------------------------------------------------------------------------------------
-# One episode: the robot's memory of what it saw, and the moves it made
+# One episode: the search, its looks within the budget and the trace of them; what the robot
+# knows (the map and what it saw) is its belief (ecqa.planner.belief)
 # ---------------------------------------------------------------------------------------------
 class _Episode:
     def __init__(self, scene_map: SceneGraph, observer: Observation, budget: int, trace: Trace):
         self.map, self.obs, self.budget, self.trace = scene_map, observer, budget, trace
-        self.memory: dict[str, Seen] = {}
-        self.views: dict[str | None, View] = {}
-        self.relations: list[tuple[str, str, str]] = []
+        self.belief = Belief(scene_map)
         self.looks = 0
 
     # -- trace ---------------------------------------------------------------------------
@@ -78,13 +75,13 @@ class _Episode:
         """Move to ``pos`` (None: stay) and observe. The home does not change while the robot
         works, so a place already looked from is remembered, not looked at again."""
         pos = self.obs.position if pos is None else pos
-        if pos in self.memory and self.memory[pos].relation == "worn by":
-            pos = self.memory[pos].parent  # what a person wears is looked at on them
-        if pos in self.views:
-            view = self.views[pos]
+        if pos in self.belief.memory and self.belief.memory[pos].relation == "worn by":
+            pos = self.belief.memory[pos].parent  # what a person wears is looked at on them
+        if pos in self.belief.views:
+            view = self.belief.views[pos]
             if not any(look.at == pos for look in self.step.observed):
-                self.step.observed.append(Look(pos, self.name_of(pos), [self.describe(o) for o in view.objects],
-                                               remembered=True))
+                self.step.observed.append(Look(pos, self.belief.name_of(pos),
+                                               [self.belief.describe(o) for o in view.objects], remembered=True))
             return view
         if self.looks >= self.budget:
             raise _OutOfBudget
@@ -92,150 +89,46 @@ class _Episode:
         if pos is not None:
             self.obs.move_to(pos)
         view = self.obs.observe()
-        self.views[pos] = view
-        for o in view.objects:
-            old = self.memory.get(o.id)
-            if old is not None:
-                o = dataclasses.replace(o, attributes={**old.attributes, **o.attributes}, close=old.close or o.close)
-            self.memory[o.id] = o
-        self.relations += [r for r in view.relations if r not in self.relations]
-        name = self.name_of(pos)
+        self.belief.remember(pos, view)
+        name = self.belief.name_of(pos)
         if name not in self.trace.searched:
             self.trace.searched.append(name)
-        self.step.observed.append(Look(pos, name, [self.describe(o) for o in view.objects]))
+        self.step.observed.append(Look(pos, name, [self.belief.describe(o) for o in view.objects]))
         self.step.position = pos
         return view
 
-    def describe(self, o: Seen) -> str:
-        attrs = ", ".join(f"{k}={v}" for k, v in o.attributes.items())
-        where = f" {o.relation} {self.name_of(o.parent)}" if o.parent and o.relation else ""
-        return f"{o.name} [{o.id}]{where}" + (f" ({attrs})" if attrs else "")
-
-    # -- what the robot knows of a node --------------------------------------------------
-    def name_of(self, node_id: str | None) -> str:
-        if node_id is None:
-            return "entrance"
-        if node_id in self.map:
-            return self.map[node_id].name
-        if node_id in self.memory:
-            return self.memory[node_id].name
-        return node_id
-
-    def level_of(self, node_id: str) -> int:
-        return self.map[node_id].level if node_id in self.map else self.memory[node_id].level
-
-    def parent_of(self, node_id: str) -> str | None:
-        if node_id in self.map:
-            return self.map[node_id].parent
-        seen = self.memory.get(node_id)
-        return seen.parent if seen else None
-
-    def ancestors(self, node_id: str) -> list[str]:
-        out, cur = [], self.parent_of(node_id)
-        while cur is not None and cur not in out:
-            out.append(cur)
-            cur = self.parent_of(cur)
-        return out
-
-    def inside(self, node_id: str, scope: str | None) -> bool:
-        return scope is None or scope in self.ancestors(node_id)
-
-    def attrs(self, node_id: str) -> dict[str, str]:
-        seen = self.memory.get(node_id)
-        return seen.attributes if seen else {}
-
-    def sides(self, node_id: str) -> set[str]:
-        """The sides and ordinals a big object has among its alike neighbours, from the map's
-        relations (docs/pattern-readings.md, reading 10: "the left chair", "the second chair"),
-        and a part's place among its whole's alike parts ("the top drawer"), from the map."""
-        if node_id not in self.map:
-            return set()
-        kind = self.map[node_id].kind
-        out = {v for a, v in self.map[node_id].attributes.items() if a in PLACE_ATTRIBUTES}  # "the top drawer"
-        for s, r, o in self.map.relations:
-            if s == node_id and r in ("left of", "right of") and o in self.map and self.map[o].kind == kind:
-                out |= {"left", "first"} if r == "left of" else {"right", "second"}
-        return out
-
-    def qualifiers(self, node_id: str, quals: tuple[str, ...]) -> tuple[str, int]:
-        """("match" | "mismatch" | "unknown", how many qualifiers were seen on the node)."""
-        attrs = self.attrs(node_id)
-        values = set(attrs.values()) | self.sides(node_id)
-        quals = tuple(" ".join(canonical_attribute(w) for w in q.split()) for q in quals)  # "grey" is "gray"
-        hits = sum(q in values for q in quals)
-        if hits == len(quals):
-            return "match", hits
-        seen = self.memory.get(node_id)
-        if seen is not None and seen.close:
-            return "mismatch", hits
-        # Seen from afar: "brown" is refuted when the node's color was seen and is another one.
-        for q in quals:
-            kinds = qualifier_attributes(q)
-            if q not in values and kinds and all(k in attrs for k in kinds):
-                return "mismatch", hits
-        return "unknown", hits
-
-    def holder(self, node_id: str) -> str | None:
-        """What a node stands in or on: a big object's room (or its whole), a thing's host."""
-        return self.parent_of(node_id)
-
-    def on_map(self, node_id: str | None) -> str | None:
-        """The node, or where it is when the map does not hold it (the robot standing at a cup)."""
-        while node_id is not None and node_id not in self.map:
-            node_id = self.parent_of(node_id)
-        return node_id
 
     def rank(self, ids: list[str], quals: tuple[str, ...], scope: str | None) -> list[str]:
         order = {"match": 0, "unknown": 1, "mismatch": 2}
-        here = self.on_map(self.obs.position)
-        return sorted(ids, key=lambda i: (order[self.qualifiers(i, quals)[0]], not self.inside(i, scope),
+        here = self.belief.on_map(self.obs.position)
+        return sorted(ids, key=lambda i: (order[self.belief.qualifiers(i, quals)[0]], not self.belief.inside(i, scope),
                                           self.map.distance(here, i) if i in self.map else 0))
 
-    @staticmethod
-    def same_name(name: str, kind: str, step: Node) -> bool:
-        k = kind_of_name(step.name)
-        return name == step.name or (k is not None and kind == k)
-
-    def seen_things(self, step: Node, scope: str | None) -> list[str]:
-        """V4 things seen so far that the step may mean, in the order they were first seen."""
-        return [s.id for s in self.memory.values()
-                if s.level == step.level and self.same_name(s.name, s.kind, step) and self.inside(s.id, scope)]
-
     # -- where to look for a thing the map does not hold ---------------------------------
-    def hosts(self, room: str) -> list[str]:
-        return [n.id for n in self.map.children(room, "in")
-                if n.level == 3 and (n.kind in load_lexicon().hosting_kinds or n.kind not in load_lexicon().big)]
 
     def search_points(self, scope: str | None, name: str | None = None) -> list[str]:
         """Coarse to fine: a thing or big object is looked at; a room from inside, then each big
         object in it that can hold things; a floor (or the home) room by room, each room then its
         hosts where a ``name`` is usually found, the nearest room next (so the robot crosses the home
         once for the likely places); the other hosts after, room by room."""
-        if scope is not None and self.level_of(scope) >= 3:
+        if scope is not None and self.belief.level_of(scope) >= 3:
             return [scope]
-        if scope is not None and self.level_of(scope) == 2:
+        if scope is not None and self.belief.level_of(scope) == 2:
             rooms = [scope]
         else:
             left = [n.id for n in self.map.of_level(2) if self.map.is_inside(n.id, scope)]
-            rooms, here = [], self.on_map(self.obs.position)
+            rooms, here = [], self.belief.on_map(self.obs.position)
             while left:  # greedy: the nearest room from the last one
                 here = min(left, key=lambda r, at=here: self.map.distance(at, r))
                 rooms.append(here)
                 left.remove(here)
         likely = load_lexicon().likely_hosts(name) if name else frozenset()
-        first = [p for r in rooms for p in (r, *(h for h in self.hosts(r) if self.map[h].kind in likely))]
+        first = [p for r in rooms for p in (r, *(h for h in self.belief.hosts(r) if self.map[h].kind in likely))]
         if len(rooms) == 1:
-            return first + [h for h in self.hosts(rooms[0]) if h not in first]
+            return first + [h for h in self.belief.hosts(rooms[0]) if h not in first]
         # Several rooms: each room, then its big objects where such a thing usually is, then the
         # next room; the other big objects only when that found nothing (a second round).
-        return first + [h for r in rooms for h in self.hosts(r) if h not in first]
-
-    def counted(self, relation: str | None, parent: str | None, step: Node, scope: str | None) -> bool:
-        """Whether a node of the step's kind counts: a held thing never (it is not in the place);
-        a part when the step names a part kind or the scope is its whole (the knobs of the dresser)."""
-        if relation == "held by":
-            return False
-        return relation != "part of" or parent == scope or load_lexicon().names_a_part(step.name)
+        return first + [h for r in rooms for h in self.belief.hosts(r) if h not in first]
 
     # -- resolving one step of the pattern -----------------------------------------------
     def choose(self, step: Node, ordered: list[str], scope: str | None) -> str:
@@ -243,23 +136,23 @@ class _Episode:
         quals = step.qualifiers
         for pass_close in (False, True):
             for c in self.rank(ordered, quals, scope):
-                status, _ = self.qualifiers(c, quals)
+                status, _ = self.belief.qualifiers(c, quals)
                 if status == "match":
-                    self.note(f"{self.name_of(c)} [{c}] matches ({', '.join(quals)})")
+                    self.note(f"{self.belief.name_of(c)} [{c}] matches ({', '.join(quals)})")
                     return c
                 if status == "mismatch":
                     continue
-                point = c if pass_close else self.holder(c)
-                if point is not None and point not in self.views:
+                point = c if pass_close else self.belief.holder(c)
+                if point is not None and point not in self.belief.views:
                     self.look(point)
-                    if self.qualifiers(c, quals)[0] == "match":
-                        self.note(f"{self.name_of(c)} [{c}] matches ({', '.join(quals)})")
+                    if self.belief.qualifiers(c, quals)[0] == "match":
+                        self.note(f"{self.belief.name_of(c)} [{c}] matches ({', '.join(quals)})")
                         self.step.ok = True  # the step is fixed, whatever was ruled out on the way
                         return c
-                    if self.qualifiers(c, quals)[0] == "mismatch":
-                        self.note(f"{self.name_of(c)} [{c}] seen up close: not ({', '.join(quals)})", ok=False)
-        best = max(self.rank(ordered, quals, scope), key=lambda c: self.qualifiers(c, quals)[1])
-        self.note(f"no candidate shows ({', '.join(quals)}); best guess {self.name_of(best)} [{best}]", ok=False)
+                    if self.belief.qualifiers(c, quals)[0] == "mismatch":
+                        self.note(f"{self.belief.name_of(c)} [{c}] seen up close: not ({', '.join(quals)})", ok=False)
+        best = max(self.rank(ordered, quals, scope), key=lambda c: self.belief.qualifiers(c, quals)[1])
+        self.note(f"no candidate shows ({', '.join(quals)}); best guess {self.belief.name_of(best)} [{best}]", ok=False)
         self.step.ok = True  # a best guess still fixes the step
         return best
 
@@ -274,9 +167,9 @@ class _Episode:
             # `V3 bookcase > V3 armchair` (docs/pattern-readings.md, reading 11)
             near = self.map.neighbours(scope)
             inside = [n.id for n in self.map.candidates(step.name, step.level) if n.id in near]
-        where = f" in the {self.name_of(scope)}" if scope else ""
+        where = f" in the {self.belief.name_of(scope)}" if scope else ""
         if exclude:
-            inside = [i for i in inside if i not in exclude and self.qualifiers(i, step.qualifiers)[0] != "mismatch"]
+            inside = [i for i in inside if i not in exclude and self.belief.qualifiers(i, step.qualifiers)[0] != "mismatch"]
             self.step.plan = f"backtrack: the next {step.to_text()[3:]}{where}: " + \
                 (f"{len(inside)} candidate(s) left {inside}" if inside else "none left")
             if not inside:
@@ -303,20 +196,20 @@ class _Episode:
     def find_thing(self, step: Node, scope: str | None, exclude: frozenset[str] = frozenset()) -> str | None:
         """A V4 step: search coarse to fine until a thing with the name (and qualifiers) is seen.
         ``exclude``: things already tried (backtracking): the search goes on past them."""
-        where = f" in the {self.name_of(scope)}" if scope else " anywhere in the home"
+        where = f" in the {self.belief.name_of(scope)}" if scope else " anywhere in the home"
         points = self.search_points(scope, step.name)
         self.step.plan = ("backtrack: another " if exclude else "search for the ") + \
             f"{step.to_text()[3:]}{where}: look from " + \
-            ", ".join(self.name_of(p) for p in points[:6]) + (" ..." if len(points) > 6 else "")
+            ", ".join(self.belief.name_of(p) for p in points[:6]) + (" ..." if len(points) > 6 else "")
 
         def candidates() -> list[str]:
-            return [c for c in self.seen_things(step, scope) if c not in exclude]
+            return [c for c in self.belief.seen_things(step, scope) if c not in exclude]
 
         def found() -> str | None:
-            hit = next((c for c in candidates() if self.qualifiers(c, step.qualifiers)[0] == "match"), None)
+            hit = next((c for c in candidates() if self.belief.qualifiers(c, step.qualifiers)[0] == "match"), None)
             if hit is not None:
-                self.note(f"seen: {self.name_of(hit)} [{hit}] {self.memory[hit].relation} the "
-                          f"{self.name_of(self.parent_of(hit))}")
+                self.note(f"seen: {self.belief.name_of(hit)} [{hit}] {self.belief.memory[hit].relation} the "
+                          f"{self.belief.name_of(self.belief.parent_of(hit))}")
             return hit
 
         for p in points:
@@ -326,13 +219,13 @@ class _Episode:
             # Feedback: a thing of that name is in view, but its qualifiers cannot be seen from
             # here (open, asleep, made of linen): go closer before searching on.
             for c in candidates():
-                if self.qualifiers(c, step.qualifiers)[0] == "unknown":
+                if self.belief.qualifiers(c, step.qualifiers)[0] == "unknown":
                     self.look(c)
                     if (hit := found()) is not None:
                         return hit
         cands = candidates()
         if exclude:  # a best guess was tried already: one refuted up close is no better
-            cands = [c for c in cands if self.qualifiers(c, step.qualifiers)[0] != "mismatch"]
+            cands = [c for c in cands if self.belief.qualifiers(c, step.qualifiers)[0] != "mismatch"]
         if not cands and not exclude and scope is not None and (worn := self.worn(scope, step)) is not None:
             return worn
         if not cands:
@@ -389,90 +282,67 @@ class _Episode:
         quals = step.qualifiers
 
         def keep(ids: list[str]) -> None:
-            found[:] = [c for c in ids if self.qualifiers(c, quals)[0] == "match"]
+            found[:] = [c for c in ids if self.belief.qualifiers(c, quals)[0] == "match"]
 
         if step.level <= 3:
             cands = [n.id for n in self.map.candidates(step.name, step.level, scope)
-                     if self.counted(n.relation, n.parent, step, scope)]
-            rooms = [r for r in dict.fromkeys(self.holder(c) for c in cands) if r is not None]
+                     if self.belief.counted(n.relation, n.parent, step, scope)]
+            rooms = [r for r in dict.fromkeys(self.belief.holder(c) for c in cands) if r is not None]
             self.step.plan += f"; the map holds {len(cands)} {step.name}(s)" + \
-                (f"; look from {', '.join(self.name_of(r) for r in rooms)}" if rooms else "")
+                (f"; look from {', '.join(self.belief.name_of(r) for r in rooms)}" if rooms else "")
             for r in rooms:
                 self.look(r)
                 keep(cands)
             for c in cands:
-                if self.qualifiers(c, quals)[0] == "unknown":
+                if self.belief.qualifiers(c, quals)[0] == "unknown":
                     self.look(c)
                     keep(cands)
             keep(cands)
             return
         points = self.search_points(scope, step.name)
-        self.step.plan += "; sweep " + ", ".join(self.name_of(p) for p in points[:6]) + (" ..." if len(points) > 6 else "")
+        self.step.plan += "; sweep " + ", ".join(self.belief.name_of(p) for p in points[:6]) + (" ..." if len(points) > 6 else "")
 
         def matching() -> list[str]:
-            keep([c for c in self.seen_things(step, scope)
-                  if self.counted(self.memory[c].relation, self.memory[c].parent, step, scope)])
+            keep([c for c in self.belief.seen_things(step, scope)
+                  if self.belief.counted(self.belief.memory[c].relation, self.belief.memory[c].parent, step, scope)])
             return found
 
         for p in points:
             self.look(p)
             if matching() and existence:
                 return
-        for c in self.seen_things(step, scope):
-            if self.qualifiers(c, quals)[0] == "unknown" and not (existence and matching()):
+        for c in self.belief.seen_things(step, scope):
+            if self.belief.qualifiers(c, quals)[0] == "unknown" and not (existence and matching()):
                 self.look(c)
         matching()
-
-    def related_names(self, anchor: str, relation: str, level: int) -> str:
-        """What is <relation> the anchor, at the query's level or finer: "V4 ? (in)" of a room
-        lists the things in it, not its furniture; "V3 ? (under)" of a bed lists what lies under it."""
-        spatial = "next to" if relation == "near" else relation
-        found = [s.id for s in self.memory.values() if s.parent == anchor and s.relation == relation]
-        if relation == "in" and self.level_of(anchor) <= 2:  # in a room: every thing seen inside it
-            found += [s.id for s in self.memory.values() if self.inside(s.id, anchor)]
-        found += [s for s, r, o in self.relations if o == anchor and r == spatial]
-        if relation in ("in", "on"):  # a part is not in or on its whole
-            found = [i for i in found if i not in self.memory or self.memory[i].relation != "part of"]
-        return format_names(self.name_of(i) for i in dict.fromkeys(found) if self.level_of(i) >= level)
-
-    def location(self, node_id: str, level: int) -> tuple[str, bool]:
-        """The node's place at the level (a room, a floor, the big object it is on) and whether
-        one was found."""
-        for a in self.ancestors(node_id):
-            if self.level_of(a) == level:
-                return self.name_of(a), True
-            if level == 3 and self.level_of(a) < 3:
-                return "floor", True  # on a room's floor: the V3 floor (PATTERNS.md rule 7)
-        what = "floor room thing".split()[level - 1]
-        return f"I found the {self.name_of(node_id)} but could not tell which {what} it is in", False
 
     def worn(self, person: str, step: Node) -> str | None:
         """What a person wears, as a thing seen on them ("what colour jumper is the man
         wearing?" -> ``V4 man > V4 jumper > A colour``, rule 2): the home holds no node for it,
         but the person's clothing says it (``Lexicon.worn``: "green sweater" is a green thing of
         the jumper's kind). Returns its id, None when they wear no such thing."""
-        seen = self.memory.get(person)
+        seen = self.belief.memory.get(person)
         if seen is None or seen.kind not in load_lexicon().beings:
             return None
         self.look(person)
-        value = self.attrs(person).get("clothing", "")
+        value = self.belief.attrs(person).get("clothing", "")
         found = load_lexicon().worn(value)
         if found is None or found[1] != kind_of_name(step.name):
             return None
         worn = f"{person}/worn"
-        self.memory[worn] = Seen(worn, 4, step.name, found[1], person, "worn by", {"color": found[0]}, close=True)
-        if self.qualifiers(worn, step.qualifiers)[0] != "match":
-            del self.memory[worn]
+        self.belief.memory[worn] = Seen(worn, 4, step.name, found[1], person, "worn by", {"color": found[0]}, close=True)
+        if self.belief.qualifiers(worn, step.qualifiers)[0] != "match":
+            del self.belief.memory[worn]
             return None
-        self.note(f"not held but worn: the {self.name_of(person)} is in a {value}")
+        self.note(f"not held but worn: the {self.belief.name_of(person)} is in a {value}")
         return worn
 
     def attribute_answer(self, question: str, pattern: Pattern, node_id: str, attribute: str) -> tuple[str, bool]:
         said = attribute
         attribute = canonical_attribute(attribute)  # "colour" is the home's "color"
-        value = self.attrs(node_id).get(attribute)
+        value = self.belief.attrs(node_id).get(attribute)
         if value is None:
-            return f"I could not see the {said} of the {self.name_of(node_id)}", False
+            return f"I could not see the {said} of the {self.belief.name_of(node_id)}", False
         # A question that says one value of the attribute tests it ("Is the mug red?"); one that
         # says none or several asks for the value ("What color ...?", "Is it red or blue?").
         tested = said_values(question, pattern, attribute, value)
@@ -550,7 +420,7 @@ class SequentialPlanner(_Planner):
             if collective:  # nothing of the kind in the named place: none to count
                 return _collective_answer(target, 0), True
             if node.level <= 3:
-                return none_in(node.name, ep.name_of(within)), False
+                return none_in(node.name, ep.belief.name_of(within)), False
             return not_found(node.name, ep.trace.searched), False
         scope = resolved[-1] if resolved else None
         rule = observation_rule(pattern)
@@ -564,21 +434,21 @@ class SequentialPlanner(_Planner):
         n = resolved[-1]
         if isinstance(target, Query):
             if target.relation is None:
-                answer, ok = ep.location(n, target.level)
-                ep.note(f"the {ep.name_of(n)} [{n}] is in/on the {answer}" if ok else answer, ok=ok)
+                answer, ok = ep.belief.location(n, target.level)
+                ep.note(f"the {ep.belief.name_of(n)} [{n}] is in/on the {answer}" if ok else answer, ok=ok)
                 return answer, ok
             ep.look(n)
-            answer = ep.related_names(n, target.relation, target.level)
-            ep.note(f"{target.relation} the {ep.name_of(n)}: {answer}")
+            answer = ep.belief.related_names(n, target.relation, target.level)
+            ep.note(f"{target.relation} the {ep.belief.name_of(n)}: {answer}")
             return answer, True
         attribute = canonical_attribute(target.name)
-        if attribute in ep.attrs(n):
-            ep.note(f"already observed: {attribute}={ep.attrs(n)[attribute]}")
+        if attribute in ep.belief.attrs(n):
+            ep.note(f"already observed: {attribute}={ep.belief.attrs(n)[attribute]}")
         else:
             point = self.point(ep, rule, resolved, n)
             ep.look(point)
-            if attribute not in ep.attrs(n) and point != n:
-                ep.note(f"the {attribute} of the {ep.name_of(n)} is not seen from the {ep.name_of(point)}: "
+            if attribute not in ep.belief.attrs(n) and point != n:
+                ep.note(f"the {attribute} of the {ep.belief.name_of(n)} is not seen from the {ep.belief.name_of(point)}: "
                         "going closer", ok=False)
                 ep.step.ok = True
                 ep.look(n)
@@ -590,10 +460,10 @@ class SequentialPlanner(_Planner):
     def point(ep: _Episode, rule, resolved: list[str], n: str) -> str:
         if rule.where != "parent":
             return n
-        if rule.step is not None and ep.level_of(resolved[rule.step]) >= 2:
+        if rule.step is not None and ep.belief.level_of(resolved[rule.step]) >= 2:
             return resolved[rule.step]
         # Nothing named before n (or only a floor): the room that holds n (PATTERNS.md).
-        return next((a for a in ep.ancestors(n) if ep.level_of(a) == 2), None) or ep.holder(n) or n
+        return next((a for a in ep.belief.ancestors(n) if ep.belief.level_of(a) == 2), None) or ep.belief.holder(n) or n
 
 
 class OneStepPlanner(_Planner):
@@ -613,35 +483,35 @@ class OneStepPlanner(_Planner):
                 near = self.map.neighbours(scope)  # located by its neighbour ("the lamp by the sofa")
                 cands = [n for n in self.map.candidates(node.name, node.level) if n.id in near]
             if not cands and scope is not None:  # the named place counts (PATTERNS.md rule 3)
-                ep.note(f"no {node.name} in the {ep.name_of(scope)} on the map", ok=False)
+                ep.note(f"no {node.name} in the {ep.belief.name_of(scope)} on the map", ok=False)
                 if collective:
                     return _collective_answer(target, 0), True
-                return none_in(node.name, ep.name_of(scope)), False
+                return none_in(node.name, ep.belief.name_of(scope)), False
             if not cands:
                 ep.note(f"no {node.name} on the map", ok=False)
                 return not_found(node.name, []), False
-            here = ep.on_map(self.obs.position)
+            here = ep.belief.on_map(self.obs.position)
             scope = min(cands, key=lambda c: self.map.distance(here, c.id)).id
-        ep.note(f"go to the {ep.name_of(scope)}" if scope else "the pattern names no node of the map: look from here")
+        ep.note(f"go to the {ep.belief.name_of(scope)}" if scope else "the pattern names no node of the map: look from here")
         ep.begin(target.to_text(), f"look once; final question: {simplified_question(pattern)!r}")
         view = ep.look(scope)
         last = pattern.last_node
         if collective:
-            hits = [o for o in view.objects if o.level == last.level and ep.same_name(o.name, o.kind, last)
-                    and ep.counted(o.relation, o.parent, last, scope) and ep.qualifiers(o.id, last.qualifiers)[0] == "match"]
+            hits = [o for o in view.objects if o.level == last.level and ep.belief.same_name(o.name, o.kind, last)
+                    and ep.belief.counted(o.relation, o.parent, last, scope) and ep.belief.qualifiers(o.id, last.qualifiers)[0] == "match"]
             return _collective_answer(target, len(hits)), True
         if last.level <= 3:
             n = scope
         else:
-            cands = [o.id for o in view.objects if o.level == 4 and ep.same_name(o.name, o.kind, last)]
+            cands = [o.id for o in view.objects if o.level == 4 and ep.belief.same_name(o.name, o.kind, last)]
             if not cands:
                 ep.note(f"no {last.name} in view", ok=False)
                 return not_found(last.name, ep.trace.searched), False
-            n = max(cands, key=lambda c: ep.qualifiers(c, last.qualifiers)[1])
+            n = max(cands, key=lambda c: ep.belief.qualifiers(c, last.qualifiers)[1])
         if isinstance(target, Query):
             if target.relation is None:
-                return ep.location(n, target.level)
-            return ep.related_names(n, target.relation, target.level), True
+                return ep.belief.location(n, target.level)
+            return ep.belief.related_names(n, target.relation, target.level), True
         answer, ok = ep.attribute_answer(question, pattern, n, target.name)
         ep.note(answer, ok=ok)
         return answer, ok
@@ -655,7 +525,6 @@ def run_question(scene: SceneGraph, question: str, parser: Parser, planner: str 
     """Answer one question in a simulated home: the simulator holds ``scene``, the planner its map;
     ``reading``: how the planner picks the reading it acts on (``n_best``, ``ask_below``, ``ask``:
     ``ecqa.planner.reading.choose``)."""
-    from ecqa.planner.sim import DEFAULT_VISIBILITY, SimulatedHome
 
     if planner not in PLANNERS:
         raise ValueError(f"unknown planner {planner!r}; known: {sorted(PLANNERS)}")

@@ -20,11 +20,12 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
+from ecqa.lexicon.function_words import load_function_words
 from ecqa.pattern import Attribute, Node, Pattern, Query
 
 MAX_OPTIONS = 3  # a question back names at most three readings: more is a menu, not a question
 _PLACE_WORD = {1: "on the", 2: "in the", 3: "at the", 4: "with the"}
-_BARE_PLACES = frozenset({"upstairs", "downstairs"})
+_BARE_PLACES = frozenset(load_function_words().bare_storeys)
 
 
 @dataclass

@@ -18,6 +18,7 @@ import re
 from dataclasses import dataclass
 
 from ecqa.lexicon import load_lexicon
+from ecqa.lexicon.function_words import load_function_words
 from ecqa.pattern import Attribute, Pattern, Query
 
 COLLECTIVE = ("count", "existence")  # targets about every node of a kind, not about one node
@@ -127,8 +128,8 @@ def qualifier_attributes(value: str) -> frozenset[str]:
 
 # A value that is also a preposition ("on", "off", "in") is one when a determiner follows it:
 # "the book on the table", "the cup off the shelf"; so are "out", "up", "down" and "over"
-# before "in the": "the fridge down in the garage".
-_DETERMINERS = frozenset({"the", "a", "an", "my", "your", "our", "his", "her", "their", "this", "that", "top", "some"})
+# before "in the": "the fridge down in the garage"; and "on top of the fridge".
+_DETERMINERS = load_function_words().determiners | {"top"}
 _PREPOSITIONS = frozenset({"on", "off", "in", "out", "up", "down", "over", "under"})
 _CONNECTORS = frozenset({"out", "up", "down", "over"})  # "the fridge out in the garage"; but "is the light on in the hall" tests on
 

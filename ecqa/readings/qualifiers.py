@@ -10,6 +10,7 @@ from ecqa.readings.answer import Redo, read_answer, redo_step, requalified
 from ecqa.readings.question import (
     ASKS_BY_NAME,
     DETERMINERS,
+    FUNCTION_WORDS,
     NO_QUALIFIER,
     asked_text,
     ends_with,
@@ -23,9 +24,6 @@ _ENDS_A_NAME = NO_QUALIFIER - {"of"}  # "the chest of drawers" is one name
 # where a person is seen rather than placed ("is the baby on the monitor asleep", "is dad on the computer")
 _SEEN_ON = frozenset({"tv", "television", "computer", "screen", "monitor", "mirror", "camera", "photo", "picture",
                       "laptop", "tablet", "phone"})
-
-_STOREY_WORDS = frozenset({"first", "second", "third", "fourth", "ground", "top", "upper", "lower", "main", "bottom",
-                           "middle"})
 
 
 def anchor_node(text: str, question: str, relation_words, singular_of, level_of, is_being,
@@ -94,7 +92,7 @@ def _anchor_in(clause, text, pattern, starts, steps, held, relations, singular_o
         start = -minus_start
         if words[stop:stop + 1] == ["or"]:  # alternatives it asks between ("on the table or the shelf")
             return None
-        if name == "floor" and start > j and words[start - 1] in _STOREY_WORDS:  # a storey (rule 7)
+        if name == "floor" and start > j and words[start - 1] in FUNCTION_WORDS.storey:  # a storey (rule 7)
             return None
         if level_of(name) not in (3, 4) or is_being(name):
             return None

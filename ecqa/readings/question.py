@@ -8,6 +8,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
+from ecqa.lexicon.function_words import load_function_words
 from ecqa.words import one_edit
 
 
@@ -33,15 +34,12 @@ WHERE_WORDS = re.compile(r"\b(?:where|wheres|where's|whered|which|room|floor|sto
 ASKS_BY_NAME = re.compile(r"\b(?:what|what's|whats|which|where|where's|who|who's|whose|how|tell|describe|know)\b")
 
 
+FUNCTION_WORDS = load_function_words()
 # Words that single nothing out (rules 4 and 5 drop articles, prepositions, determiners and
 # quantifiers): a qualifier of only these ("V3 bed (may)" for "how mnay beds", "V4 man (in)") is
 # none. Not "can", "on", "off", "up": things and states ("the shelf with the can", "the lamp that's on").
-NO_QUALIFIER = frozenset(
-    "a an the of in at by to from for with into onto and or is are was were be been may might could would "
-    "should do does did many much any some all both most every each my your his her its our their this that "
-    "these those it there here what which who where how i me we you they them him".split())
-
-DETERMINERS = frozenset({"the", "a", "an", "some", "my", "our", "your", "his", "her", "its", "their"})
+NO_QUALIFIER = FUNCTION_WORDS.singling_out_nothing
+DETERMINERS = FUNCTION_WORDS.determiners
 
 
 def question_places(question: str, places_in) -> dict[str, int]:
@@ -60,7 +58,7 @@ _NOT_ASKED_BY_NAME = frozenset({"location", "position", "existence", "count", "n
 # what follows "what colour" when it asks for the colour: a verb ("what colour is the sofa", "what
 # colour did we paint the wall") or nothing, not a noun ("what label maker is on the desk") nor
 # the rest of an aside ("i forgot what colour it is")
-_ASKING_VERB = r"(?:is|are|was|were|'s|s|does|do|did|has|have|had|would|should|could|will|can)"
+_ASKING_VERB = "(?:" + "|".join(sorted((*FUNCTION_WORDS.verbs, "'s", "s"), key=len, reverse=True)) + ")"
 
 
 def attribute_asked(question: str, attributes: dict[str, frozenset[str]],

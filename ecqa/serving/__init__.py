@@ -20,6 +20,8 @@ import sys
 from pathlib import Path
 
 from ecqa.config import ConfigError
+from ecqa.inference.hf import check_hf_model
+from ecqa.serving.settings import load_settings
 
 
 def add_serve_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentParser:
@@ -38,7 +40,6 @@ def serve_main(args: argparse.Namespace) -> int:
     import uvicorn
 
     from ecqa.serving.app import create_app
-    from ecqa.serving.settings import load_settings
 
     try:
         settings = load_settings(args.config, getattr(args, "override", None) or (),
@@ -87,8 +88,6 @@ def _startup_problem(settings) -> str | None:
         except FileNotFoundError as e:
             return str(e)
     if settings.engine == "transformers":
-        from ecqa.inference.hf import check_hf_model
-
         try:
             check_hf_model(Path(settings.model))
         except (FileNotFoundError, ConfigError) as e:

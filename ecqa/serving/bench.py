@@ -49,9 +49,13 @@ from functools import partial
 from pathlib import Path
 
 from ecqa.config import ConfigError
+from ecqa.decoding.drafting import pass_costs
 from ecqa.inference import PERCEIVE_MAX_TOKENS
+from ecqa.inference.hf import check_hf_model
 from ecqa.io import DataError, atomic_write_text, read_jsonl
-from ecqa.prompts import parse_messages
+from ecqa.pattern import Attribute, PatternError, gbnf, parse
+from ecqa.prompts import PERCEPTION_CLASSES, parse_messages, perceive_messages
+from ecqa.serving.settings import load_settings
 
 DEFAULT_OUT = Path("benchmarks/results/serve.json")
 PEER = "llama_cpp.server"  # the peer row: what a user would run instead of ecqa serve
@@ -128,8 +132,6 @@ def _stop(proc) -> None:
 
 
 def _server(model: str, config: str, overrides: list[str]):
-    from ecqa.serving.settings import load_settings  # noqa: F401 - fail here on a bad config, not in the child
-
     return _started([sys.executable, "-m", "ecqa.serving", "--config", config, "--model", model, "--log-level",
                      "warning", "queue_size=64", "deadline_s=600", *overrides], "/readyz", "ecqa serve")
 
@@ -151,8 +153,6 @@ def _ask_peer(client, url: str, question: str, max_tokens: int = 64) -> bool:
     grammar (``ecqa pattern grammar``), then for an attribute target the perception question
     under its grammar. True when both answers are valid."""
     from ecqa.inference.llama import PERCEIVE_GBNF
-    from ecqa.pattern import Attribute, PatternError, gbnf, parse
-    from ecqa.prompts import PERCEPTION_CLASSES, perceive_messages
 
     def chat(messages, grammar, max_tokens):
         r = client.post(url + "/v1/chat/completions", json={
@@ -240,7 +240,6 @@ def engine_here(model: str, config: str | None, threads: int, lora: str | None, 
     """The served engine in this process, with the benchmark's settings file and threads (what
     the server rows run, without HTTP)."""
     from ecqa.serving.engine import LlamaCppEngine
-    from ecqa.serving.settings import load_settings
 
     extra = [f"n_threads={threads}", f"n_threads_batch={threads}", *([f"lora={lora}"] if lora else []), *overrides]
     return LlamaCppEngine(load_settings(config, [*extra, "engine=llama-cpp"], environ={}, model=model))
@@ -285,7 +284,6 @@ def fast_forward_stats(model: str, questions: list[str], threads: int, lora: str
     a pass over one does), so there the time after the prompt scales with the passes, and
     ``passes_ratio`` (with / without) predicts the time ratio. On a 2-core CPU a pass over k
     tokens costs more than one (``pass_ms``), which the server rows measure."""
-    from ecqa.decoding.drafting import pass_costs
     from ecqa.decoding.grammars import GreedyGrammar
 
     engine = engine_here(model, config, threads, lora, "prompt_lookup=false")
@@ -327,15 +325,12 @@ def fast_forward_stats(model: str, questions: list[str], threads: int, lora: str
 
 def bench_serve(args: argparse.Namespace) -> dict:
     from ecqa.inference.llama import check_gguf
-    from ecqa.serving.settings import load_settings
 
     model = args.model or load_settings(args.config, environ={}).model
     check_gguf(model, "--model")  # before any server starts: the child's error would come back as a traceback
     if args.lora:
         check_gguf(args.lora, "--lora")
     if args.hf_model:
-        from ecqa.inference.hf import check_hf_model
-
         check_hf_model(Path(args.hf_model))
     if args.repeats < 1:
         raise ConfigError("--repeats must be at least 1")

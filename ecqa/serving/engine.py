@@ -30,6 +30,8 @@ from dataclasses import dataclass, field
 from ecqa.confidence import confidence
 from ecqa.decoding.grammars import parse_grammar, parse_relations, parse_words
 from ecqa.inference import PERCEIVE_MAX_TOKENS, Generation, PromptTooLong, Task  # noqa: F401 - the engines' API
+from ecqa.inference.chat import gguf_chat
+from ecqa.inference.hf import HFGenerator
 from ecqa.inference.llama import PERCEIVE_GBNF, LlamaModel
 from ecqa.pattern import Attribute, Pattern, PatternError, parse, regex
 from ecqa.prompts import PERCEPTION_CLASSES, parse_messages, perceive_messages
@@ -80,8 +82,6 @@ class TransformersEngine:
     def __init__(self, settings: ServeSettings):
         import torch
 
-        from ecqa.inference.hf import HFGenerator
-
         torch.set_num_threads(settings.threads)
         self.settings = settings
         self.name = settings.name
@@ -119,8 +119,6 @@ class OpenAIEngine:
 
     def __init__(self, settings: ServeSettings):
         import httpx
-
-        from ecqa.inference.chat import gguf_chat
 
         self.settings = settings
         self.name = settings.name

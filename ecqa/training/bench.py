@@ -37,6 +37,8 @@ from pathlib import Path
 
 from ecqa.config import ConfigError
 from ecqa.io import atomic_write_text
+from ecqa.training.data import load_examples
+from ecqa.training.train import TrainSection, load_model, load_train_config, read_log, train
 
 SHAPES = Path(__file__).resolve().parents[2] / "configs" / "export" / "shapes"
 DEFAULT_TOKENIZER = Path("checkpoints/base/qwen2-tokenizer")  # `ecqa model prepare qwen2-tokenizer`
@@ -132,8 +134,6 @@ class PeakMemory:
 
 
 def _bench_config(config: Path, overrides: list[str], steps: int, examples: int, out: Path, base: Path | None):
-    from ecqa.training.train import load_train_config
-
     cfg = load_train_config(config, overrides)
     if base is not None:
         cfg.model.base = base
@@ -147,8 +147,6 @@ def _bench_config(config: Path, overrides: list[str], steps: int, examples: int,
 
 
 def run_ecqa(cfg, name: str) -> dict:
-    from ecqa.training.train import read_log, train
-
     with PeakMemory() as mem:
         run = train(cfg, force=True, progress=False)
     summary = json.loads((run / "train.json").read_text())
@@ -165,9 +163,6 @@ def run_baseline(cfg) -> dict:
     from datasets import Dataset
     from peft import LoraConfig, get_peft_model
     from transformers import AutoTokenizer, Trainer, TrainingArguments, default_data_collator
-
-    from ecqa.training.data import load_examples
-    from ecqa.training.train import load_model
 
     d, t = cfg.data, cfg.train
     examples = load_examples(d.dir, "train", d.parse_examples, d.perceive_examples, t.seed, d.perceive_from_questions)
@@ -238,8 +233,6 @@ def bench_train(config: str | Path, overrides: list[str] = (), shape: str | None
                 examples: int = 2000, repeats: int = 1, baseline: bool = True, without: list[str] = (),
                 tokenizer: Path = DEFAULT_TOKENIZER, out: str | Path | None = None) -> dict:
     import torch
-
-    from ecqa.training.train import TrainSection
 
     if steps < 1 or repeats < 1 or examples < 8:
         raise ConfigError("--steps and --repeats must be at least 1, --examples at least 8")

@@ -13,14 +13,14 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+import yaml
+
 from ecqa.adapters import adapter_base, adapter_dir_of
 from ecqa.config import ConfigError
 from ecqa.io import atomic_dir, check_output_dir
 
 
 def _run_dtype(run: Path) -> str:
-    import yaml
-
     cfg = run / "config.yaml"
     if not cfg.exists():
         return "float32"

@@ -273,17 +273,6 @@ def test_what_is_in_a_room_lists_things_not_furniture():
     assert _run(doc, "V3 table (oak) > V4 ? (on)", visibility=1.0).answer == "cup"
 
 
-def test_a_location_not_found_says_so():
-    from ecqa.planner.plan import _Episode
-    from ecqa.planner.trace import Trace as T
-
-    scene = SceneGraph.from_json(two_tables())
-    ep = _Episode(scene.known(), SimulatedHome(scene), 40, T("?", "t-0", "sequential"))
-    assert ep.location("t1", 1) == ("ground floor", True)
-    text, found = ep.location("f", 2)
-    assert not found and "nowhere to search" not in text and "ground floor" in text
-
-
 def test_a_remote_attribute_with_nothing_before_is_observed_from_the_room():
     class Remote(FixedParser):
         def perceive(self, attribute, object):
