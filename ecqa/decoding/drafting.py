@@ -132,8 +132,8 @@ def choose_fast_forward(costs: dict[int, float], margin: float = 0.05) -> bool:
     forward's passes run, one row of logits (:func:`pass_costs` with ``all_logits=False``). On
     an AVX2 host (2026-12-25) a pass over 2 tokens cost 1.72x one so (1.93x with both rows, which
     turned it off) and the answers took 0.95x the time with it
-    (``benchmarks/fast_forward_cost.py``); on an AVX-512 host it cost 4.3x (27.2 against 6.3
-    ms) and the answers were slower with it (p50 189 against 172 ms)."""
+    (``benchmarks/fast_forward_cost.py``); on an AVX-512 host it cost 2.46x (36.1 against 14.7
+    ms), so off, where on and off were within the noise (paired median 0.997)."""
     if 1 not in costs or 2 not in costs:
         raise ValueError(f"fast forward is chosen from the passes over 1 and 2 tokens; timed: {sorted(costs)}")
     return costs[2] < 2 * costs[1] * (1 - margin)
