@@ -13,9 +13,11 @@ data:
   # 0 / 1: human_dev 88.9 / 88.1%, human_test 87.5 / 84.6%, generated test 96.4 / 96.4%. On an
   # older generator 8,000 gave +1.5 on human_dev for +54% training time (docs/dataset.md).
   # A parse example is about 50 tokens, a perception pair about 37.
-  parse_examples: 4200    # of 24,000; with the real questions twice, as many examples as 5,400 were
+  parse_examples: 4200    # of 24,000
   # Questions people asked in public datasets (real_train of docs/dataset.md), each seen twice:
-  # 1,216 of the 6,516 examples (real_examples: 0 or N trains on none or the first N of them).
+  # 2,446 of the 7,746 examples (real_examples: 0 or N trains on none or the first N of them).
+  # All 1,223 twice against the first 608 twice, two seeds: real_dev + human_dev +1.2 points
+  # (real_dev +3.4) for 19% more steps; once each, at the old cost, -0.3 (docs/training.md).
   real: data/train/real.jsonl
   real_examples: null
   real_repeat: 2
