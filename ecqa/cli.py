@@ -91,7 +91,8 @@ def _model_list(args) -> int:
 
 
 def _train(args) -> int:
-    from ecqa.training.train import load_train_config, train
+    from ecqa.training.config import load_train_config
+    from ecqa.training.train import train
 
     cfg = load_train_config(args.config, args.override)
     run = train(cfg, force=args.force, progress=not args.quiet)

@@ -37,10 +37,11 @@ from ecqa.planner.answers import normalise_answer
 from ecqa.planner.plan import run_question
 from ecqa.planner.scene import load_scene
 from ecqa.serving.settings import load_settings
+from ecqa.training.config import load_train_config
 from ecqa.training.data import load_real_examples
 from ecqa.training.merge import merge
 from ecqa.training.models import BASE_DIR, REGISTRY, PrepareError, is_prepared, prepare
-from ecqa.training.train import load_train_config, train
+from ecqa.training.train import train
 
 
 @dataclass
@@ -106,17 +107,14 @@ class Paths:
 
 
 def _prepare(cfg: DemoConfig, p: Paths) -> dict:
-
     return {"path": str(prepare(cfg.base_model, out=BASE_DIR / cfg.base_model))}
 
 
 def _prepared(cfg: DemoConfig, p: Paths) -> bool:
-
     return is_prepared(BASE_DIR / cfg.base_model)
 
 
 def _data(cfg: DemoConfig, p: Paths, force: bool) -> dict:
-
     manifest = generate(load_data_config(cfg.data_config, cfg.data_overrides), cfg.data_dir, force=force)
     return {"counts": manifest["counts"]}
 

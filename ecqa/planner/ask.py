@@ -27,7 +27,6 @@ def _budget(text: str) -> int:
 
 
 def add_ask_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentParser:
-
     parser.add_argument("question", help="the question, in quotes")
     parser.add_argument("--scene", required=True, help="a home file (ecqa-home/1, e.g. data/ecqa/homes/test-00001.json)")
     source = parser.add_mutually_exclusive_group()

@@ -37,8 +37,9 @@ from pathlib import Path
 
 from ecqa.config import ConfigError
 from ecqa.io import atomic_write_text
+from ecqa.training.config import TrainSection, load_train_config
 from ecqa.training.data import load_examples
-from ecqa.training.train import TrainSection, load_model, load_train_config, read_log, train
+from ecqa.training.train import load_model, read_log, train
 
 SHAPES = Path(__file__).resolve().parents[2] / "configs" / "export" / "shapes"
 DEFAULT_TOKENIZER = Path("checkpoints/base/qwen2-tokenizer")  # `ecqa model prepare qwen2-tokenizer`

@@ -24,8 +24,9 @@ from conftest import REPO
 from ecqa.cli import main
 from ecqa.eval.data import load_rows
 from ecqa.eval.gate import format_gate, load_floors
+from ecqa.training.config import load_train_config
 from ecqa.training.merge import merge
-from ecqa.training.train import load_train_config, train
+from ecqa.training.train import train
 
 FLOORS = REPO / "tests/regression/floors.yaml"
 REGRESSION = REPO / "data/eval/regression.jsonl"

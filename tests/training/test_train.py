@@ -15,7 +15,8 @@ import yaml
 from conftest import REPO
 
 from ecqa.config import ConfigError
-from ecqa.training.train import TrainConfig, last_checkpoint, load_train_config, read_log, train
+from ecqa.training.config import ModelSection, TrainConfig, load_train_config
+from ecqa.training.train import last_checkpoint, read_log, train
 
 CONFIGS = sorted((REPO / "configs/train").glob("*.yaml"))
 
@@ -76,7 +77,7 @@ def test_loss_covers_only_the_answer(tiny_run):
     from trl import SFTConfig, SFTTrainer
 
     from ecqa.prompts import parse_messages
-    from ecqa.training.train import ModelSection, load_model
+    from ecqa.training.train import load_model
 
     tok = AutoTokenizer.from_pretrained(tiny_run / "adapter")
     row = {"prompt": parse_messages("Where is the mug?"),
@@ -296,7 +297,7 @@ def _trainer_and_batch(tiny_qwen2_dir, dataset_dir, tmp_path, task):
     from trl import SFTConfig
 
     from ecqa.training.data import load_examples
-    from ecqa.training.train import ModelSection, _answer_loss_trainer, load_model
+    from ecqa.training.train import _answer_loss_trainer, load_model
 
     examples = load_examples(dataset_dir, "train", 40, 40, 0)
     if task == "mixed":  # the tasks differ from the 4th token on
